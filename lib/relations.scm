@@ -1,0 +1,141 @@
+;; spatula/relations: miniKanren goals over worlds, grounded in the Rust predicates.
+;;
+;; Each goal walks its arguments in the current substitution first (as `project` does),
+;; then picks its mode by which arguments are bound. A mode the paper does not give is an
+;; error that says which argument must be bound, never a silent failure. Unknown object
+;; names are errors too (objecto, a membership test, simply fails).
+
+(require "spatula/mk")
+(require-builtin spatula/base)
+(require-builtin spatula/world)
+(require-builtin spatula/physics)
+(require-builtin spatula/sampling)
+
+(provide objecto poseo assert-poseo similar-worldo contacto stableo world-stableo
+         pose-ono)
+
+;; Term -> Boolean: no logic variable anywhere inside.
+(define (ground? t)
+  (cond
+    ((%mk-var? t) #f)
+    ((pair? t) (and (ground? (car t)) (ground? (cdr t))))
+    (else #t)))
+
+(define (mode-error relation message)
+  (raise-error (string-append relation ": " message)))
+
+(define (need-world relation w)
+  (cond
+    ((%mk-var? w)
+     (mode-error relation
+       "the world W must be bound to a world (e.g. (kitchen-world)); a relation over the physics world cannot invent one"))
+    ((not (world? w))
+     (mode-error relation
+       (string-append "W must be a world, got " (value->string w))))
+    (else w)))
+
+(define (need-ground relation what t)
+  (if (ground? t)
+      t
+      (mode-error relation (string-append what " must be bound, got " (value->string t)))))
+
+;; Walks every term in the state's substitution.
+(define (walked st t) (walk* t (%mk-state-S st)))
+
+;; objecto: W bound; O bound (succeeds when W has an object of that name) or fresh (one
+;; answer per object, in world order).
+(define (objecto w o)
+  (lambda (st)
+    (let ((w (need-world "objecto" (walked st w)))
+          (o (walked st o)))
+      (cond
+        ((%mk-var? o) (%mk-disj-list st (list o) (map list (object-names w))))
+        ((and (symbol? o) (object? w o)) st)
+        (else #f)))))
+
+;; poseo: W bound; O bound (P unified with its pose) or fresh (one answer per object).
+(define (poseo w o p)
+  (lambda (st)
+    (let ((w (need-world "poseo" (walked st w)))
+          (o (walked st o)))
+      (if (%mk-var? o)
+          (%mk-disj-list st (list o p)
+                         (map (lambda (n) (list n (pose w n))) (object-names w)))
+          ((== p (pose w o)) st)))))
+
+;; assert-poseo: W, O and P bound; W2 is W with O moved to P.
+(define (assert-poseo w o p w2)
+  (lambda (st)
+    (let* ((w (need-world "assert-poseo" (walked st w)))
+           (o (need-ground "assert-poseo" "the object O" (walked st o)))
+           (p (walked st p)))
+      (if (ground? p)
+          ((== w2 (assert-pose w o p)) st)
+          (mode-error "assert-poseo"
+            (string-append "the pose P must be bound, got " (value->string p)
+                           "; generate candidate poses with pose-ono first"))))))
+
+;; similar-worldo: at least one world bound. Both bound: same objects at the same poses.
+;; One bound: the other is (a copy of) it.
+(define (similar-worldo w1 w2)
+  (lambda (st)
+    (let ((a (walked st w1)) (b (walked st w2)))
+      (cond
+        ((and (%mk-var? a) (%mk-var? b))
+         (mode-error "similar-worldo" "at least one of the worlds W1, W2 must be bound"))
+        ((%mk-var? a) ((== a (world-copy (need-world "similar-worldo" b))) st))
+        ((%mk-var? b) ((== b (world-copy (need-world "similar-worldo" a))) st))
+        ((similar-world? (need-world "similar-worldo" a) (need-world "similar-worldo" b)) st)
+        (else #f)))))
+
+;; contacto: W bound; both objects bound (a collision check), one bound (one answer per
+;; object touching it) or none (one answer per ordered touching pair).
+(define (contacto w a b)
+  (lambda (st)
+    (let ((w (need-world "contacto" (walked st w)))
+          (a (walked st a))
+          (b (walked st b)))
+      (cond
+        ((and (ground? a) (ground? b)) (if (contact? w a b) st #f))
+        ((ground? a) (%mk-disj-list st (list b) (map list (contacts w a))))
+        ((ground? b) (%mk-disj-list st (list a) (map list (contacts w b))))
+        (else
+          (%mk-disj-list st (list a b)
+            (apply append
+                   (map (lambda (x) (map (lambda (y) (list x y)) (contacts w x)))
+                        (object-names w)))))))))
+
+;; stableo: W bound; O bound (does it stay put?) or fresh (one answer per stable object).
+(define (stableo w o)
+  (lambda (st)
+    (let ((w (need-world "stableo" (walked st w)))
+          (o (walked st o)))
+      (cond
+        ((%mk-var? o) (%mk-disj-list st (list o) (map list (stable-objects w))))
+        ((stable? w o) st)
+        (else #f)))))
+
+;; world-stableo: W bound; nothing moves.
+(define (world-stableo w)
+  (lambda (st)
+    (if (world-stable? (need-world "world-stableo" (walked st w))) st #f)))
+
+;; pose-ono: the paper's randomPoseOn. W, the support and the object bound. P fresh: an
+;; infinite stream of poses drawn uniformly over the support's top surface from a seeded
+;; sampler (the session's next seed). P bound: succeeds when P is on that surface.
+(define (pose-ono w support obj p)
+  (lambda (st)
+    (let ((w (need-world "pose-ono" (walked st w)))
+          (support (need-ground "pose-ono" "the support" (walked st support)))
+          (obj (need-ground "pose-ono" "the object" (walked st obj)))
+          (p (walked st p)))
+      (if (ground? p)
+          (if (pose-on? w support obj p) st #f)
+          (sample-stream st p (make-pose-sampler w support obj (next-seed!)))))))
+
+;; State, Term, Sampler -> SearchStream: one answer per drawn pose, lazily, forever.
+(define (sample-stream st p sampler)
+  (let ((st2 ((== p (sampler-next! sampler)) st)))
+    (if st2
+        (cons st2 (lambda () (let ((r (sample-stream st p sampler))) r)))
+        (lambda () (let ((r (sample-stream st p sampler))) r)))))

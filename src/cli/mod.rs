@@ -1,0 +1,5 @@
+//! The command-line front ends. Each turns a [`spatula::Session`] into a tool.
+
+pub mod repl;
+pub mod run;
+pub mod test;

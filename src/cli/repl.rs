@@ -1,0 +1,140 @@
+//! `spatula repl`: an interactive session.
+//!
+//! Input continues over several lines while parentheses are open. Ctrl-C at the prompt
+//! clears the input; Ctrl-C during an evaluation interrupts it and keeps the session;
+//! Ctrl-D exits. History is kept in `~/.spatula_history`.
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use anyhow::Result;
+use rustyline::error::ReadlineError;
+use rustyline::DefaultEditor;
+use spatula::{EvalErrorKind, Session};
+
+const PROMPT: &str = "spatula> ";
+const CONTINUE: &str = "     ... ";
+
+fn history_file() -> Option<PathBuf> {
+    std::env::var_os("SPATULA_HISTORY")
+        .map(PathBuf::from)
+        .or_else(|| std::env::var_os("HOME").map(|h| PathBuf::from(h).join(".spatula_history")))
+}
+
+/// True when `text` holds only complete expressions: every `(` or `[` closed, no open
+/// string. Comments (`;` to the end of the line) and character literals are skipped.
+pub fn input_complete(text: &str) -> bool {
+    let mut depth: i64 = 0;
+    let mut chars = text.chars().peekable();
+    let mut in_string = false;
+    while let Some(c) = chars.next() {
+        if in_string {
+            match c {
+                '\\' => {
+                    chars.next();
+                }
+                '"' => in_string = false,
+                _ => {}
+            }
+            continue;
+        }
+        match c {
+            '"' => in_string = true,
+            ';' => {
+                for d in chars.by_ref() {
+                    if d == '\n' {
+                        break;
+                    }
+                }
+            }
+            '#' if chars.peek() == Some(&'\\') => {
+                chars.next();
+                chars.next();
+            }
+            '(' | '[' => depth += 1,
+            ')' | ']' => depth -= 1,
+            _ => {}
+        }
+    }
+    // Too many closing parentheses is complete too: the reader reports the error.
+    !in_string && depth <= 0
+}
+
+/// Runs the REPL until Ctrl-D.
+pub fn main(seed: u64) -> Result<ExitCode> {
+    let mut session = Session::with_seed(seed).map_err(|e| anyhow::anyhow!("{e}"))?;
+    let interrupter = session.interrupter();
+    let _ = ctrlc::set_handler(move || interrupter.interrupt());
+    let mut editor = DefaultEditor::new()?;
+    let history = history_file();
+    if let Some(h) = &history {
+        let _ = editor.load_history(h);
+    }
+    println!(
+        "spatula {} (seed {seed}). (current-world) is the kitchen; Ctrl-D exits.",
+        env!("CARGO_PKG_VERSION")
+    );
+    let mut buffer = String::new();
+    loop {
+        let prompt = if buffer.is_empty() { PROMPT } else { CONTINUE };
+        match editor.readline(prompt) {
+            Ok(line) => {
+                buffer.push_str(&line);
+                buffer.push('\n');
+                if !input_complete(&buffer) {
+                    continue;
+                }
+                let input = std::mem::take(&mut buffer);
+                if input.trim().is_empty() {
+                    continue;
+                }
+                let _ = editor.add_history_entry(input.trim_end());
+                evaluate(&mut session, &input);
+            }
+            Err(ReadlineError::Interrupted) => {
+                buffer.clear();
+                println!("(input cleared; Ctrl-D exits)");
+            }
+            Err(ReadlineError::Eof) => break,
+            Err(e) => return Err(e.into()),
+        }
+    }
+    if let Some(h) = &history {
+        let _ = editor.save_history(h);
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+fn evaluate(session: &mut Session, input: &str) {
+    match session.eval(input) {
+        Ok(values) => {
+            for v in values.iter().filter(|v| !v.is_void()) {
+                println!("{v}");
+            }
+        }
+        Err(e) if e.kind == EvalErrorKind::Interrupted => println!("interrupted"),
+        Err(e) => {
+            eprintln!("error: {}", e.message);
+            if e.report.contains('\n') {
+                eprintln!("{}", e.report.trim_end());
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod test {
+    use super::input_complete;
+
+    #[test]
+    fn open_parentheses_continue_the_input() {
+        assert!(input_complete("(+ 1 2)"));
+        assert!(!input_complete("(define (f x)\n"));
+        assert!(input_complete("(display \"(\")"));
+        assert!(!input_complete("(display \"abc"));
+        assert!(input_complete("(car '(1 2)) ; a comment with ("));
+        assert!(input_complete("(char=? #\\( #\\()"));
+        assert!(input_complete(""));
+        assert!(input_complete("1 2)"));
+    }
+}

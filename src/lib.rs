@@ -1,0 +1,29 @@
+//! spatula chooses the parameters of robot actions so that they have the right effects.
+//!
+//! # Data flow
+//!
+//! ```text
+//!  world  ──►  predicates  ──►  relations (miniKanren goals)  ──►  designators  ──►  plans
+//! ```
+//!
+//! - [`world`]: the immutable [`world::World`] value: objects, shapes, types, poses.
+//! - [`physics`]: collision scenes cached per world value, stability simulations on copies.
+//! - [`predicates`]: the paper's predicates (`contact`, `stable`) as functions of `&World`.
+//! - [`costmap`]: generative models proposing poses (`pose-on`).
+//! - [`lisp_bindings`]: the only code that touches Steel: Scheme functions over the above,
+//!   plus the embedded Scheme libraries (`lib/mk.scm`, `lib/relations.scm`, ...).
+//! - [`Session`]: evaluate Scheme source with spatula's vocabulary (what the CLI and
+//!   embedders use).
+//!
+//! Dependencies point only along that arrow. Units are metres, radians, seconds and
+//! kilograms; frames are right-handed with z up; a pose in Scheme is `((x y z) (qx qy qz qw))`.
+#![warn(missing_docs)]
+
+pub mod costmap;
+pub mod lisp_bindings;
+pub mod physics;
+pub mod predicates;
+pub mod testing;
+pub mod world;
+
+pub use lisp_bindings::{EvalError, EvalErrorKind, Interrupter, Session, Value};

@@ -1,0 +1,205 @@
+//! Scheme module `spatula/physics`: contact and stability, and their parameters.
+
+use steel::rvals::SteelVal;
+use steel::steel_vm::builtin::BuiltInModule;
+
+use super::convert::{error, fail, finite, make_list, name, show, symbol, symbols, world};
+use super::state::current_state;
+use crate::physics::StabilityParams;
+use crate::predicates;
+
+fn point(p: [f64; 3]) -> SteelVal {
+    make_list(p.iter().map(|x| SteelVal::NumV(*x)).collect())
+}
+
+/// The parameter names `set-physics-parameter!` accepts, with their docs.
+pub const PARAMETERS: &[(&str, &str)] = &[
+    (
+        "duration",
+        "simulated horizon of stable?, seconds (default 0.5)",
+    ),
+    ("dt", "simulation time step, seconds (default 1/240)"),
+    (
+        "max-translation",
+        "an object moved when it travelled farther, metres (default 0.01)",
+    ),
+    (
+        "max-rotation",
+        "... or turned more, radians (default 0.0873 = 5 degrees)",
+    ),
+    (
+        "time-until-sleep",
+        "a body still this long is settled, seconds (default 0.2)",
+    ),
+    (
+        "placement-gap",
+        "lift per stack level against sinking, metres (default 0.0001)",
+    ),
+    (
+        "neighbourhood",
+        "objects this near the island take part as fixed colliders, metres (default 0.05)",
+    ),
+    (
+        "contact-distance",
+        "largest gap that counts as contact, metres (default 0.001)",
+    ),
+];
+
+fn get(p: &StabilityParams, key: &str) -> f64 {
+    match key {
+        "duration" => p.duration,
+        "dt" => p.dt,
+        "max-translation" => p.max_translation,
+        "max-rotation" => p.max_rotation,
+        "time-until-sleep" => p.time_until_sleep,
+        "placement-gap" => p.placement_gap,
+        "neighbourhood" => p.neighbourhood,
+        _ => p.contact.distance,
+    }
+}
+
+fn set(p: &mut StabilityParams, key: &str, v: f64) {
+    match key {
+        "duration" => p.duration = v,
+        "dt" => p.dt = v,
+        "max-translation" => p.max_translation = v,
+        "max-rotation" => p.max_rotation = v,
+        "time-until-sleep" => p.time_until_sleep = v,
+        "placement-gap" => p.placement_gap = v,
+        "neighbourhood" => p.neighbourhood = v,
+        _ => p.contact.distance = v,
+    }
+}
+
+/// The `spatula/physics` module.
+pub fn module() -> BuiltInModule {
+    let mut m = BuiltInModule::new("spatula/physics");
+    scheme_fn!(m, "contact?", "world a b", |a| {
+        const F: &str = "contact?";
+        let w = world(F, &a[0])?;
+        let (x, y) = (name(F, "object a", &a[1])?, name(F, "object b", &a[2])?);
+        let params = current_state().lock().physics.contact;
+        Ok(SteelVal::BoolV(
+            predicates::contact(&w, &x, &y, &params).map_err(fail(F))?,
+        ))
+    });
+    scheme_fn!(m, "contact-point", "world a b", |a| {
+        const F: &str = "contact-point";
+        let w = world(F, &a[0])?;
+        let (x, y) = (name(F, "object a", &a[1])?, name(F, "object b", &a[2])?);
+        let params = current_state().lock().physics.contact;
+        Ok(
+            match predicates::contact_point(&w, &x, &y, &params).map_err(fail(F))? {
+                None => SteelVal::BoolV(false),
+                Some(c) => make_list(vec![
+                    point(c.point1),
+                    point(c.point2),
+                    SteelVal::NumV(c.distance),
+                ]),
+            },
+        )
+    });
+    scheme_fn!(m, "contacts", "world object", |a| {
+        const F: &str = "contacts";
+        let w = world(F, &a[0])?;
+        let o = name(F, "the object", &a[1])?;
+        let params = current_state().lock().physics.contact;
+        Ok(symbols(
+            &predicates::contacts(&w, &o, &params).map_err(fail(F))?,
+        ))
+    });
+    scheme_fn!(m, "contact-pairs", "world", |a| {
+        let w = world("contact-pairs", &a[0])?;
+        let params = current_state().lock().physics.contact;
+        Ok(make_list(
+            predicates::contact_pairs(&w, &params)
+                .into_iter()
+                .map(|(x, y)| make_list(vec![symbol(&x), symbol(&y)]))
+                .collect(),
+        ))
+    });
+    scheme_fn!(m, "stable?", "world object", |a| {
+        const F: &str = "stable?";
+        let w = world(F, &a[0])?;
+        let o = name(F, "the object", &a[1])?;
+        let params = current_state().lock().physics;
+        Ok(SteelVal::BoolV(
+            predicates::stable(&w, &o, &params).map_err(fail(F))?,
+        ))
+    });
+    scheme_fn!(m, "stable-objects", "world", |a| {
+        const F: &str = "stable-objects";
+        let w = world(F, &a[0])?;
+        let params = current_state().lock().physics;
+        Ok(symbols(
+            &predicates::stable_objects(&w, &params).map_err(fail(F))?,
+        ))
+    });
+    scheme_fn!(m, "world-stable?", "world", |a| {
+        const F: &str = "world-stable?";
+        let w = world(F, &a[0])?;
+        let params = current_state().lock().physics;
+        Ok(SteelVal::BoolV(
+            predicates::world_stable(&w, &params).map_err(fail(F))?,
+        ))
+    });
+    scheme_fn!(m, "stability-report", "world object", |a| {
+        const F: &str = "stability-report";
+        let w = world(F, &a[0])?;
+        let o = name(F, "the object", &a[1])?;
+        let params = current_state().lock().physics;
+        let r = predicates::stability_report(&w, &o, &params).map_err(fail(F))?;
+        let names = w.names();
+        let rows = r
+            .motions
+            .iter()
+            .map(|mo| {
+                make_list(vec![
+                    symbol(&names[mo.object]),
+                    make_list(vec![symbol("moved"), SteelVal::BoolV(mo.moved)]),
+                    make_list(vec![symbol("translation"), SteelVal::NumV(mo.translation)]),
+                    make_list(vec![symbol("rotation"), SteelVal::NumV(mo.rotation)]),
+                    make_list(vec![
+                        symbol("moved-at"),
+                        mo.moved_at.map_or(SteelVal::BoolV(false), SteelVal::NumV),
+                    ]),
+                ])
+            })
+            .collect();
+        Ok(make_list(vec![
+            make_list(vec![symbol("simulated"), SteelVal::NumV(r.time)]),
+            make_list(vec![symbol("steps"), SteelVal::IntV(r.steps as isize)]),
+            make_list(vec![symbol("objects"), make_list(rows)]),
+        ]))
+    });
+    scheme_fn!(m, "physics-parameters", "", |_a| {
+        let p = current_state().lock().physics;
+        Ok(make_list(
+            PARAMETERS
+                .iter()
+                .map(|(k, _)| make_list(vec![symbol(k), SteelVal::NumV(get(&p, k))]))
+                .collect(),
+        ))
+    });
+    scheme_fn!(m, "set-physics-parameter!", "key value", |a| {
+        const F: &str = "set-physics-parameter!";
+        let key = name(F, "the key", &a[0])?;
+        if !PARAMETERS.iter().any(|(k, _)| *k == key) {
+            let known: Vec<String> = PARAMETERS.iter().map(|(k, _)| format!("'{k}")).collect();
+            return Err(error(format!(
+                "{F}: unknown parameter '{key}; known: {}",
+                known.join(" ")
+            )));
+        }
+        let v = finite(F, "the value", &a[1])?;
+        let shared = current_state();
+        let mut s = shared.lock();
+        let mut p = s.physics;
+        set(&mut p, &key, v);
+        p.validate()
+            .map_err(|e| error(format!("{F}: {e}; got {}", show(&a[1]))))?;
+        s.physics = p;
+        Ok(SteelVal::Void)
+    });
+    m
+}

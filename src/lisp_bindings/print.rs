@@ -1,0 +1,149 @@
+//! Printing Scheme values the way Scheme users read them: `#t`/`#f`, `(a . b)`,
+//! `"strings"` with escapes, `_.0`, and `#<world 3 objects: ...>` for worlds.
+
+use steel::gc::ShareableMut;
+use steel::rvals::SteelVal;
+
+/// `write` style: strings quoted, characters as `#\a`.
+pub fn write_value(v: &SteelVal) -> String {
+    let mut out = String::new();
+    write_into(&mut out, v, true);
+    out
+}
+
+/// `display` style: strings and characters raw.
+pub fn display_value(v: &SteelVal) -> String {
+    let mut out = String::new();
+    write_into(&mut out, v, false);
+    out
+}
+
+/// A float as Scheme prints it: `1.0`, `0.25`, `1e-07`, `+inf.0`, `+nan.0`.
+pub fn float(x: f64) -> String {
+    if x.is_nan() {
+        "+nan.0".into()
+    } else if x.is_infinite() {
+        if x > 0.0 { "+inf.0" } else { "-inf.0" }.into()
+    } else {
+        format!("{x:?}")
+    }
+}
+
+fn write_into(out: &mut String, v: &SteelVal, quoted: bool) {
+    match v {
+        SteelVal::BoolV(true) => out.push_str("#t"),
+        SteelVal::BoolV(false) => out.push_str("#f"),
+        SteelVal::NumV(x) => out.push_str(&float(*x)),
+        SteelVal::IntV(i) => out.push_str(&i.to_string()),
+        SteelVal::Rational(r) => out.push_str(&format!("{}/{}", r.numer(), r.denom())),
+        SteelVal::BigNum(b) => out.push_str(&b.to_string()),
+        SteelVal::CharV(c) => {
+            if quoted {
+                match c {
+                    ' ' => out.push_str("#\\space"),
+                    '\n' => out.push_str("#\\newline"),
+                    '\t' => out.push_str("#\\tab"),
+                    c => {
+                        out.push_str("#\\");
+                        out.push(*c);
+                    }
+                }
+            } else {
+                out.push(*c)
+            }
+        }
+        SteelVal::StringV(s) => {
+            if quoted {
+                out.push('"');
+                for c in s.chars() {
+                    match c {
+                        '"' => out.push_str("\\\""),
+                        '\\' => out.push_str("\\\\"),
+                        '\n' => out.push_str("\\n"),
+                        '\t' => out.push_str("\\t"),
+                        c => out.push(c),
+                    }
+                }
+                out.push('"');
+            } else {
+                out.push_str(s)
+            }
+        }
+        SteelVal::SymbolV(s) => out.push_str(s),
+        SteelVal::Void => {}
+        SteelVal::ListV(l) => {
+            out.push('(');
+            for (k, x) in l.iter().enumerate() {
+                if k > 0 {
+                    out.push(' ');
+                }
+                write_into(out, x, quoted);
+            }
+            out.push(')');
+        }
+        SteelVal::Pair(_) => {
+            out.push('(');
+            let mut cur = v.clone();
+            let mut first = true;
+            loop {
+                match &cur {
+                    SteelVal::Pair(p) => {
+                        if !first {
+                            out.push(' ');
+                        }
+                        first = false;
+                        write_into(out, p.car_ref(), quoted);
+                        let next = p.cdr();
+                        cur = next;
+                    }
+                    SteelVal::ListV(l) => {
+                        for x in l.iter() {
+                            out.push(' ');
+                            write_into(out, x, quoted);
+                        }
+                        break;
+                    }
+                    other => {
+                        out.push_str(" . ");
+                        write_into(out, other, quoted);
+                        break;
+                    }
+                }
+            }
+            out.push(')');
+        }
+        SteelVal::VectorV(vs) => {
+            out.push_str("#(");
+            for (k, x) in vs.iter().enumerate() {
+                if k > 0 {
+                    out.push(' ');
+                }
+                write_into(out, x, quoted);
+            }
+            out.push(')');
+        }
+        SteelVal::Custom(c) => match c.read().display() {
+            Ok(s) => out.push_str(&s),
+            Err(_) => out.push_str("#<custom>"),
+        },
+        SteelVal::Closure(_)
+        | SteelVal::FuncV(_)
+        | SteelVal::BoxedFunction(_)
+        | SteelVal::MutFunc(_)
+        | SteelVal::BuiltIn(_) => out.push_str("#<procedure>"),
+        other => out.push_str(&other.to_string()),
+    }
+}
+
+#[cfg(test)]
+mod test {
+    use super::*;
+
+    #[test]
+    fn floats_print_as_scheme_reads_them() {
+        assert_eq!(float(1.0), "1.0");
+        assert_eq!(float(0.25), "0.25");
+        assert_eq!(float(f64::NAN), "+nan.0");
+        assert_eq!(float(f64::NEG_INFINITY), "-inf.0");
+    }
+}

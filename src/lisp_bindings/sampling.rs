@@ -1,0 +1,120 @@
+//! Scheme module `spatula/sampling`: seeded pose samplers and the session's seed stream.
+
+use steel::gc::ShareableMut;
+use steel::rvals::{Custom, IntoSteelVal, SteelVal};
+use steel::steel_vm::builtin::BuiltInModule;
+
+use super::convert::{count, error, fail, finite, name, options, pose, pose_value, show, world};
+use super::state::current_state;
+use crate::costmap::{is_pose_on, PoseOnOptions, PoseOnSampler, YawMode};
+
+/// A pose sampler in Scheme: `(make-pose-sampler w 'plate 'mug seed)`.
+#[derive(Clone, Debug)]
+pub struct SamplerValue(pub PoseOnSampler);
+
+impl Custom for SamplerValue {
+    fn fmt(&self) -> Option<Result<String, std::fmt::Error>> {
+        Some(Ok(format!("#<pose-sampler {} drawn>", self.0.drawn())))
+    }
+}
+
+fn sampler_options(
+    fname: &str,
+    rest: &[SteelVal],
+    seed: u64,
+) -> Result<PoseOnOptions, steel::rerrs::SteelErr> {
+    let mut o = PoseOnOptions {
+        seed,
+        ..PoseOnOptions::default()
+    };
+    for (k, v) in options(fname, rest, &["yaw", "gap", "tolerance"])? {
+        match k.as_str() {
+            "yaw" => {
+                o.yaw = match &v {
+                    SteelVal::SymbolV(s) if s.as_str() == "keep" => YawMode::Keep,
+                    SteelVal::SymbolV(s) if s.as_str() == "random" => YawMode::Random,
+                    SteelVal::SymbolV(_) => {
+                        return Err(error(format!(
+                            "{fname}: 'yaw must be 'keep, 'random or an angle in radians, got {}",
+                            show(&v)
+                        )))
+                    }
+                    _ => YawMode::Fixed(finite(fname, "'yaw (radians)", &v)?),
+                }
+            }
+            "gap" => o.gap = finite(fname, "'gap (metres)", &v)?,
+            _ => o.surface_tolerance = finite(fname, "'tolerance (metres)", &v)?,
+        }
+    }
+    Ok(o)
+}
+
+/// The `spatula/sampling` module.
+pub fn module() -> BuiltInModule {
+    let mut m = BuiltInModule::new("spatula/sampling");
+
+    scheme_fn!(
+        m,
+        "make-pose-sampler",
+        "world support object seed . options",
+        |a| {
+            const F: &str = "make-pose-sampler";
+            let w = world(F, &a[0])?;
+            let support = name(F, "the support", &a[1])?;
+            let object = name(F, "the object", &a[2])?;
+            let seed = count(F, "the seed", &a[3])?;
+            let opts = sampler_options(F, &a[4..], seed)?;
+            SamplerValue(PoseOnSampler::new(&w, &support, &object, opts).map_err(fail(F))?)
+                .into_steelval()
+        },
+    );
+    scheme_fn!(m, "sampler-next!", "sampler", |a| {
+        const F: &str = "sampler-next!";
+        let SteelVal::Custom(c) = &a[0] else {
+            return Err(error(format!(
+                "{F}: the sampler must come from make-pose-sampler, got {}",
+                show(&a[0])
+            )));
+        };
+        let mut guard = c.write();
+        let s = guard
+            .as_any_ref_mut()
+            .downcast_mut::<SamplerValue>()
+            .ok_or_else(|| {
+                error(format!(
+                    "{F}: the sampler must come from make-pose-sampler, got {}",
+                    show(&a[0])
+                ))
+            })?;
+        Ok(pose_value(&s.0.next_pose().map_err(fail(F))?))
+    });
+    scheme_fn!(m, "pose-on?", "world support object pose . options", |a| {
+        const F: &str = "pose-on?";
+        let w = world(F, &a[0])?;
+        let support = name(F, "the support", &a[1])?;
+        let object = name(F, "the object", &a[2])?;
+        let p = pose(F, "the pose", &a[3])?;
+        let opts = sampler_options(F, &a[4..], 0)?;
+        Ok(SteelVal::BoolV(
+            is_pose_on(&w, &support, &object, &p, &opts).map_err(fail(F))?,
+        ))
+    },);
+    scheme_fn!(m, "session-seed", "", |_a| {
+        Ok(SteelVal::IntV(current_state().lock().seed as isize))
+    });
+    scheme_fn!(m, "set-seed!", "seed", |a| {
+        let seed = count("set-seed!", "the seed", &a[0])?;
+        let shared = current_state();
+        let mut s = shared.lock();
+        s.seed = seed;
+        s.seeds_drawn = 0;
+        Ok(SteelVal::Void)
+    });
+    scheme_fn!(m, "next-seed!", "", |_a| {
+        // Steel integers are isize: keep seeds in the positive i63 range.
+        Ok(SteelVal::IntV(
+            (current_state().lock().next_seed() >> 1) as isize,
+        ))
+    });
+    m
+}

@@ -1,0 +1,286 @@
+//! A Scheme session: one Steel engine with spatula's vocabulary, evaluating source text.
+//!
+//! The CLI's `repl`, `run` and `test` are thin layers over this type, and embedders use it
+//! the same way:
+//!
+//! ```no_run
+//! let mut s = spatula::Session::new().unwrap();
+//! let v = s.eval("(stable? (kitchen-world) 'cup-1)").unwrap();
+//! assert_eq!(v.last().unwrap().to_string(), "#t");
+//! ```
+//!
+//! Every evaluation runs under `catch_unwind`: a panic in Rust or inside Steel becomes an
+//! [`EvalError`] and the session stays usable. A failed evaluation changes no world (worlds
+//! are immutable values); definitions made before the error stay, as in any REPL.
+
+use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::path::{Path, PathBuf};
+use std::sync::OnceLock;
+
+use steel::rerrs::SteelErr;
+use steel::rvals::SteelVal;
+use steel::steel_vm::engine::Engine;
+use steel::steel_vm::ThreadStateController;
+
+use super::convert::{custom, pose};
+use super::print::write_value;
+use super::state::{enter, SessionState, Shared};
+use super::{builtin_modules, PRELUDE, SCHEME_LIBRARIES};
+use crate::world::{Pose, World};
+
+/// What kind of failure an evaluation had.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum EvalErrorKind {
+    /// A Scheme error: a bad argument, an unknown name, a syntax error, `(error ...)`.
+    Scheme,
+    /// A panic caught at the boundary (a bug in spatula or Steel; the session survived).
+    Panic,
+    /// Interrupted through an [`Interrupter`] (Ctrl-C in the REPL).
+    Interrupted,
+    /// The source file could not be read.
+    Io,
+}
+
+/// A failed evaluation.
+#[derive(Clone, Debug)]
+pub struct EvalError {
+    /// What kind of failure.
+    pub kind: EvalErrorKind,
+    /// The message alone, e.g. `stable?: no object `mgu` in the world; known: ...`.
+    pub message: String,
+    /// `file:line:col` of the failing expression, when known.
+    pub location: Option<String>,
+    /// The full report: message, location and the source line with a caret.
+    pub report: String,
+}
+
+impl std::fmt::Display for EvalError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match &self.location {
+            Some(l) => write!(f, "{l}: {}", self.message),
+            None => write!(f, "{}", self.message),
+        }
+    }
+}
+
+impl std::error::Error for EvalError {}
+
+/// A value an evaluation returned.
+#[derive(Clone, Debug)]
+pub struct Value(SteelVal);
+
+impl Value {
+    /// True for the unspecified value (what `define` returns); the REPL prints nothing.
+    pub fn is_void(&self) -> bool {
+        matches!(self.0, SteelVal::Void)
+    }
+
+    /// The value as a world, if it is one.
+    pub fn as_world(&self) -> Option<World> {
+        custom::<World>(&self.0)
+    }
+
+    /// The value as a pose, if it is a well-formed `((x y z) (qx qy qz qw))`.
+    pub fn as_pose(&self) -> Option<Pose> {
+        pose("value", "value", &self.0).ok()
+    }
+
+    /// The value as a boolean, if it is `#t` or `#f`.
+    pub fn as_bool(&self) -> Option<bool> {
+        match self.0 {
+            SteelVal::BoolV(b) => Some(b),
+            _ => None,
+        }
+    }
+
+    /// The value as a number.
+    pub fn as_f64(&self) -> Option<f64> {
+        match self.0 {
+            SteelVal::NumV(x) => Some(x),
+            SteelVal::IntV(i) => Some(i as f64),
+            _ => None,
+        }
+    }
+
+    /// The elements, if the value is a proper list.
+    pub fn as_list(&self) -> Option<Vec<Value>> {
+        match &self.0 {
+            SteelVal::ListV(l) => Some(l.iter().cloned().map(Value).collect()),
+            _ => None,
+        }
+    }
+
+    /// The symbol's name or the string's text.
+    pub fn as_str(&self) -> Option<String> {
+        match &self.0 {
+            SteelVal::SymbolV(s) | SteelVal::StringV(s) => Some(s.to_string()),
+            _ => None,
+        }
+    }
+}
+
+impl std::fmt::Display for Value {
+    /// Scheme `write` syntax: `#t`, `(1.0 2.0)`, `"text"`, `#<world 3 objects: ...>`.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&write_value(&self.0))
+    }
+}
+
+/// Interrupts a running evaluation from another thread (Ctrl-C). Cheap to clone.
+#[derive(Clone)]
+pub struct Interrupter(ThreadStateController);
+
+impl Interrupter {
+    /// Stops the session's current evaluation at its next instruction; it returns an
+    /// [`EvalErrorKind::Interrupted`] error. Without a running evaluation this does nothing.
+    pub fn interrupt(&self) {
+        self.0.interrupt();
+    }
+}
+
+/// A Scheme session. See the module docs.
+pub struct Session {
+    engine: Engine,
+    state: Shared,
+    controller: ThreadStateController,
+}
+
+fn steel_home() {
+    static ONCE: OnceLock<()> = OnceLock::new();
+    ONCE.get_or_init(|| {
+        // Without STEEL_HOME every engine prints "Unable to create steel home directory".
+        if std::env::var_os("STEEL_HOME").is_none() {
+            let dir = std::env::temp_dir().join("spatula-steel-home");
+            let _ = std::fs::create_dir_all(&dir);
+            std::env::set_var("STEEL_HOME", dir);
+        }
+    });
+}
+
+impl Session {
+    /// A session with seed 0.
+    pub fn new() -> Result<Session, EvalError> {
+        Session::with_seed(0)
+    }
+
+    /// A session whose samplers draw from `seed`: the same seed and the same program give
+    /// the same answers.
+    pub fn with_seed(seed: u64) -> Result<Session, EvalError> {
+        steel_home();
+        let state = Shared::new(SessionState::new(seed));
+        let mut engine = catch_unwind(Engine::new).map_err(|p| panic_error(&p))?;
+        for m in builtin_modules() {
+            engine.register_module(m);
+        }
+        for (module, _, source) in SCHEME_LIBRARIES {
+            engine.register_steel_module(module.to_string(), source.to_string());
+        }
+        let controller = engine.get_thread_state_controller();
+        let mut session = Session {
+            engine,
+            state,
+            controller,
+        };
+        session.run_source(PRELUDE, None)?;
+        Ok(session)
+    }
+
+    /// Evaluates `source` (any number of expressions) and returns their values.
+    pub fn eval(&mut self, source: &str) -> Result<Vec<Value>, EvalError> {
+        self.run_source(source, None)
+    }
+
+    fn run_source(&mut self, source: &str, path: Option<PathBuf>) -> Result<Vec<Value>, EvalError> {
+        self.controller.resume();
+        let _current = enter(&self.state);
+        let engine = &mut self.engine;
+        // Steel reads the file's metadata when given a path, so only real files get one.
+        let result = catch_unwind(AssertUnwindSafe(|| match path {
+            Some(p) => engine.compile_and_run_raw_program_with_path(source.to_string(), p),
+            None => engine.compile_and_run_raw_program(source.to_string()),
+        }));
+        self.controller.resume();
+        match result {
+            Ok(Ok(values)) => Ok(values.into_iter().map(Value).collect()),
+            Ok(Err(e)) => Err(self.scheme_error(e)),
+            Err(p) => Err(panic_error(&p)),
+        }
+    }
+
+    /// Reads and evaluates a file; errors are located as `path:line:col`.
+    pub fn eval_file(&mut self, path: &Path) -> Result<Vec<Value>, EvalError> {
+        let source = std::fs::read_to_string(path).map_err(|e| EvalError {
+            kind: EvalErrorKind::Io,
+            message: format!("cannot read {}: {e}", path.display()),
+            location: None,
+            report: format!("cannot read {}: {e}", path.display()),
+        })?;
+        self.run_source(&source, Some(path.to_path_buf()))
+    }
+
+    /// A handle that interrupts this session's evaluations from another thread.
+    pub fn interrupter(&self) -> Interrupter {
+        Interrupter(self.controller.clone())
+    }
+
+    /// The REPL's belief state, `(current-world)`.
+    pub fn current_world(&self) -> World {
+        self.state.lock().current_world.clone()
+    }
+
+    /// Replaces the belief state.
+    pub fn set_current_world(&mut self, world: World) {
+        self.state.lock().current_world = world;
+    }
+
+    /// The session seed.
+    pub fn seed(&self) -> u64 {
+        self.state.lock().seed
+    }
+
+    fn scheme_error(&self, e: SteelErr) -> EvalError {
+        let full = e.to_string();
+        let kind_prefix = format!("Error: {:?}: ", e.kind());
+        let mut message = full
+            .strip_prefix(&kind_prefix)
+            .unwrap_or(&full)
+            .trim()
+            .to_string();
+        let interrupted = message.contains("Interrupted by user");
+        if interrupted {
+            message = "interrupted".to_string();
+        }
+        let report = self
+            .engine
+            .raise_error_to_string(e.clone())
+            .unwrap_or_else(|| message.clone());
+        let location = report
+            .lines()
+            .find_map(|l| l.split_once("┌─ ").map(|(_, loc)| loc.trim().to_string()));
+        EvalError {
+            kind: if interrupted {
+                EvalErrorKind::Interrupted
+            } else {
+                EvalErrorKind::Scheme
+            },
+            message,
+            location,
+            report,
+        }
+    }
+}
+
+fn panic_error(p: &Box<dyn std::any::Any + Send>) -> EvalError {
+    let what = p
+        .downcast_ref::<&str>()
+        .map(|s| s.to_string())
+        .or_else(|| p.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "unknown panic".to_string());
+    let message = format!("internal error (caught; the session is still usable): {what}");
+    EvalError {
+        kind: EvalErrorKind::Panic,
+        message: message.clone(),
+        location: None,
+        report: message,
+    }
+}

@@ -1,0 +1,53 @@
+//! The `spatula` command: `repl`, `run FILE`, `test [PATH]`. A thin layer over
+//! [`spatula::Session`].
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+mod cli;
+
+/// spatula: choose the parameters of robot actions so that they have the right effects.
+#[derive(Parser)]
+#[command(version, about)]
+struct Args {
+    /// Seed of every sampler, so that answers are reproducible.
+    #[arg(long, global = true, default_value_t = 0)]
+    seed: u64,
+    #[command(subcommand)]
+    command: Option<Command>,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Interactive Scheme session (the default).
+    Repl,
+    /// Evaluate a Scheme file; exits non-zero with a located message on error.
+    Run {
+        /// The file to run, e.g. plans/mug-on-plate.scm.
+        file: PathBuf,
+    },
+    /// Run Scheme unit tests written with (test name expr expected).
+    Test {
+        /// A .scm file or a folder searched for .scm files.
+        #[arg(default_value = "tests/scheme")]
+        path: PathBuf,
+    },
+}
+
+fn main() -> ExitCode {
+    let args = Args::parse();
+    let result = match args.command.unwrap_or(Command::Repl) {
+        Command::Repl => cli::repl::main(args.seed),
+        Command::Run { file } => cli::run::main(&file, args.seed),
+        Command::Test { path } => cli::test::main(&path, args.seed),
+    };
+    match result {
+        Ok(code) => code,
+        Err(e) => {
+            eprintln!("spatula: {e:#}");
+            ExitCode::from(2)
+        }
+    }
+}

@@ -1,0 +1,10 @@
+//! Physics: collision scenes and stability simulation over world values (rapier/parry).
+//!
+//! Nothing here changes a world: scenes are derived values cached with the world, and
+//! simulations run on private rapier copies.
+
+mod collision;
+mod stability;
+
+pub use collision::{CollisionScene, ContactParams, ContactPoint};
+pub use stability::{simulate, ObjectMotion, SimulationReport, StabilityParams, StopWhen};

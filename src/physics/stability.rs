@@ -1,0 +1,360 @@
+//! Stability by simulation, with the paper's semantics: on a copy of the scene, simulate a
+//! short horizon (0.5 s) and see which objects moved.
+//!
+//! Only what the query needs is simulated: the watched objects' **contact island** (the
+//! objects they touch, transitively through dynamic objects) is dynamic; static objects it
+//! touches and every other object within [`StabilityParams::neighbourhood`] of it are fixed
+//! colliders, so a falling object still lands on what is next to it; everything else is left
+//! out. The simulation stops as soon as the answer is known: when a watched object has
+//! moved past the threshold (and the question was "does anything move?"), or when every
+//! simulated body has fallen asleep.
+//!
+//! **Placement gap.** Rapier's contact recycling makes an object that rests *exactly* on
+//! its support (zero gap) sink into it and read as unstable. spatula therefore lifts every
+//! dynamic object of the simulated copy by [`StabilityParams::placement_gap`] (0.1 mm) per
+//! level of the stack it stands on, so users may place objects exactly touching.
+
+use std::collections::VecDeque;
+
+use rapier3d::prelude::{
+    ColliderBuilder, IntegrationParameters, PhysicsWorld, RigidBodyBuilder, RigidBodyHandle,
+};
+
+use super::collision::{CollisionScene, ContactParams};
+use crate::world::{to_parry_pose, World};
+
+/// Parameters of the stability simulation. Defaults are the measured ones of the notes.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StabilityParams {
+    /// Simulated horizon, seconds (default `0.5`, the paper's).
+    pub duration: f64,
+    /// Time step, seconds (default `1/240`).
+    pub dt: f64,
+    /// An object moved when its origin travelled farther than this, metres (default `0.01`).
+    pub max_translation: f64,
+    /// ... or turned by more than this, radians (default 5° = `0.0873`).
+    pub max_rotation: f64,
+    /// A body still for this long falls asleep and is settled, seconds (default `0.2`;
+    /// `0.1` gives wrong verdicts, rapier's own `0.5` equals the horizon).
+    pub time_until_sleep: f64,
+    /// Lift per stack level that keeps exactly-touching objects from sinking, metres
+    /// (default `0.0001`).
+    pub placement_gap: f64,
+    /// Objects outside the island but within this distance of it take part as fixed
+    /// colliders, metres (default `0.05`).
+    pub neighbourhood: f64,
+    /// What counts as contact when the island is grown.
+    pub contact: ContactParams,
+}
+
+impl Default for StabilityParams {
+    fn default() -> Self {
+        StabilityParams {
+            duration: 0.5,
+            dt: 1.0 / 240.0,
+            max_translation: 0.01,
+            max_rotation: 5f64.to_radians(),
+            time_until_sleep: 0.2,
+            placement_gap: 1e-4,
+            neighbourhood: 0.05,
+            contact: ContactParams::default(),
+        }
+    }
+}
+
+impl StabilityParams {
+    /// Checks that every number is usable; the message names the bad one.
+    pub fn validate(&self) -> Result<(), String> {
+        let checks: [(&str, f64, bool); 8] = [
+            ("duration", self.duration, self.duration > 0.0),
+            ("dt", self.dt, self.dt > 0.0 && self.dt <= self.duration),
+            (
+                "max-translation",
+                self.max_translation,
+                self.max_translation > 0.0,
+            ),
+            ("max-rotation", self.max_rotation, self.max_rotation > 0.0),
+            (
+                "time-until-sleep",
+                self.time_until_sleep,
+                self.time_until_sleep > 0.0,
+            ),
+            (
+                "placement-gap",
+                self.placement_gap,
+                self.placement_gap >= 0.0,
+            ),
+            (
+                "neighbourhood",
+                self.neighbourhood,
+                self.neighbourhood >= 0.0,
+            ),
+            (
+                "contact-distance",
+                self.contact.distance,
+                self.contact.distance >= 0.0,
+            ),
+        ];
+        for (name, v, ok) in checks {
+            if !(v.is_finite() && ok) {
+                return Err(format!(
+                    "stability parameter {name} is {v}; it must be a finite positive number{}",
+                    if name == "dt" {
+                        " no larger than the duration"
+                    } else {
+                        ""
+                    }
+                ));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// What the simulation did to one dynamic object.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ObjectMotion {
+    /// Index of the object in world order.
+    pub object: usize,
+    /// Largest distance its origin was seen from where it started, metres.
+    pub translation: f64,
+    /// Largest angle it was seen turned by, radians.
+    pub rotation: f64,
+    /// Whether it crossed a threshold.
+    pub moved: bool,
+    /// When it first crossed a threshold, seconds into the simulation.
+    pub moved_at: Option<f64>,
+}
+
+/// How a simulation ended and what moved.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SimulationReport {
+    /// Every simulated dynamic object, in world order.
+    pub motions: Vec<ObjectMotion>,
+    /// Steps taken.
+    pub steps: usize,
+    /// Simulated time, seconds.
+    pub time: f64,
+    /// Number of objects taking part as fixed colliders.
+    pub fixed: usize,
+}
+
+impl SimulationReport {
+    /// The motion of object `i`, if it was simulated.
+    pub fn motion(&self, i: usize) -> Option<&ObjectMotion> {
+        self.motions.iter().find(|m| m.object == i)
+    }
+
+    /// True when object `i` moved (objects that were not simulated did not).
+    pub fn moved(&self, i: usize) -> bool {
+        self.motion(i).is_some_and(|m| m.moved)
+    }
+}
+
+/// When a simulation may stop before its horizon.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum StopWhen {
+    /// As soon as any watched object has moved ("is it stable?").
+    AnyWatchedMoved,
+    /// Only when every body sleeps or has moved ("which ones are stable?").
+    AllDecided,
+}
+
+/// Simulates the contact island of `watch` (object indices) on a copy of `world`.
+pub fn simulate(
+    world: &World,
+    watch: &[usize],
+    params: &StabilityParams,
+    stop: StopWhen,
+) -> SimulationReport {
+    let scene = CollisionScene::of(world);
+    let objects: Vec<_> = world.objects().collect();
+    let n = objects.len();
+
+    // Grow the island through dynamic objects.
+    let pairs = scene.touching_pairs(&params.contact);
+    let mut adjacency: Vec<Vec<usize>> = vec![Vec::new(); n];
+    for &(a, b) in pairs.iter() {
+        adjacency[a].push(b);
+        adjacency[b].push(a);
+    }
+    let mut in_island = vec![false; n];
+    let mut queue: VecDeque<usize> = VecDeque::new();
+    for &w in watch {
+        if objects[w].is_dynamic() && !in_island[w] {
+            in_island[w] = true;
+            queue.push_back(w);
+        }
+    }
+    while let Some(i) = queue.pop_front() {
+        for &j in &adjacency[i] {
+            if !in_island[j] {
+                in_island[j] = true;
+                if objects[j].is_dynamic() {
+                    queue.push_back(j);
+                }
+            }
+        }
+    }
+    let dynamic: Vec<usize> = (0..n)
+        .filter(|&i| in_island[i] && objects[i].is_dynamic())
+        .collect();
+    if dynamic.is_empty() {
+        return SimulationReport {
+            motions: Vec::new(),
+            steps: 0,
+            time: 0.0,
+            fixed: 0,
+        };
+    }
+    // Fixed colliders: statics of the island plus everything near a dynamic island body.
+    let margin = params.neighbourhood as f32;
+    let fixed: Vec<usize> = (0..n)
+        .filter(|&i| {
+            (in_island[i] && !objects[i].is_dynamic())
+                || (!in_island[i]
+                    && dynamic.iter().any(|&d| {
+                        use parry3d::bounding_volume::BoundingVolume;
+                        scene.aabb(d).loosened(margin).intersects(&scene.aabb(i))
+                    }))
+        })
+        .collect();
+
+    let lift = stack_levels(&scene, &dynamic, &adjacency, &objects);
+
+    let mut phys = PhysicsWorld::new();
+    phys.gravity = {
+        let g = world.gravity();
+        rapier3d::math::Vector::new(g[0] as f32, g[1] as f32, g[2] as f32)
+    };
+    phys.integration_parameters = IntegrationParameters {
+        dt: params.dt as f32,
+        ..IntegrationParameters::default()
+    };
+    let mut handles: Vec<(usize, RigidBodyHandle)> = Vec::with_capacity(dynamic.len());
+    for (k, &i) in dynamic.iter().enumerate() {
+        let o = objects[i];
+        let mut pose = to_parry_pose(o.pose());
+        pose.translation.z += (params.placement_gap * lift[k] as f64) as f32;
+        let mut body = RigidBodyBuilder::dynamic().pose(pose).build();
+        body.activation_mut().time_until_sleep = params.time_until_sleep as f32;
+        let h = phys.insert_body(body);
+        let total: f64 = o.shapes().iter().map(|s| s.volume()).sum();
+        for s in o.shapes().iter() {
+            let share = if total > 0.0 {
+                s.volume() / total
+            } else {
+                1.0 / o.shapes().len() as f64
+            };
+            let c = ColliderBuilder::new(s.collider().clone())
+                .position(*s.collider_local())
+                .friction(o.friction() as f32)
+                .restitution(0.0)
+                .mass((o.mass() * share) as f32);
+            phys.insert_collider(c, Some(h));
+        }
+        handles.push((i, h));
+    }
+    for &i in &fixed {
+        let o = objects[i];
+        let h = phys.insert_body(RigidBodyBuilder::fixed().pose(to_parry_pose(o.pose())));
+        for s in o.shapes().iter() {
+            let c = ColliderBuilder::new(s.collider().clone())
+                .position(*s.collider_local())
+                .friction(o.friction() as f32)
+                .restitution(0.0);
+            phys.insert_collider(c, Some(h));
+        }
+    }
+
+    let is_watched: Vec<bool> = {
+        let mut v = vec![false; n];
+        for &w in watch {
+            v[w] = true;
+        }
+        v
+    };
+    let mut motions: Vec<ObjectMotion> = dynamic
+        .iter()
+        .map(|&i| ObjectMotion {
+            object: i,
+            translation: 0.0,
+            rotation: 0.0,
+            moved: false,
+            moved_at: None,
+        })
+        .collect();
+    let start: Vec<_> = dynamic.iter().map(|&i| *objects[i].pose()).collect();
+    let max_steps = (params.duration / params.dt).round().max(1.0) as usize;
+    let mut steps = 0;
+    while steps < max_steps {
+        phys.step();
+        steps += 1;
+        let t = steps as f64 * params.dt;
+        let mut all_asleep = true;
+        let mut all_moved = true;
+        let mut watched_moved = false;
+        for (k, &(i, h)) in handles.iter().enumerate() {
+            let body = &phys.bodies[h];
+            let p = crate::world::from_parry_pose(body.position());
+            let m = &mut motions[k];
+            m.translation = m.translation.max(p.distance(&start[k]));
+            m.rotation = m.rotation.max(p.angle_to(&start[k]));
+            if !m.moved
+                && (m.translation > params.max_translation || m.rotation > params.max_rotation)
+            {
+                m.moved = true;
+                m.moved_at = Some(t);
+            }
+            if m.moved && is_watched[i] {
+                watched_moved = true;
+            }
+            all_asleep &= body.is_sleeping();
+            all_moved &= m.moved;
+        }
+        // A moving body can still knock over a resting one, so "settled" means asleep.
+        let done = match stop {
+            StopWhen::AnyWatchedMoved => watched_moved || all_asleep,
+            StopWhen::AllDecided => all_asleep || all_moved,
+        };
+        if done {
+            break;
+        }
+    }
+    SimulationReport {
+        motions,
+        steps,
+        time: steps as f64 * params.dt,
+        fixed: fixed.len(),
+    }
+}
+
+/// Stack level of each dynamic island object (same order as `dynamic`): 1 for an object on
+/// a static support, one more than its highest dynamic support otherwise. An object
+/// supports another when they touch and its base is lower.
+fn stack_levels(
+    scene: &CollisionScene,
+    dynamic: &[usize],
+    adjacency: &[Vec<usize>],
+    objects: &[&std::sync::Arc<crate::world::Object>],
+) -> Vec<u32> {
+    let n = objects.len();
+    let mut level: Vec<Option<u32>> = vec![None; n];
+    for i in 0..n {
+        if !objects[i].is_dynamic() {
+            level[i] = Some(0);
+        }
+    }
+    let mut order: Vec<usize> = dynamic.to_vec();
+    order.sort_by(|&a, &b| scene.aabb(a).mins.z.total_cmp(&scene.aabb(b).mins.z));
+    for &i in &order {
+        let base = scene.aabb(i).mins.z;
+        let below = adjacency[i]
+            .iter()
+            .filter(|&&j| scene.aabb(j).mins.z < base)
+            .filter_map(|&j| level[j])
+            .max();
+        level[i] = Some(below.map_or(1, |l| l + 1));
+    }
+    dynamic.iter().map(|&i| level[i].unwrap_or(1)).collect()
+}

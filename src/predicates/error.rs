@@ -1,0 +1,16 @@
+//! Errors of the predicates.
+
+use thiserror::Error;
+
+use crate::world::WorldError;
+
+/// Why a predicate could not answer.
+#[derive(Debug, Error, Clone, PartialEq)]
+pub enum PredicateError {
+    /// An unknown object or another world error.
+    #[error(transparent)]
+    World(#[from] WorldError),
+    /// A parameter out of range; the message names it and what is accepted.
+    #[error("{0}")]
+    BadParameter(String),
+}

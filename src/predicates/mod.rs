@@ -1,0 +1,12 @@
+//! The paper's predicates as plain Rust functions of a world (`&World`), by object name.
+//!
+//! They never change the world they are given. Unknown names are errors that list the
+//! known ones.
+
+mod contact;
+mod error;
+mod stability;
+
+pub use contact::{contact, contact_pairs, contact_point, contacts};
+pub use error::PredicateError;
+pub use stability::{stability_report, stable, stable_objects, world_stable};

@@ -1,0 +1,151 @@
+//! Reading collision meshes from STL, OBJ and Collada files (through `mesh-loader`).
+
+use std::path::Path;
+use std::sync::Arc;
+
+use super::{Geometry, Shape, WorldError};
+
+/// How a mesh file becomes collision geometry.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum MeshMode {
+    /// The convex hull of all vertices: right for dynamic objects (solid, fast, stable).
+    Convex,
+    /// The exact triangles: right for static objects (counters, shelves, sinks).
+    Triangles,
+}
+
+/// A triangle soup read from a file: vertices (metres, after scaling) and triangles.
+#[derive(Clone, Debug)]
+pub struct MeshData {
+    /// Vertices, metres.
+    pub vertices: Vec<[f64; 3]>,
+    /// Triangles as indices into `vertices`.
+    pub triangles: Vec<[u32; 3]>,
+}
+
+/// Reads every mesh in `path` into one triangle soup, multiplying coordinates by `scale`.
+///
+/// Fails with a message naming the file when it is missing, unreadable, of an unknown
+/// format (accepted: `.stl`, `.obj`, `.dae`) or holds no triangles.
+pub fn read_mesh(path: &Path, scale: [f64; 3]) -> Result<MeshData, WorldError> {
+    let err = |reason: String| WorldError::MeshFile {
+        path: path.display().to_string(),
+        reason,
+    };
+    for s in scale {
+        if !(s.is_finite() && s != 0.0) {
+            return Err(err(format!(
+                "scale component {s} must be a finite non-zero number"
+            )));
+        }
+    }
+    if !path.exists() {
+        return Err(err(
+            "no such file (a relative path is read from the current directory)".into(),
+        ));
+    }
+    let ext = path
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(|e| e.to_ascii_lowercase())
+        .unwrap_or_default();
+    if !matches!(ext.as_str(), "stl" | "obj" | "dae") {
+        return Err(err(format!(
+            "unknown mesh format `.{ext}`; accepted: .stl, .obj, .dae"
+        )));
+    }
+    let loader = mesh_loader::Loader::default();
+    // mesh-loader can panic on malformed input; a bad file must be an error, not a crash.
+    let scene = std::panic::catch_unwind(|| loader.load(path))
+        .map_err(|_| err("the mesh reader failed on this file (malformed?)".into()))?
+        .map_err(|e| err(e.to_string()))?;
+    let mut data = MeshData {
+        vertices: Vec::new(),
+        triangles: Vec::new(),
+    };
+    for m in &scene.meshes {
+        let base = data.vertices.len() as u32;
+        data.vertices.extend(m.vertices.iter().map(|v| {
+            [
+                v[0] as f64 * scale[0],
+                v[1] as f64 * scale[1],
+                v[2] as f64 * scale[2],
+            ]
+        }));
+        data.triangles.extend(
+            m.faces
+                .iter()
+                .map(|f| [f[0] + base, f[1] + base, f[2] + base]),
+        );
+    }
+    if data.triangles.is_empty() || data.vertices.is_empty() {
+        return Err(err("the file holds no triangles".into()));
+    }
+    if let Some(v) = data
+        .vertices
+        .iter()
+        .find(|v| v.iter().any(|c| !c.is_finite()))
+    {
+        return Err(err(format!("vertex {v:?} is not finite")));
+    }
+    Ok(data)
+}
+
+/// A collision shape read from a mesh file: its convex hull or its exact triangles.
+pub fn mesh_shape(path: &Path, mode: MeshMode, scale: [f64; 3]) -> Result<Shape, WorldError> {
+    let data = read_mesh(path, scale)?;
+    let source = Some(path.to_path_buf());
+    let geometry = match mode {
+        MeshMode::Convex => Geometry::ConvexHull {
+            points: Arc::from(data.vertices),
+            source,
+        },
+        MeshMode::Triangles => Geometry::TriMesh {
+            vertices: Arc::from(data.vertices),
+            triangles: Arc::from(data.triangles),
+            source,
+        },
+    };
+    Shape::new(geometry).map_err(|e| WorldError::MeshFile {
+        path: path.display().to_string(),
+        reason: e.to_string(),
+    })
+}
+
+#[cfg(test)]
+mod test {
+    use super::*;
+
+    fn write(name: &str, text: &str) -> std::path::PathBuf {
+        let dir = std::env::temp_dir().join(format!("spatula-mesh-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let p = dir.join(name);
+        std::fs::write(&p, text).unwrap();
+        p
+    }
+
+    #[test]
+    fn reads_an_obj_tetrahedron() {
+        let p = write(
+            "tet.obj",
+            "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n",
+        );
+        let d = read_mesh(&p, [2.0, 2.0, 2.0]).unwrap();
+        assert_eq!(d.triangles.len(), 4);
+        assert!(d.vertices.iter().any(|v| v[2] == 2.0));
+        let s = mesh_shape(&p, MeshMode::Convex, [1.0; 3]).unwrap();
+        assert!((s.volume() - 1.0 / 6.0).abs() < 1e-4);
+    }
+
+    #[test]
+    fn missing_empty_and_unknown_files_are_errors() {
+        let e = read_mesh(Path::new("/no/such/mug.stl"), [1.0; 3]).unwrap_err();
+        assert!(e.to_string().contains("no such file"), "{e}");
+        let p = write("empty.obj", "");
+        let e = read_mesh(&p, [1.0; 3]).unwrap_err();
+        assert!(e.to_string().contains("no triangles"), "{e}");
+        let p = write("mesh.ply", "ply");
+        let e = read_mesh(&p, [1.0; 3]).unwrap_err();
+        assert!(e.to_string().contains(".stl"), "{e}");
+    }
+}

@@ -1,0 +1,400 @@
+//! Collision geometry of objects.
+//!
+//! A [`Shape`] is one piece of an object's collision geometry: a [`Geometry`] (what it is,
+//! in metres) placed at a local pose in the object's frame. Conventions follow URDF, not
+//! rapier: cylinders, capsules and frustums run along the local **z** axis and are centred
+//! on the local origin. The parry shape used for collision is built once, when the shape
+//! is made, and shared by every world that holds the object.
+
+use std::path::PathBuf;
+use std::sync::Arc;
+
+use parry3d::math::{Pose as PPose, Vector as PVec};
+use parry3d::shape::SharedShape;
+
+use super::{Pose, WorldError};
+
+/// Number of points on each rim of a frustum's convex hull.
+const FRUSTUM_SEGMENTS: usize = 32;
+
+/// What a collision shape is. All lengths in metres; all must be positive and finite.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Geometry {
+    /// A box with full side lengths `size = [x, y, z]`, centred on the origin.
+    Box {
+        /// Full side lengths along local x, y, z (metres).
+        size: [f64; 3],
+    },
+    /// A cylinder along local z, centred on the origin.
+    Cylinder {
+        /// Radius (metres).
+        radius: f64,
+        /// Full height along z (metres).
+        height: f64,
+    },
+    /// A sphere centred on the origin.
+    Sphere {
+        /// Radius (metres).
+        radius: f64,
+    },
+    /// A capsule along local z: a cylinder of `length` capped by two half spheres, so its
+    /// full extent along z is `length + 2 * radius`.
+    Capsule {
+        /// Radius (metres).
+        radius: f64,
+        /// Length of the cylindrical part (metres).
+        length: f64,
+    },
+    /// A truncated cone along local z, centred on the origin (bowls, cups, buckets).
+    Frustum {
+        /// Radius of the bottom rim at z = -height/2 (metres).
+        bottom_radius: f64,
+        /// Radius of the top rim at z = +height/2 (metres).
+        top_radius: f64,
+        /// Full height (metres).
+        height: f64,
+    },
+    /// The convex hull of a point cloud (a mesh file read as its hull).
+    ConvexHull {
+        /// Hull input points in the shape's frame (metres).
+        points: Arc<[[f64; 3]]>,
+        /// File the points were read from, if any.
+        source: Option<PathBuf>,
+    },
+    /// A triangle mesh (exact, for static objects such as counters and shelves).
+    TriMesh {
+        /// Vertices in the shape's frame (metres).
+        vertices: Arc<[[f64; 3]]>,
+        /// Triangles as vertex indices.
+        triangles: Arc<[[u32; 3]]>,
+        /// File the mesh was read from, if any.
+        source: Option<PathBuf>,
+    },
+}
+
+impl Geometry {
+    /// Checks dimensions and builds the parry shape plus the local correction that turns
+    /// parry's y-axis primitives onto our z axis.
+    fn build(&self) -> Result<(SharedShape, PPose), WorldError> {
+        let pos = |what: &str, v: f64| -> Result<f32, WorldError> {
+            if v.is_finite() && v > 0.0 {
+                Ok(v as f32)
+            } else {
+                Err(WorldError::BadShape(format!(
+                    "{what} is {v}; it must be a positive finite length in metres"
+                )))
+            }
+        };
+        let y_to_z = PPose::from_rotation(glam::Quat::from_rotation_x(std::f32::consts::FRAC_PI_2));
+        Ok(match self {
+            Geometry::Box { size } => {
+                let hx = pos("box x size", size[0])? / 2.0;
+                let hy = pos("box y size", size[1])? / 2.0;
+                let hz = pos("box z size", size[2])? / 2.0;
+                (SharedShape::cuboid(hx, hy, hz), PPose::IDENTITY)
+            }
+            Geometry::Cylinder { radius, height } => {
+                let r = pos("cylinder radius", *radius)?;
+                let h = pos("cylinder height", *height)?;
+                (SharedShape::cylinder(h / 2.0, r), y_to_z)
+            }
+            Geometry::Sphere { radius } => (
+                SharedShape::ball(pos("sphere radius", *radius)?),
+                PPose::IDENTITY,
+            ),
+            Geometry::Capsule { radius, length } => {
+                let r = pos("capsule radius", *radius)?;
+                let l = pos("capsule length", *length)?;
+                (SharedShape::capsule_z(l / 2.0, r), PPose::IDENTITY)
+            }
+            Geometry::Frustum {
+                bottom_radius,
+                top_radius,
+                height,
+            } => {
+                let rb = pos("frustum bottom radius", *bottom_radius)?;
+                let rt = pos("frustum top radius", *top_radius)?;
+                let h = pos("frustum height", *height)?;
+                let mut pts = Vec::with_capacity(2 * FRUSTUM_SEGMENTS);
+                for i in 0..FRUSTUM_SEGMENTS {
+                    let a = i as f32 / FRUSTUM_SEGMENTS as f32 * std::f32::consts::TAU;
+                    pts.push(PVec::new(rb * a.cos(), rb * a.sin(), -h / 2.0));
+                    pts.push(PVec::new(rt * a.cos(), rt * a.sin(), h / 2.0));
+                }
+                let hull = SharedShape::convex_hull(&pts).ok_or_else(|| {
+                    WorldError::BadShape("frustum hull could not be built".to_string())
+                })?;
+                (hull, PPose::IDENTITY)
+            }
+            Geometry::ConvexHull { points, source } => {
+                let pts: Vec<PVec> = points
+                    .iter()
+                    .map(|p| PVec::new(p[0] as f32, p[1] as f32, p[2] as f32))
+                    .collect();
+                check_finite_points(&pts, source)?;
+                let hull = SharedShape::convex_hull(&pts).ok_or_else(|| {
+                    WorldError::BadShape(format!(
+                        "the convex hull of {} points{} is degenerate (flat or a single point); give a solid mesh",
+                        pts.len(),
+                        describe_source(source)
+                    ))
+                })?;
+                (hull, PPose::IDENTITY)
+            }
+            Geometry::TriMesh {
+                vertices,
+                triangles,
+                source,
+            } => {
+                let verts: Vec<PVec> = vertices
+                    .iter()
+                    .map(|p| PVec::new(p[0] as f32, p[1] as f32, p[2] as f32))
+                    .collect();
+                check_finite_points(&verts, source)?;
+                if triangles.is_empty() {
+                    return Err(WorldError::BadShape(format!(
+                        "triangle mesh{} has no triangles",
+                        describe_source(source)
+                    )));
+                }
+                if let Some(t) = triangles
+                    .iter()
+                    .find(|t| t.iter().any(|&i| i as usize >= verts.len()))
+                {
+                    return Err(WorldError::BadShape(format!(
+                        "triangle {t:?}{} names a vertex past the {} vertices",
+                        describe_source(source),
+                        verts.len()
+                    )));
+                }
+                let mesh = SharedShape::trimesh(verts, triangles.to_vec()).map_err(|e| {
+                    WorldError::BadShape(format!(
+                        "triangle mesh{} is invalid: {e}",
+                        describe_source(source)
+                    ))
+                })?;
+                (mesh, PPose::IDENTITY)
+            }
+        })
+    }
+
+    /// A short Scheme-like description, e.g. `(cylinder 0.04 0.1)`.
+    pub fn describe(&self) -> String {
+        match self {
+            Geometry::Box { size } => format!("(box {} {} {})", size[0], size[1], size[2]),
+            Geometry::Cylinder { radius, height } => format!("(cylinder {radius} {height})"),
+            Geometry::Sphere { radius } => format!("(sphere {radius})"),
+            Geometry::Capsule { radius, length } => format!("(capsule {radius} {length})"),
+            Geometry::Frustum {
+                bottom_radius,
+                top_radius,
+                height,
+            } => format!("(frustum {bottom_radius} {top_radius} {height})"),
+            Geometry::ConvexHull { points, source } => match source {
+                Some(p) => format!("(convex-mesh {:?})", p.display().to_string()),
+                None => format!("(convex-hull {} points)", points.len()),
+            },
+            Geometry::TriMesh {
+                triangles, source, ..
+            } => match source {
+                Some(p) => format!("(triangle-mesh {:?})", p.display().to_string()),
+                None => format!("(triangle-mesh {} triangles)", triangles.len()),
+            },
+        }
+    }
+}
+
+fn describe_source(source: &Option<PathBuf>) -> String {
+    match source {
+        Some(p) => format!(" from {}", p.display()),
+        None => String::new(),
+    }
+}
+
+fn check_finite_points(pts: &[PVec], source: &Option<PathBuf>) -> Result<(), WorldError> {
+    if pts.is_empty() {
+        return Err(WorldError::BadShape(format!(
+            "mesh{} has no vertices",
+            describe_source(source)
+        )));
+    }
+    if let Some(p) = pts.iter().find(|p| !p.is_finite()) {
+        return Err(WorldError::BadShape(format!(
+            "mesh{} has a non-finite vertex {p:?}",
+            describe_source(source)
+        )));
+    }
+    Ok(())
+}
+
+/// One piece of an object's collision geometry, at a local pose in the object frame.
+#[derive(Clone)]
+pub struct Shape {
+    geometry: Geometry,
+    local: Pose,
+    collider: SharedShape,
+    /// `local` combined with the y-to-z correction, in parry's f32 types.
+    collider_local: PPose,
+}
+
+impl std::fmt::Debug for Shape {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Shape")
+            .field("geometry", &self.geometry)
+            .field("local", &self.local)
+            .finish()
+    }
+}
+
+impl PartialEq for Shape {
+    fn eq(&self, other: &Self) -> bool {
+        self.geometry == other.geometry && self.local == other.local
+    }
+}
+
+impl Shape {
+    /// A shape at the object's origin. Fails on non-positive or non-finite dimensions and
+    /// on empty or degenerate meshes.
+    pub fn new(geometry: Geometry) -> Result<Self, WorldError> {
+        Shape::at(geometry, Pose::identity())
+    }
+
+    /// A shape at `local`, a pose in the object's frame.
+    pub fn at(geometry: Geometry, local: Pose) -> Result<Self, WorldError> {
+        let (collider, correction) = geometry.build()?;
+        let collider_local = to_parry_pose(&local) * correction;
+        Ok(Shape {
+            geometry,
+            local,
+            collider,
+            collider_local,
+        })
+    }
+
+    /// The same geometry at another local pose (the parry shape is shared, not rebuilt).
+    pub fn placed(&self, local: Pose) -> Shape {
+        let correction = to_parry_pose(&self.local).inverse() * self.collider_local;
+        Shape {
+            geometry: self.geometry.clone(),
+            local,
+            collider: self.collider.clone(),
+            collider_local: to_parry_pose(&local) * correction,
+        }
+    }
+
+    /// What the shape is.
+    pub fn geometry(&self) -> &Geometry {
+        &self.geometry
+    }
+
+    /// Where the shape sits in the object's frame.
+    pub fn local_pose(&self) -> &Pose {
+        &self.local
+    }
+
+    /// The parry shape (shared; cheap to clone).
+    pub fn collider(&self) -> &SharedShape {
+        &self.collider
+    }
+
+    /// Pose of the parry shape in the object frame (includes the z-axis correction).
+    pub fn collider_local(&self) -> &PPose {
+        &self.collider_local
+    }
+
+    /// Volume in cubic metres (used to share an object's mass among its shapes).
+    pub fn volume(&self) -> f64 {
+        self.collider.mass_properties(1.0).mass() as f64
+    }
+
+    /// Axis-aligned bounds in the frame of `object_pose`'s parent (the world), as
+    /// `(min, max)` corners in metres.
+    pub fn aabb(&self, object_pose: &Pose) -> ([f64; 3], [f64; 3]) {
+        let pose = to_parry_pose(object_pose) * self.collider_local;
+        let bb = self.collider.compute_aabb(&pose);
+        (
+            [bb.mins.x as f64, bb.mins.y as f64, bb.mins.z as f64],
+            [bb.maxs.x as f64, bb.maxs.y as f64, bb.maxs.z as f64],
+        )
+    }
+}
+
+/// Converts our f64 pose into parry's f32 pose.
+pub fn to_parry_pose(p: &Pose) -> PPose {
+    let [x, y, z] = p.xyz();
+    let [qx, qy, qz, qw] = p.quaternion();
+    PPose::from_parts(
+        PVec::new(x as f32, y as f32, z as f32),
+        glam::Quat::from_xyzw(qx as f32, qy as f32, qz as f32, qw as f32).normalize(),
+    )
+}
+
+/// Converts parry's f32 pose back into ours.
+pub fn from_parry_pose(p: &PPose) -> Pose {
+    let t = p.translation;
+    let q = p.rotation;
+    Pose::try_new(
+        [t.x as f64, t.y as f64, t.z as f64],
+        [q.x as f64, q.y as f64, q.z as f64, q.w as f64],
+    )
+    .unwrap_or_default()
+}
+
+#[cfg(test)]
+mod test {
+    use super::*;
+
+    #[test]
+    fn cylinder_runs_along_z() {
+        let s = Shape::new(Geometry::Cylinder {
+            radius: 0.1,
+            height: 1.0,
+        })
+        .unwrap();
+        let (lo, hi) = s.aabb(&Pose::identity());
+        assert!((hi[2] - 0.5).abs() < 1e-5 && (lo[2] + 0.5).abs() < 1e-5);
+        assert!((hi[0] - 0.1).abs() < 1e-5);
+    }
+
+    #[test]
+    fn rejects_bad_dimensions() {
+        for bad in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+            let e = Shape::new(Geometry::Sphere { radius: bad }).unwrap_err();
+            assert!(e.to_string().contains("positive"), "{e}");
+        }
+        assert!(Shape::new(Geometry::ConvexHull {
+            points: Arc::from(vec![]),
+            source: None
+        })
+        .is_err());
+    }
+
+    #[test]
+    fn frustum_volume_is_close_to_the_formula() {
+        let s = Shape::new(Geometry::Frustum {
+            bottom_radius: 0.05,
+            top_radius: 0.08,
+            height: 0.06,
+        })
+        .unwrap();
+        let exact =
+            std::f64::consts::PI * 0.06 / 3.0 * (0.05f64.powi(2) + 0.05 * 0.08 + 0.08f64.powi(2));
+        assert!(
+            (s.volume() - exact).abs() / exact < 0.02,
+            "{} vs {exact}",
+            s.volume()
+        );
+    }
+
+    #[test]
+    fn placed_keeps_the_axis_correction() {
+        let s = Shape::new(Geometry::Cylinder {
+            radius: 0.1,
+            height: 1.0,
+        })
+        .unwrap()
+        .placed(Pose::from_xyz(0.0, 0.0, 0.5));
+        let (lo, hi) = s.aabb(&Pose::identity());
+        assert!(lo[2].abs() < 1e-5 && (hi[2] - 1.0).abs() < 1e-5);
+    }
+}
