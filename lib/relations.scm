@@ -21,6 +21,12 @@
     ((pair? t) (and (ground? (car t)) (ground? (cdr t))))
     (else #t)))
 
+;; How a term reads in an error message: fresh variables print as _.
+(define (describe t)
+  (define (strip t)
+    (cond ((%mk-var? t) '_) ((pair? t) (cons (strip (car t)) (strip (cdr t)))) (else t)))
+  (if (%mk-var? t) "a fresh variable" (value->string (strip t))))
+
 (define (mode-error relation message)
   (raise-error (string-append relation ": " message)))
 
@@ -31,13 +37,13 @@
        "the world W must be bound to a world (e.g. (kitchen-world)); a relation over the physics world cannot invent one"))
     ((not (world? w))
      (mode-error relation
-       (string-append "W must be a world, got " (value->string w))))
+       (string-append "W must be a world, got " (describe w))))
     (else w)))
 
 (define (need-ground relation what t)
   (if (ground? t)
       t
-      (mode-error relation (string-append what " must be bound, got " (value->string t)))))
+      (mode-error relation (string-append what " must be bound, got " (describe t)))))
 
 ;; Walks every term in the state's substitution.
 (define (walked st t) (walk* t (%mk-state-S st)))
@@ -72,7 +78,7 @@
       (if (ground? p)
           ((== w2 (assert-pose w o p)) st)
           (mode-error "assert-poseo"
-            (string-append "the pose P must be bound, got " (value->string p)
+            (string-append "the pose P must be bound, got " (describe p)
                            "; generate candidate poses with pose-ono first"))))))
 
 ;; similar-worldo: at least one world bound. Both bound: same objects at the same poses.

@@ -37,6 +37,11 @@ enum Command {
 }
 
 fn main() -> ExitCode {
+    // A panic inside an evaluation is caught and reported by the session; print one line
+    // here instead of a backtrace.
+    std::panic::set_hook(Box::new(|info| {
+        eprintln!("spatula: internal error: {info}");
+    }));
     let args = Args::parse();
     let result = match args.command.unwrap_or(Command::Repl) {
         Command::Repl => cli::repl::main(args.seed),

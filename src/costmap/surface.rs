@@ -79,12 +79,13 @@ impl TopSurface {
         let i = world
             .index_of(support)
             .ok_or_else(|| world.unknown(support))?;
-        let bb = CollisionScene::of(world).aabb(i);
+        // Bounds in f64, so a plate's top at 0.77 is 0.77 and not 0.76999998.
+        let (lo, hi) = world.object(support)?.aabb();
         Ok(TopSurface {
             support: i,
-            x: (bb.mins.x as f64, bb.maxs.x as f64),
-            y: (bb.mins.y as f64, bb.maxs.y as f64),
-            top: bb.maxs.z as f64,
+            x: (lo[0], hi[0]),
+            y: (lo[1], hi[1]),
+            top: hi[2],
         })
     }
 
@@ -117,6 +118,9 @@ pub struct PoseOnSampler {
     object: String,
     support_name: String,
     base_rotation: nalgebra::UnitQuaternion<f64>,
+    /// Height of the object's lowest point above its origin at `base_rotation` (used
+    /// unless the yaw is random).
+    fixed_base: f64,
     options: PoseOnOptions,
     rng: Pcg64,
     drawn: u64,
@@ -159,13 +163,20 @@ impl PoseOnSampler {
             }
         }
         let surface = TopSurface::of(world, support)?;
-        let base_rotation = obj.pose().isometry().rotation;
+        let base_rotation = match options.yaw {
+            YawMode::Fixed(yaw) => {
+                nalgebra::UnitQuaternion::from_axis_angle(&nalgebra::Vector3::z_axis(), yaw)
+            }
+            _ => obj.pose().isometry().rotation,
+        };
+        let fixed_base = base_height(obj, base_rotation);
         Ok(PoseOnSampler {
             world: world.clone(),
             surface,
             object: object.to_string(),
             support_name: support.to_string(),
             base_rotation,
+            fixed_base,
             options,
             rng: Pcg64::seed_from_u64(options.seed),
             drawn: 0,
@@ -189,24 +200,18 @@ impl PoseOnSampler {
             {
                 continue;
             }
-            let rotation = match self.options.yaw {
-                YawMode::Keep => self.base_rotation,
+            let (rotation, base) = match self.options.yaw {
                 YawMode::Random => {
                     let yaw = self.rng.random::<f64>() * std::f64::consts::TAU;
-                    nalgebra::UnitQuaternion::from_axis_angle(&nalgebra::Vector3::z_axis(), yaw)
-                        * self.base_rotation
+                    let r = nalgebra::UnitQuaternion::from_axis_angle(
+                        &nalgebra::Vector3::z_axis(),
+                        yaw,
+                    ) * self.base_rotation;
+                    (r, base_height(self.world.object(&self.object)?, r))
                 }
-                YawMode::Fixed(yaw) => {
-                    nalgebra::UnitQuaternion::from_axis_angle(&nalgebra::Vector3::z_axis(), yaw)
-                }
+                _ => (self.base_rotation, self.fixed_base),
             };
-            let oriented = Pose::from_isometry(nalgebra::Isometry3::from_parts(
-                nalgebra::Translation3::identity(),
-                rotation,
-            ));
-            let obj = self.world.object(&self.object)?;
-            let (lo, _) = obj.aabb_at(&oriented);
-            let z = s.top + self.options.gap - lo[2];
+            let z = s.top + self.options.gap - base;
             self.drawn += 1;
             return Ok(Pose::from_isometry(nalgebra::Isometry3::from_parts(
                 nalgebra::Translation3::new(x, y, z),
@@ -218,6 +223,15 @@ impl PoseOnSampler {
             self.support_name, self.object, self.options.max_misses
         )))
     }
+}
+
+/// Height of `object`'s lowest point relative to its origin when turned by `rotation`.
+fn base_height(object: &crate::world::Object, rotation: nalgebra::UnitQuaternion<f64>) -> f64 {
+    let oriented = Pose::from_isometry(nalgebra::Isometry3::from_parts(
+        nalgebra::Translation3::identity(),
+        rotation,
+    ));
+    object.aabb_at(&oriented).0[2]
 }
 
 /// Is `pose` a pose the sampler could have drawn for `object` on `support`: above the top

@@ -258,7 +258,7 @@ pub fn options(
         .map(|k| format!("'{k}"))
         .collect::<Vec<_>>()
         .join(" ");
-    if rest.len() % 2 != 0 {
+    if !rest.len().is_multiple_of(2) {
         return Err(error(format!(
             "{fname}: options come in pairs 'key value; {} has no value (accepted keys: {known})",
             show(&rest[rest.len() - 1])

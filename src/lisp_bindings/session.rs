@@ -207,6 +207,25 @@ impl Session {
         }
     }
 
+    /// Calls the Scheme function bound to `name` with `args` (values from earlier
+    /// evaluations) and returns its value. Cheaper than `eval` for a function called many
+    /// times: nothing is compiled.
+    pub fn call(&mut self, name: &str, args: &[Value]) -> Result<Value, EvalError> {
+        self.controller.resume();
+        let _current = enter(&self.state);
+        let engine = &mut self.engine;
+        let args: Vec<SteelVal> = args.iter().map(|v| v.0.clone()).collect();
+        let result = catch_unwind(AssertUnwindSafe(|| {
+            engine.call_function_by_name_with_args(name, args)
+        }));
+        self.controller.resume();
+        match result {
+            Ok(Ok(v)) => Ok(Value(v)),
+            Ok(Err(e)) => Err(self.scheme_error(e)),
+            Err(p) => Err(panic_error(&p)),
+        }
+    }
+
     /// Reads and evaluates a file; errors are located as `path:line:col`.
     pub fn eval_file(&mut self, path: &Path) -> Result<Vec<Value>, EvalError> {
         let source = std::fs::read_to_string(path).map_err(|e| EvalError {
@@ -254,9 +273,17 @@ impl Session {
             .engine
             .raise_error_to_string(e.clone())
             .unwrap_or_else(|| message.clone());
-        let location = report
+        // The report lists the failing call and the calls around it; the user's code is the
+        // first place that is not inside spatula's own Scheme libraries.
+        let places: Vec<String> = report
             .lines()
-            .find_map(|l| l.split_once("┌─ ").map(|(_, loc)| loc.trim().to_string()));
+            .filter_map(|l| l.split_once("┌─ ").map(|(_, loc)| loc.trim().to_string()))
+            .collect();
+        let location = places
+            .iter()
+            .find(|p| !p.starts_with("spatula/"))
+            .or(places.first())
+            .cloned();
         EvalError {
             kind: if interrupted {
                 EvalErrorKind::Interrupted

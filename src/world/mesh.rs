@@ -67,9 +67,9 @@ pub fn read_mesh(path: &Path, scale: [f64; 3]) -> Result<MeshData, WorldError> {
         let base = data.vertices.len() as u32;
         data.vertices.extend(m.vertices.iter().map(|v| {
             [
-                v[0] as f64 * scale[0],
-                v[1] as f64 * scale[1],
-                v[2] as f64 * scale[2],
+                widen(v[0]) * scale[0],
+                widen(v[1]) * scale[1],
+                widen(v[2]) * scale[2],
             ]
         }));
         data.triangles.extend(
@@ -89,6 +89,12 @@ pub fn read_mesh(path: &Path, scale: [f64; 3]) -> Result<MeshData, WorldError> {
         return Err(err(format!("vertex {v:?} is not finite")));
     }
     Ok(data)
+}
+
+/// mesh-loader reads coordinates as `f32`; `0.2` in a file becomes 0.200000003. Widening
+/// through the shortest decimal that round-trips gives back the number as written.
+fn widen(x: f32) -> f64 {
+    format!("{x}").parse::<f64>().unwrap_or(x as f64)
 }
 
 /// A collision shape read from a mesh file: its convex hull or its exact triangles.

@@ -308,15 +308,92 @@ impl Shape {
     }
 
     /// Axis-aligned bounds in the frame of `object_pose`'s parent (the world), as
-    /// `(min, max)` corners in metres.
+    /// `(min, max)` corners in metres, computed in `f64`: exact for boxes, cylinders,
+    /// spheres, capsules and meshes, and for frustums up to their 32-sided hull.
     pub fn aabb(&self, object_pose: &Pose) -> ([f64; 3], [f64; 3]) {
-        let pose = to_parry_pose(object_pose) * self.collider_local;
-        let bb = self.collider.compute_aabb(&pose);
-        (
-            [bb.mins.x as f64, bb.mins.y as f64, bb.mins.z as f64],
-            [bb.maxs.x as f64, bb.maxs.y as f64, bb.maxs.z as f64],
-        )
+        let pose = object_pose.isometry() * self.local.isometry();
+        let centre = pose.translation.vector;
+        let rot = pose.rotation.to_rotation_matrix();
+        let m = rot.matrix();
+        let axis_z = m.column(2).into_owned();
+        // Half extents along world x, y, z of a shape symmetric about its centre.
+        let symmetric = |half: [f64; 3]| -> ([f64; 3], [f64; 3]) {
+            let mut lo = [0.0; 3];
+            let mut hi = [0.0; 3];
+            for i in 0..3 {
+                let e: f64 = (0..3).map(|j| m[(i, j)].abs() * half[j]).sum();
+                lo[i] = centre[i] - e;
+                hi[i] = centre[i] + e;
+            }
+            (lo, hi)
+        };
+        // Bounds of a disc of radius r centred at c with normal axis_z.
+        let disc = |c: nalgebra::Vector3<f64>, r: f64| -> ([f64; 3], [f64; 3]) {
+            let mut lo = [0.0; 3];
+            let mut hi = [0.0; 3];
+            for i in 0..3 {
+                let e = r * (1.0 - axis_z[i] * axis_z[i]).max(0.0).sqrt();
+                lo[i] = c[i] - e;
+                hi[i] = c[i] + e;
+            }
+            (lo, hi)
+        };
+        let union = |a: ([f64; 3], [f64; 3]), b: ([f64; 3], [f64; 3])| {
+            let mut lo = a.0;
+            let mut hi = a.1;
+            for i in 0..3 {
+                lo[i] = lo[i].min(b.0[i]);
+                hi[i] = hi[i].max(b.1[i]);
+            }
+            (lo, hi)
+        };
+        match &self.geometry {
+            Geometry::Box { size } => symmetric([size[0] / 2.0, size[1] / 2.0, size[2] / 2.0]),
+            Geometry::Sphere { radius } => {
+                let r = *radius;
+                (
+                    [centre.x - r, centre.y - r, centre.z - r],
+                    [centre.x + r, centre.y + r, centre.z + r],
+                )
+            }
+            Geometry::Cylinder { radius, height } => union(
+                disc(centre - axis_z * (height / 2.0), *radius),
+                disc(centre + axis_z * (height / 2.0), *radius),
+            ),
+            Geometry::Frustum {
+                bottom_radius,
+                top_radius,
+                height,
+            } => union(
+                disc(centre - axis_z * (height / 2.0), *bottom_radius),
+                disc(centre + axis_z * (height / 2.0), *top_radius),
+            ),
+            Geometry::Capsule { radius, length } => {
+                let r = *radius;
+                let a = centre - axis_z * (length / 2.0);
+                let b = centre + axis_z * (length / 2.0);
+                (
+                    [a.x.min(b.x) - r, a.y.min(b.y) - r, a.z.min(b.z) - r],
+                    [a.x.max(b.x) + r, a.y.max(b.y) + r, a.z.max(b.z) + r],
+                )
+            }
+            Geometry::ConvexHull { points, .. } => points_aabb(&pose, points),
+            Geometry::TriMesh { vertices, .. } => points_aabb(&pose, vertices),
+        }
     }
+}
+
+fn points_aabb(pose: &nalgebra::Isometry3<f64>, points: &[[f64; 3]]) -> ([f64; 3], [f64; 3]) {
+    let mut lo = [f64::INFINITY; 3];
+    let mut hi = [f64::NEG_INFINITY; 3];
+    for p in points {
+        let q = pose.transform_point(&nalgebra::Point3::new(p[0], p[1], p[2]));
+        for i in 0..3 {
+            lo[i] = lo[i].min(q[i]);
+            hi[i] = hi[i].max(q[i]);
+        }
+    }
+    (lo, hi)
 }
 
 /// Converts our f64 pose into parry's f32 pose.
@@ -384,6 +461,39 @@ mod test {
             "{} vs {exact}",
             s.volume()
         );
+    }
+
+    #[test]
+    fn f64_bounds_match_parry_bounds() {
+        let tilted = Pose::from_isometry(nalgebra::Isometry3::new(
+            nalgebra::Vector3::new(0.3, -0.2, 0.9),
+            nalgebra::Vector3::new(0.4, -0.3, 0.2),
+        ));
+        let shapes = [
+            Geometry::Box {
+                size: [0.3, 0.2, 0.1],
+            },
+            Geometry::Cylinder {
+                radius: 0.05,
+                height: 0.2,
+            },
+            Geometry::Sphere { radius: 0.07 },
+            Geometry::Capsule {
+                radius: 0.03,
+                length: 0.1,
+            },
+        ];
+        for g in shapes {
+            let s = Shape::at(g.clone(), Pose::from_xyz(0.01, 0.02, 0.03)).unwrap();
+            let (lo, hi) = s.aabb(&tilted);
+            let bb = s
+                .collider()
+                .compute_aabb(&(to_parry_pose(&tilted) * *s.collider_local()));
+            for i in 0..3 {
+                assert!((lo[i] - bb.mins[i] as f64).abs() < 1e-5, "{g:?} min {i}");
+                assert!((hi[i] - bb.maxs[i] as f64).abs() < 1e-5, "{g:?} max {i}");
+            }
+        }
     }
 
     #[test]

@@ -1,0 +1,157 @@
+//! Contract: the `spatula` command's `run`, `test` and `repl` behave as the README says:
+//! exit codes, located error messages, the `N passed, N failed` line, and a REPL that
+//! survives errors.
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+
+fn spatula() -> Command {
+    let mut c = Command::new(env!("CARGO_BIN_EXE_spatula"));
+    c.current_dir(env!("CARGO_MANIFEST_DIR"));
+    c
+}
+
+fn temp_file(name: &str, text: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("spatula-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let p = dir.join(name);
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+#[test]
+fn run_the_demo_plan() {
+    let out = spatula()
+        .args(["run", "plans/mug-on-plate.scm"])
+        .output()
+        .unwrap();
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success(),
+        "{stdout}\n{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(
+        stdout.contains("three stable poses for mug-1 on plate-1:"),
+        "{stdout}"
+    );
+    assert!(stdout.contains("mug-1 stable there? #t"), "{stdout}");
+    assert!(stdout.contains("mug-1 stable on the rim? #f"), "{stdout}");
+}
+
+#[test]
+fn run_is_reproducible_per_seed() {
+    let run = |seed: &str| {
+        let out = spatula()
+            .args(["--seed", seed, "run", "plans/mug-on-plate.scm"])
+            .output()
+            .unwrap();
+        String::from_utf8_lossy(&out.stdout).to_string()
+    };
+    assert_eq!(run("3"), run("3"));
+    assert_ne!(run("3"), run("4"));
+}
+
+#[test]
+fn run_reports_errors_with_their_location_and_fails() {
+    let f = temp_file(
+        "bad.scm",
+        "(define w (kitchen-world))\n\n(stable? w 'mgu)\n",
+    );
+    let out = spatula().arg("run").arg(&f).output().unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        stderr.contains("bad.scm:3:2: stable?: no object `mgu`"),
+        "{stderr}"
+    );
+}
+
+#[test]
+fn run_of_a_missing_file_fails() {
+    let out = spatula()
+        .args(["run", "no/such/plan.scm"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("cannot read no/such/plan.scm"));
+}
+
+#[test]
+fn test_counts_passes_and_failures() {
+    let dir = std::env::temp_dir().join(format!("spatula-cli-tests-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(
+        dir.join("a.scm"),
+        "(test \"sum\" (+ 1 1) 2)\n(test \"list\" (list 1) '(1))\n",
+    )
+    .unwrap();
+    let out = spatula().arg("test").arg(&dir).output().unwrap();
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(out.status.success(), "{stdout}");
+    assert!(
+        stdout.trim_end().ends_with("2 passed, 0 failed"),
+        "{stdout}"
+    );
+
+    std::fs::write(dir.join("b.scm"), "(test \"wrong\" (car '(1 2)) 2)\n").unwrap();
+    let out = spatula().arg("test").arg(&dir).output().unwrap();
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(out.status.code(), Some(1), "{stdout}");
+    assert!(stdout.contains("FAIL wrong"), "{stdout}");
+    assert!(
+        stdout.contains("expected: 2") && stdout.contains("computed: 1"),
+        "{stdout}"
+    );
+    assert!(
+        stdout.trim_end().ends_with("2 passed, 1 failed"),
+        "{stdout}"
+    );
+}
+
+#[test]
+fn test_runs_the_projects_own_scheme_suite() {
+    let out = spatula().args(["test", "tests/scheme"]).output().unwrap();
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(out.status.success(), "{stdout}");
+    assert!(stdout.trim_end().ends_with(" 0 failed"), "{stdout}");
+}
+
+#[test]
+fn the_repl_survives_errors_and_reads_multi_line_input() {
+    let mut child = spatula()
+        .arg("repl")
+        .env("SPATULA_HISTORY", temp_file("history", "").as_os_str())
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(
+            b"(define w (kitchen-world))\n(stable? w 'mgu)\n(stable? w\n  'cup-1)\n(object-type w 'bowl-1)\n",
+        )
+        .unwrap();
+    let out = child.wait_with_output().unwrap();
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{stdout}\n{stderr}");
+    assert!(stderr.contains("no object `mgu`"), "{stderr}");
+    assert!(stdout.contains("#t"), "{stdout}");
+    assert!(stdout.contains("bowl"), "{stdout}");
+}
+
+#[test]
+fn help_lists_the_commands() {
+    let out = spatula().arg("--help").output().unwrap();
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    for c in ["repl", "run", "test", "--seed"] {
+        assert!(stdout.contains(c), "{stdout}");
+    }
+    assert!(Path::new(env!("CARGO_BIN_EXE_spatula")).exists());
+}
