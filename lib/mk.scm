@@ -11,101 +11,40 @@
 ;;   call's result before returning it: see `suspend` and `%mk-delay-call`.
 ;; - Steel has no multiple values: unification returns (S . added) or #f.
 
+(require-builtin spatula/logic)
+
 (provide run run* fresh conde == =/= symbolo numbero stringo absento
          conda condu onceo project succeed fail defrel
          ;; for relations written in Scheme over host predicates (lib/relations.scm)
-         walk* %mk-var? %mk-state-S %mk-unify-all %mk-bind-goal %mk-stream-of
+         walk* %mk-state-S %mk-unify-all %mk-bind-goal %mk-stream-of
          %mk-delay-stream %mk-stream-append %mk-disj-list
          ;; macros expand to these
-         %mk-var %mk-take %mk-bind %mk-mplus %mk-reify %mk-reify-goal %mk-empty-state %mk-ifa-loop
+         %mk-take %mk-bind %mk-mplus %mk-reify %mk-reify-goal %mk-empty-state %mk-ifa-loop
          %mk-ifu-loop)
 
 ;; ---------------------------------------------------------------------------
-;; Logic variables: a struct with a unique integer id (Steel's eq? on structs is not
-;; identity, so identity is the id).
+;; Variables, substitutions, walk and unify are native (spatula/logic, in Rust): a
+;; variable is an identity, a substitution a persistent map from variable ids to terms.
 
-(struct %mk-lvar (id))
-(define %mk-var? %mk-lvar?)
+(define var? %mk-var?)
+(define var-eq? %mk-var-eq?)
 
-(define %mk-counter 0)
-
-;; -> Var
-(define (%mk-var)
-  (set! %mk-counter (+ %mk-counter 1))
-  (%mk-lvar %mk-counter))
-
-(define var? %mk-lvar?)
-(define (var-eq? x y) (= (%mk-lvar-id x) (%mk-lvar-id y)))
-
-;; The sentinel for "no value" in substitution and constraint lookups.
+;; The sentinel for "no value" in lookups.
 (define %mk-unbound (list '%mk-unbound))
 (define (unbound? v) (eq? v %mk-unbound))
 
-;; ---------------------------------------------------------------------------
-;; Substitutions: immutable hash from var id to term.
-
-(define empty-S (hash))
-
-;; Var, Subst -> Term | unbound
-(define (subst-lookup x S)
-  (let* ((id (%mk-lvar-id x))
-         (v (hash-try-get S id)))
-    (cond
-      (v v)
-      ((hash-contains? S id) #f)
-      (else %mk-unbound))))
-
-(define (subst-add S x v) (hash-insert S (%mk-lvar-id x) v))
+(define empty-S (%mk-map))
 
 ;; Term, Subst -> Term
-(define (walk u S)
-  (if (var? u)
-      (let ((val (subst-lookup u S)))
-        (if (unbound? val) u (walk val S)))
-      u))
-
-;; Term, Subst -> Term
-(define (walk* v S)
-  (let ((v (walk v S)))
-    (cond
-      ((var? v) v)
-      ((pair? v) (cons (walk* (car v) S) (walk* (cdr v) S)))
-      (else v))))
+(define walk %mk-walk)
+(define walk* %mk-walk*)
 
 ;; Var, Term, Subst -> Boolean
-(define (occurs-check x v S)
-  (let ((v (walk v S)))
-    (cond
-      ((var? v) (var-eq? v x))
-      ((pair? v) (or (occurs-check x (car v) S) (occurs-check x (cdr v) S)))
-      (else #f))))
-
-;; Var, Term, Subst -> (Subst . Added) | #f
-(define (ext-s-check x v S)
-  (if (occurs-check x v S)
-      #f
-      (cons (subst-add S x v) (list (cons x v)))))
+(define occurs-check %mk-occurs?)
 
 ;; Term, Term, Subst -> (Subst . Added) | #f
-;; Added is the list of associations made, as faster-miniKanren returns them.
-(define (unify u v S)
-  (let ((u (walk u S))
-        (v (walk v S)))
-    (cond
-      ((and (var? u) (var? v))
-       (cond
-         ((var-eq? u v) (cons S '()))
-         ((> (%mk-lvar-id u) (%mk-lvar-id v)) (ext-s-check u v S))
-         (else (ext-s-check v u S))))
-      ((var? u) (ext-s-check u v S))
-      ((var? v) (ext-s-check v u S))
-      ((and (pair? u) (pair? v))
-       (let ((r1 (unify (car u) (car v) S)))
-         (and r1
-              (let ((r2 (unify (cdr u) (cdr v) (car r1))))
-                (and r2 (cons (car r2) (append (cdr r1) (cdr r2))))))))
-      ((equal? u v) (cons S '()))
-      (else #f))))
+;; Added lists the associations made, in the order faster-miniKanren makes them.
+(define unify %mk-unify)
 
 ;; (Listof Association), Subst -> (Subst . Added) | #f
 (define (unify* S+ S)
@@ -127,17 +66,16 @@
 
 (struct %mk-state (S C))
 
-(define %mk-empty-state (%mk-state empty-S (hash)))
+(define %mk-empty-state (%mk-state empty-S (%mk-map)))
 
 (define (state-with-C st C) (%mk-state (%mk-state-S st) C))
 
 ;; State, Var -> Record
 (define (lookup-c st x)
-  (let ((r (hash-try-get (%mk-state-C st) (%mk-lvar-id x))))
-    (if r r empty-c)))
+  (%mk-map-ref (%mk-state-C st) x empty-c))
 
 (define (set-c st x c)
-  (state-with-C st (hash-insert (%mk-state-C st) (%mk-lvar-id x) c)))
+  (state-with-C st (%mk-map-set (%mk-state-C st) x c)))
 
 (define (remove-c x st) (set-c st x empty-c))
 
@@ -367,9 +305,11 @@
   (lambda (st)
     (let ((r (unify u v (%mk-state-S st))))
       (and r
-           (and-foldl update-constraints
-                      (%mk-state (car r) (%mk-state-C st))
-                      (cdr r))))))
+           (let ((C (%mk-state-C st)))
+             (if (= (%mk-map-size C) 0)
+                 ;; No constraints anywhere: nothing to re-check.
+                 (%mk-state (car r) C)
+                 (and-foldl update-constraints (%mk-state (car r) C) (cdr r))))))))
 
 ;; Re-check the constraints of a var that just got a value.
 (define (update-constraints a st)
@@ -399,6 +339,14 @@
 ;; Reification.
 
 (define (%mk-reify x)
+  (lambda (st)
+    (if (= (%mk-map-size (%mk-state-C st)) 0)
+        ;; No constraints: the answer is the walked term with its fresh vars named.
+        (let ((v (walk* x (%mk-state-S st))))
+          (walk* v (reify-S v empty-S)))
+        ((%mk-reify-constrained x) st))))
+
+(define (%mk-reify-constrained x)
   (lambda (st)
     (let* ((S (%mk-state-S st))
            (v (walk* x S))
@@ -527,15 +475,7 @@
            (and r2 (null? (cdr r2)))))))
 
 ;; Term, Subst -> Subst naming each fresh var _.n in order of appearance.
-(define (reify-S v S)
-  (let ((v (walk v S)))
-    (cond
-      ((var? v) (subst-add S v (reify-name (hash-length S))))
-      ((pair? v) (reify-S (cdr v) (reify-S (car v) S)))
-      (else S))))
-
-(define (reify-name n)
-  (string->symbol (string-append "_." (number->string n))))
+(define reify-S %mk-reify-s)
 
 ;; Formatting.
 

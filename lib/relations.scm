@@ -7,6 +7,7 @@
 
 (require "spatula/mk")
 (require-builtin spatula/base)
+(require-builtin spatula/logic)
 (require-builtin spatula/world)
 (require-builtin spatula/physics)
 (require-builtin spatula/sampling)

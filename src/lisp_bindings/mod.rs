@@ -4,6 +4,7 @@
 //! | Scheme module | Rust | what |
 //! |---|---|---|
 //! | `spatula/base` | `base.rs` | `raise-error`, `value->string` |
+//! | `spatula/logic` | `logic.rs` | logic variables, substitutions, walk, unify (miniKanren's core) |
 //! | `spatula/world` | `world.rs` | worlds, objects, poses, types, shapes |
 //! | `spatula/physics` | `physics.rs` | contact, stability, their parameters |
 //! | `spatula/sampling` | `sampling.rs` | pose samplers, seeds |
@@ -27,6 +28,7 @@ macro_rules! scheme_fn {
 
 mod base;
 mod convert;
+mod logic;
 mod physics;
 mod print;
 mod sampling;
@@ -56,6 +58,7 @@ pub const SCHEME_LIBRARIES: &[(&str, &str, &str)] = &[
 /// Scheme run at the start of every session: brings the whole vocabulary in scope.
 const PRELUDE: &str = "
 (require-builtin spatula/base)
+(require-builtin spatula/logic)
 (require-builtin spatula/world)
 (require-builtin spatula/physics)
 (require-builtin spatula/sampling)
@@ -68,6 +71,7 @@ const PRELUDE: &str = "
 fn builtin_modules() -> Vec<steel::steel_vm::builtin::BuiltInModule> {
     vec![
         base::module(),
+        logic::module(),
         world::module(),
         physics::module(),
         sampling::module(),
