@@ -1,6 +1,6 @@
-//! spatula chooses the parameters of robot actions so that they have the right effects.
+#![doc = include_str!("../README.md")]
 //!
-//! # Data flow
+//! # Data flow (for contributors)
 //!
 //! ```text
 //!  world  ──►  predicates  ──►  relations (miniKanren goals)  ──►  designators  ──►  plans

@@ -113,12 +113,9 @@ fn evaluate(session: &mut Session, input: &str) {
             }
         }
         Err(e) if e.kind == EvalErrorKind::Interrupted => println!("interrupted"),
-        Err(e) => {
-            eprintln!("error: {}", e.message);
-            if e.report.contains('\n') {
-                eprintln!("{}", e.report.trim_end());
-            }
-        }
+        // The report names the message, the place and the source line.
+        Err(e) if e.report.contains('\n') => eprintln!("{}", e.report.trim_end()),
+        Err(e) => eprintln!("error: {}", e.message),
     }
 }
 

@@ -269,10 +269,12 @@ impl Session {
         if interrupted {
             message = "interrupted".to_string();
         }
+        // Input without a file (REPL lines, `eval`) has no name in Steel's report.
         let report = self
             .engine
             .raise_error_to_string(e.clone())
-            .unwrap_or_else(|| message.clone());
+            .unwrap_or_else(|| message.clone())
+            .replace("┌─ :", "┌─ <input>:");
         // The report lists the failing call and the calls around it; the user's code is the
         // first place that is not inside spatula's own Scheme libraries.
         let places: Vec<String> = report
