@@ -164,7 +164,9 @@
          ((fresh (%mk-q)
             (fresh (q0 q1 q ...) g0 g ... (== (list q0 q1 q ...) %mk-q))
             (%mk-reify-goal %mk-q))
-          %mk-empty-state))))))
+          %mk-empty-state))))
+    ;; The Reasoned Schemer's spelling: (run 3 q goal ...) for (run 3 (q) goal ...).
+    ((_ n q g0 g ...) (run n (q) g0 g ...))))
 
 ;; The last goal of a run: reify the query variable and end the answer's stream.
 (define (%mk-reify-goal q)
@@ -173,7 +175,8 @@
 
 (define-syntax run*
   (syntax-rules ()
-    ((_ (q0 q ...) g0 g ...) (run #f (q0 q ...) g0 g ...))))
+    ((_ (q0 q ...) g0 g ...) (run #f (q0 q ...) g0 g ...))
+    ((_ q g0 g ...) (run #f (q) g0 g ...))))
 
 (define-syntax defrel
   (syntax-rules ()

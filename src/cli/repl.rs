@@ -63,9 +63,12 @@ pub fn input_complete(text: &str) -> bool {
 /// Runs the REPL until Ctrl-D.
 pub fn main(seed: u64) -> Result<ExitCode> {
     let mut session = Session::with_seed(seed).map_err(|e| anyhow::anyhow!("{e}"))?;
+    let mut editor = DefaultEditor::new()?;
+    // After the editor: rustyline installs a SIGINT handler of its own when it is made.
+    // While it reads a line the terminal is raw and Ctrl-C arrives as a key; while an
+    // evaluation runs, SIGINT reaches this handler and interrupts it.
     let interrupter = session.interrupter();
     let _ = ctrlc::set_handler(move || interrupter.interrupt());
-    let mut editor = DefaultEditor::new()?;
     let history = history_file();
     if let Some(h) = &history {
         let _ = editor.load_history(h);

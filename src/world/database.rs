@@ -498,6 +498,15 @@ mod test {
     }
 
     #[test]
+    fn worlds_cross_threads() {
+        fn send_sync<T: Send + Sync>() {}
+        send_sync::<World>();
+        let w = plate_and_mug();
+        let names = std::thread::spawn(move || w.names()).join().unwrap();
+        assert_eq!(names, vec!["plate", "mug"]);
+    }
+
+    #[test]
     fn prints_names() {
         assert_eq!(plate_and_mug().to_string(), "#<world 2 objects: plate mug>");
         assert_eq!(World::new().to_string(), "#<world 0 objects>");

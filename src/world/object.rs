@@ -78,7 +78,9 @@ impl PartialEq for Object {
 }
 
 impl Object {
-    /// Makes an object. Fails when there are no shapes or the physical properties are bad.
+    /// Makes an object. Fails when there are no shapes, the physical properties are bad, or
+    /// a dynamic object has a triangle-mesh shape (its mass and contacts would be wrong:
+    /// moving objects use convex hulls, static ones may use exact triangles).
     pub fn new(
         name: &str,
         type_name: &str,
@@ -92,6 +94,19 @@ impl Object {
             )));
         }
         physical.validate()?;
+        if physical.motion == Motion::Dynamic {
+            if let Some(s) = shapes
+                .iter()
+                .find(|s| matches!(s.geometry(), super::Geometry::TriMesh { .. }))
+            {
+                return Err(WorldError::BadShape(format!(
+                    "object `{name}` moves (it is dynamic) but has the triangle mesh {}; \
+                     a moving object needs solid shapes: read the mesh as 'convex, or make \
+                     the object 'static #t",
+                    s.geometry().describe()
+                )));
+            }
+        }
         Ok(Object {
             name: name.into(),
             type_name: type_name.into(),

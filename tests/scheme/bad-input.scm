@@ -61,6 +61,10 @@
 (test-error "unknown mesh format" (mesh-shape "tests/scheme/world.scm") "unknown mesh format `.scm`; accepted: .stl, .obj, .dae")
 (test-error "bad mesh mode" (mesh-shape "tests/data/wedge.obj" 'voxels) "mode must be 'convex")
 
+(test-error "a moving object with a triangle mesh"
+  (assert-object k 'box 'ramp p 'shapes (list (mesh-shape "tests/data/wedge.obj" 'triangles)))
+  "needs solid shapes: read the mesh as 'convex, or make the object 'static #t")
+
 ;; Relations in modes they do not support (the paper explains why W must be bound).
 (test-error "relation with an unbound world" (run 1 (q) (stableo q 'cup-1)) "stableo: the world W must be bound")
 (test-error "assert-poseo with an unbound pose" (run 1 (q) (fresh (w2) (assert-poseo k 'cup-1 q w2))) "assert-poseo: the pose P must be bound, got a fresh variable")

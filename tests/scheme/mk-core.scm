@@ -88,3 +88,8 @@
 (test "run* of appendo on a 10-element list has 11 answers"
   (length (run* (x y) (appendo x y '(0 1 2 3 4 5 6 7 8 9))))
   11)
+
+;; The Reasoned Schemer (2nd edition) writes the query variable without parentheses.
+(test "run* q" (run* q (conde ((== 'olive q)) ((== 'oil q)))) '(olive oil))
+(test "run 1 q" (run 1 q (fresh (x) (== `(,x r) q))) '((_.0 r)))
+(test "run* x with a failing line" (run* x (conde ((== 'olive x) fail) ((== 'oil x)))) '(oil))
