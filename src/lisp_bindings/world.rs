@@ -76,6 +76,16 @@ fn shape_list(fname: &str, v: &SteelVal) -> SResult<Vec<Shape>> {
         .collect()
 }
 
+/// The object named by argument 1 in the world of argument 0.
+fn object_arg(fname: &str, a: &[SteelVal]) -> SResult<std::sync::Arc<crate::world::Object>> {
+    let w = world(fname, &a[0])?;
+    let o = w
+        .object(&name(fname, "the name", &a[1])?)
+        .map_err(fail(fname))?
+        .clone();
+    Ok(o)
+}
+
 fn world_value(w: World) -> SResult<SteelVal> {
     use steel::rvals::IntoSteelVal;
     w.into_steelval()
@@ -158,20 +168,12 @@ pub fn module() -> BuiltInModule {
     });
     scheme_fn!(m, "object-type", "world name", |a| {
         const F: &str = "object-type";
-        let w = world(F, &a[0])?;
-        let o = w
-            .object(&name(F, "the name", &a[1])?)
-            .map_err(fail(F))?
-            .clone();
+        let o = object_arg(F, a)?;
         Ok(symbol(o.type_name()))
     });
     scheme_fn!(m, "object-info", "world name", |a| {
         const F: &str = "object-info";
-        let w = world(F, &a[0])?;
-        let o = w
-            .object(&name(F, "the name", &a[1])?)
-            .map_err(fail(F))?
-            .clone();
+        let o = object_arg(F, a)?;
         let shapes = o
             .shapes()
             .iter()
@@ -189,11 +191,7 @@ pub fn module() -> BuiltInModule {
     });
     scheme_fn!(m, "object-bounds", "world name", |a| {
         const F: &str = "object-bounds";
-        let w = world(F, &a[0])?;
-        let o = w
-            .object(&name(F, "the name", &a[1])?)
-            .map_err(fail(F))?
-            .clone();
+        let o = object_arg(F, a)?;
         Ok(bounds_value(o.aabb()))
     });
     scheme_fn!(m, "pose", "world name", |a| {

@@ -304,42 +304,31 @@ impl World {
     pub fn snapshot(&self) -> String {
         let mut s = String::new();
         let bits = |v: f64| format!("{:016x}", v.to_bits());
+        let pose_bits = |p: &Pose| {
+            let [x, y, z] = p.xyz();
+            let [qx, qy, qz, qw] = p.quaternion();
+            [x, y, z, qx, qy, qz, qw].map(bits).join(" ")
+        };
         let g = self.gravity();
         let _ = writeln!(s, "gravity {} {} {}", bits(g[0]), bits(g[1]), bits(g[2]));
         for o in self.objects() {
-            let [x, y, z] = o.pose().xyz();
-            let [qx, qy, qz, qw] = o.pose().quaternion();
             let p = o.physical();
             let _ = writeln!(
                 s,
-                "object {} type {} pose {} {} {} {} {} {} {} mass {} friction {} {}",
+                "object {} type {} pose {} mass {} friction {} {}",
                 o.name(),
                 o.type_name(),
-                bits(x),
-                bits(y),
-                bits(z),
-                bits(qx),
-                bits(qy),
-                bits(qz),
-                bits(qw),
+                pose_bits(o.pose()),
                 bits(p.mass),
                 bits(p.friction),
                 p.motion.as_str()
             );
             for sh in o.shapes().iter() {
-                let [x, y, z] = sh.local_pose().xyz();
-                let [qx, qy, qz, qw] = sh.local_pose().quaternion();
                 let _ = writeln!(
                     s,
-                    "  shape {} at {} {} {} {} {} {} {}",
+                    "  shape {} at {}",
                     sh.geometry().describe(),
-                    bits(x),
-                    bits(y),
-                    bits(z),
-                    bits(qx),
-                    bits(qy),
-                    bits(qz),
-                    bits(qw)
+                    pose_bits(sh.local_pose())
                 );
             }
         }
