@@ -6,6 +6,7 @@
 //!  world  ──►  predicates  ──►  relations (miniKanren goals)  ──►  designators  ──►  plans
 //! ```
 //!
+//! - [`geometry`]: poses, collision shapes, mesh files.
 //! - [`world`]: the immutable [`world::World`] value: objects, shapes, types, poses.
 //! - [`physics`]: collision scenes cached per world value, stability simulations on copies.
 //! - [`predicates`]: the paper's predicates (`contact`, `stable`) as functions of `&World`.
@@ -20,6 +21,7 @@
 #![warn(missing_docs)]
 
 pub mod costmap;
+pub mod geometry;
 pub mod lisp_bindings;
 pub mod physics;
 pub mod predicates;

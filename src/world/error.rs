@@ -2,6 +2,8 @@
 
 use thiserror::Error;
 
+use crate::geometry::GeometryError;
+
 /// What went wrong in a world operation. Messages name the bad value and what is accepted.
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum WorldError {
@@ -29,20 +31,13 @@ pub enum WorldError {
         /// Types the catalog holds.
         known: Vec<String>,
     },
-    /// A pose with non-finite numbers, a zero quaternion or the wrong shape.
-    #[error("bad pose: {0}")]
-    BadPose(String),
-    /// A shape with bad dimensions or mesh data.
+    /// A bad pose, shape or mesh file.
+    #[error(transparent)]
+    Geometry(#[from] GeometryError),
+    /// An object or type whose shapes cannot be used (none, or a triangle mesh on an object
+    /// that moves).
     #[error("bad shape: {0}")]
     BadShape(String),
-    /// A mesh file that is missing, unreadable or empty.
-    #[error("cannot use mesh file {path}: {reason}")]
-    MeshFile {
-        /// The file.
-        path: String,
-        /// Why it cannot be used.
-        reason: String,
-    },
     /// A physical property out of range (mass, friction, ...).
     #[error("bad {property}: {value}; {accepted}")]
     BadProperty {

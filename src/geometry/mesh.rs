@@ -3,7 +3,7 @@
 use std::path::Path;
 use std::sync::Arc;
 
-use super::{Geometry, Shape, WorldError};
+use super::{Geometry, GeometryError, Shape};
 
 /// How a mesh file becomes collision geometry.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -27,8 +27,8 @@ pub struct MeshData {
 ///
 /// Fails with a message naming the file when it is missing, unreadable, of an unknown
 /// format (accepted: `.stl`, `.obj`, `.dae`) or holds no triangles.
-pub fn read_mesh(path: &Path, scale: [f64; 3]) -> Result<MeshData, WorldError> {
-    let err = |reason: String| WorldError::MeshFile {
+pub fn read_mesh(path: &Path, scale: [f64; 3]) -> Result<MeshData, GeometryError> {
+    let err = |reason: String| GeometryError::MeshFile {
         path: path.display().to_string(),
         reason,
     };
@@ -98,7 +98,7 @@ fn widen(x: f32) -> f64 {
 }
 
 /// A collision shape read from a mesh file: its convex hull or its exact triangles.
-pub fn mesh_shape(path: &Path, mode: MeshMode, scale: [f64; 3]) -> Result<Shape, WorldError> {
+pub fn mesh_shape(path: &Path, mode: MeshMode, scale: [f64; 3]) -> Result<Shape, GeometryError> {
     let data = read_mesh(path, scale)?;
     let source = Some(path.to_path_buf());
     let geometry = match mode {
@@ -112,7 +112,7 @@ pub fn mesh_shape(path: &Path, mode: MeshMode, scale: [f64; 3]) -> Result<Shape,
             source,
         },
     };
-    Shape::new(geometry).map_err(|e| WorldError::MeshFile {
+    Shape::new(geometry).map_err(|e| GeometryError::MeshFile {
         path: path.display().to_string(),
         reason: e.to_string(),
     })

@@ -12,7 +12,7 @@ use std::sync::Arc;
 use parry3d::math::{Pose as PPose, Vector as PVec};
 use parry3d::shape::SharedShape;
 
-use super::{Pose, WorldError};
+use super::{GeometryError, Pose};
 
 /// Number of points on each rim of a frustum's convex hull.
 const FRUSTUM_SEGMENTS: usize = 32;
@@ -75,12 +75,12 @@ pub enum Geometry {
 impl Geometry {
     /// Checks dimensions and builds the parry shape plus the local correction that turns
     /// parry's y-axis primitives onto our z axis.
-    fn build(&self) -> Result<(SharedShape, PPose), WorldError> {
-        let pos = |what: &str, v: f64| -> Result<f32, WorldError> {
+    fn build(&self) -> Result<(SharedShape, PPose), GeometryError> {
+        let pos = |what: &str, v: f64| -> Result<f32, GeometryError> {
             if v.is_finite() && v > 0.0 {
                 Ok(v as f32)
             } else {
-                Err(WorldError::BadShape(format!(
+                Err(GeometryError::BadShape(format!(
                     "{what} is {v}; it must be a positive finite length in metres"
                 )))
             }
@@ -122,7 +122,7 @@ impl Geometry {
                     pts.push(PVec::new(rt * a.cos(), rt * a.sin(), h / 2.0));
                 }
                 let hull = SharedShape::convex_hull(&pts).ok_or_else(|| {
-                    WorldError::BadShape("frustum hull could not be built".to_string())
+                    GeometryError::BadShape("frustum hull could not be built".to_string())
                 })?;
                 (hull, PPose::IDENTITY)
             }
@@ -133,7 +133,7 @@ impl Geometry {
                     .collect();
                 check_finite_points(&pts, source)?;
                 let hull = SharedShape::convex_hull(&pts).ok_or_else(|| {
-                    WorldError::BadShape(format!(
+                    GeometryError::BadShape(format!(
                         "the convex hull of {} points{} is degenerate (flat or a single point); give a solid mesh",
                         pts.len(),
                         describe_source(source)
@@ -152,7 +152,7 @@ impl Geometry {
                     .collect();
                 check_finite_points(&verts, source)?;
                 if triangles.is_empty() {
-                    return Err(WorldError::BadShape(format!(
+                    return Err(GeometryError::BadShape(format!(
                         "triangle mesh{} has no triangles",
                         describe_source(source)
                     )));
@@ -161,14 +161,14 @@ impl Geometry {
                     .iter()
                     .find(|t| t.iter().any(|&i| i as usize >= verts.len()))
                 {
-                    return Err(WorldError::BadShape(format!(
+                    return Err(GeometryError::BadShape(format!(
                         "triangle {t:?}{} names a vertex past the {} vertices",
                         describe_source(source),
                         verts.len()
                     )));
                 }
                 let mesh = SharedShape::trimesh(verts, triangles.to_vec()).map_err(|e| {
-                    WorldError::BadShape(format!(
+                    GeometryError::BadShape(format!(
                         "triangle mesh{} is invalid: {e}",
                         describe_source(source)
                     ))
@@ -211,15 +211,15 @@ fn describe_source(source: &Option<PathBuf>) -> String {
     }
 }
 
-fn check_finite_points(pts: &[PVec], source: &Option<PathBuf>) -> Result<(), WorldError> {
+fn check_finite_points(pts: &[PVec], source: &Option<PathBuf>) -> Result<(), GeometryError> {
     if pts.is_empty() {
-        return Err(WorldError::BadShape(format!(
+        return Err(GeometryError::BadShape(format!(
             "mesh{} has no vertices",
             describe_source(source)
         )));
     }
     if let Some(p) = pts.iter().find(|p| !p.is_finite()) {
-        return Err(WorldError::BadShape(format!(
+        return Err(GeometryError::BadShape(format!(
             "mesh{} has a non-finite vertex {p:?}",
             describe_source(source)
         )));
@@ -255,12 +255,12 @@ impl PartialEq for Shape {
 impl Shape {
     /// A shape at the object's origin. Fails on non-positive or non-finite dimensions and
     /// on empty or degenerate meshes.
-    pub fn new(geometry: Geometry) -> Result<Self, WorldError> {
+    pub fn new(geometry: Geometry) -> Result<Self, GeometryError> {
         Shape::at(geometry, Pose::identity())
     }
 
     /// A shape at `local`, a pose in the object's frame.
-    pub fn at(geometry: Geometry, local: Pose) -> Result<Self, WorldError> {
+    pub fn at(geometry: Geometry, local: Pose) -> Result<Self, GeometryError> {
         let (collider, correction) = geometry.build()?;
         let collider_local = to_parry_pose(&local) * correction;
         Ok(Shape {

@@ -7,7 +7,7 @@
 
 use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion, Vector3};
 
-use super::WorldError;
+use super::GeometryError;
 
 /// A rigid transform: where an object's origin is and how it is turned, in the world frame.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -46,17 +46,17 @@ impl Pose {
     ///
     /// The quaternion is normalised; it must not be (near) zero. Every component must be
     /// finite. The error names the offending value.
-    pub fn try_new(xyz: [f64; 3], q: [f64; 4]) -> Result<Self, WorldError> {
+    pub fn try_new(xyz: [f64; 3], q: [f64; 4]) -> Result<Self, GeometryError> {
         for (axis, v) in ["x", "y", "z"].iter().zip(xyz) {
             if !v.is_finite() {
-                return Err(WorldError::BadPose(format!(
+                return Err(GeometryError::BadPose(format!(
                     "coordinate {axis} is {v}; a pose needs finite numbers (metres)"
                 )));
             }
         }
         for (name, v) in ["qx", "qy", "qz", "qw"].iter().zip(q) {
             if !v.is_finite() {
-                return Err(WorldError::BadPose(format!(
+                return Err(GeometryError::BadPose(format!(
                     "quaternion component {name} is {v}; a quaternion needs four finite numbers"
                 )));
             }
@@ -64,7 +64,7 @@ impl Pose {
         let quat = Quaternion::new(q[3], q[0], q[1], q[2]);
         let norm = quat.norm();
         if norm < 1e-9 {
-            return Err(WorldError::BadPose(format!(
+            return Err(GeometryError::BadPose(format!(
                 "quaternion ({} {} {} {}) has length {norm}; a rotation needs a non-zero quaternion, e.g. (0 0 0 1)",
                 q[0], q[1], q[2], q[3]
             )));
