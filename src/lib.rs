@@ -7,6 +7,7 @@
 //! ```
 //!
 //! - [`geometry`]: poses, collision shapes, mesh files.
+//! - [`robot`]: URDF models, kinematic chains, IK, arms.
 //! - [`world`]: the immutable [`world::World`] value: objects, shapes, types, poses.
 //! - [`physics`]: collision scenes cached per world value, stability simulations on copies.
 //! - [`predicates`]: the paper's predicates (`contact`, `stable`) as functions of `&World`.
@@ -25,6 +26,7 @@ pub mod geometry;
 pub mod lisp_bindings;
 pub mod physics;
 pub mod predicates;
+pub mod robot;
 pub mod testing;
 pub mod world;
 

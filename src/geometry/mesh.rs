@@ -6,7 +6,7 @@ use std::sync::Arc;
 use super::{Geometry, GeometryError, Shape};
 
 /// How a mesh file becomes collision geometry.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum MeshMode {
     /// The convex hull of all vertices: right for dynamic objects (solid, fast, stable).
     Convex,
@@ -28,6 +28,26 @@ pub struct MeshData {
 /// Fails with a message naming the file when it is missing, unreadable, of an unknown
 /// format (accepted: `.stl`, `.obj`, `.dae`) or holds no triangles.
 pub fn read_mesh(path: &Path, scale: [f64; 3]) -> Result<MeshData, GeometryError> {
+    let parts = read_mesh_parts(path, scale)?;
+    let mut data = MeshData {
+        vertices: Vec::new(),
+        triangles: Vec::new(),
+    };
+    for p in parts {
+        let base = data.vertices.len() as u32;
+        data.vertices.extend(p.vertices);
+        data.triangles.extend(
+            p.triangles
+                .iter()
+                .map(|f| [f[0] + base, f[1] + base, f[2] + base]),
+        );
+    }
+    Ok(data)
+}
+
+/// Reads the meshes of `path` one by one (an OBJ file's `o` objects, a Collada file's
+/// geometries), dropping empty ones; fails like [`read_mesh`].
+pub fn read_mesh_parts(path: &Path, scale: [f64; 3]) -> Result<Vec<MeshData>, GeometryError> {
     let err = |reason: String| GeometryError::MeshFile {
         path: path.display().to_string(),
         reason,
@@ -59,36 +79,40 @@ pub fn read_mesh(path: &Path, scale: [f64; 3]) -> Result<MeshData, GeometryError
     let scene = std::panic::catch_unwind(|| loader.load(path))
         .map_err(|_| err("the mesh reader failed on this file (malformed?)".into()))?
         .map_err(|e| err(e.to_string()))?;
-    let mut data = MeshData {
-        vertices: Vec::new(),
-        triangles: Vec::new(),
-    };
+    let mut parts = Vec::new();
     for m in &scene.meshes {
-        let base = data.vertices.len() as u32;
-        data.vertices.extend(m.vertices.iter().map(|v| {
-            [
-                widen(v[0]) * scale[0],
-                widen(v[1]) * scale[1],
-                widen(v[2]) * scale[2],
-            ]
-        }));
-        data.triangles.extend(
-            m.faces
-                .iter()
-                .map(|f| [f[0] + base, f[1] + base, f[2] + base]),
-        );
+        if m.faces.is_empty() || m.vertices.is_empty() {
+            continue;
+        }
+        let vertices: Vec<[f64; 3]> = m
+            .vertices
+            .iter()
+            .map(|v| {
+                [
+                    widen(v[0]) * scale[0],
+                    widen(v[1]) * scale[1],
+                    widen(v[2]) * scale[2],
+                ]
+            })
+            .collect();
+        if let Some(v) = vertices.iter().find(|v| v.iter().any(|c| !c.is_finite())) {
+            return Err(err(format!("vertex {v:?} is not finite")));
+        }
+        let n = vertices.len() as u32;
+        if let Some(f) = m.faces.iter().find(|f| f.iter().any(|&i| i >= n)) {
+            return Err(err(format!(
+                "face {f:?} names a vertex past the {n} vertices"
+            )));
+        }
+        parts.push(MeshData {
+            vertices,
+            triangles: m.faces.clone(),
+        });
     }
-    if data.triangles.is_empty() || data.vertices.is_empty() {
+    if parts.is_empty() {
         return Err(err("the file holds no triangles".into()));
     }
-    if let Some(v) = data
-        .vertices
-        .iter()
-        .find(|v| v.iter().any(|c| !c.is_finite()))
-    {
-        return Err(err(format!("vertex {v:?} is not finite")));
-    }
-    Ok(data)
+    Ok(parts)
 }
 
 /// mesh-loader reads coordinates as `f32`; `0.2` in a file becomes 0.200000003. Widening
@@ -97,7 +121,33 @@ fn widen(x: f32) -> f64 {
     format!("{x}").parse::<f64>().unwrap_or(x as f64)
 }
 
-/// A collision shape read from a mesh file: its convex hull or its exact triangles.
+/// Collision shapes read from a mesh file: one convex hull per part of the file (an OBJ
+/// file's `o` objects: a convex decomposition by part), or one triangle mesh of all of it.
+pub fn mesh_shapes(
+    path: &Path,
+    mode: MeshMode,
+    scale: [f64; 3],
+) -> Result<Vec<Shape>, GeometryError> {
+    match mode {
+        MeshMode::Triangles => Ok(vec![mesh_shape(path, mode, scale)?]),
+        MeshMode::Convex => read_mesh_parts(path, scale)?
+            .into_iter()
+            .map(|p| {
+                Shape::new(Geometry::ConvexHull {
+                    points: Arc::from(p.vertices),
+                    source: Some(path.to_path_buf()),
+                })
+                .map_err(|e| GeometryError::MeshFile {
+                    path: path.display().to_string(),
+                    reason: e.to_string(),
+                })
+            })
+            .collect(),
+    }
+}
+
+/// A collision shape read from a mesh file: the convex hull of all of it or its exact
+/// triangles.
 pub fn mesh_shape(path: &Path, mode: MeshMode, scale: [f64; 3]) -> Result<Shape, GeometryError> {
     let data = read_mesh(path, scale)?;
     let source = Some(path.to_path_buf());

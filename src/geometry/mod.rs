@@ -9,6 +9,6 @@ mod pose;
 mod shape;
 
 pub use error::GeometryError;
-pub use mesh::{mesh_shape, read_mesh, MeshData, MeshMode};
+pub use mesh::{mesh_shape, mesh_shapes, read_mesh, read_mesh_parts, MeshData, MeshMode};
 pub use pose::Pose;
 pub use shape::{from_parry_pose, to_parry_pose, Geometry, Shape};

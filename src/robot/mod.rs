@@ -1,0 +1,21 @@
+//! Robots and articulated environments: URDF models, kinematic chains, inverse kinematics,
+//! arms.
+//!
+//! A [`Model`] is immutable and shared; where it stands and how its joints are set is part
+//! of a world value (see `world::Articulation`).
+
+mod arm;
+mod error;
+mod ik;
+mod kinematics;
+mod model;
+mod urdf;
+
+pub use arm::{discover_arms, Arm};
+pub use error::{close_names, RobotError};
+pub use ik::{solve as solve_ik, IkParams, IkResult};
+pub use kinematics::Chain;
+pub use model::{joint_motion, Inertial, Joint, JointKind, Limits, Link, Mimic, Model, Visual};
+pub use urdf::{
+    environment_package_path, load_urdf, parse_urdf, resolve_mesh, CollisionMode, UrdfOptions,
+};

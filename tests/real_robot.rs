@@ -1,0 +1,175 @@
+//! Contract: the real PR2 and the real kitchen of `../shared/data/pycram` load completely,
+//! and forward kinematics of the benchmark's joint state reproduces the frame poses that
+//! `../shared/bench/SCENE.md` lists (derived there from the URDF's joint origins).
+//!
+//! Outside CI a missing data folder skips these tests with a message; under `CI=true` it is
+//! a failure.
+
+use std::path::PathBuf;
+
+use spatula::geometry::Pose;
+use spatula::robot::{discover_arms, load_urdf, JointKind, Model, UrdfOptions};
+
+fn data_dir() -> Option<PathBuf> {
+    let dir = std::env::var_os("SPATULA_DATA_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../shared/data"))
+        .join("pycram");
+    if dir.is_dir() {
+        return Some(dir);
+    }
+    if std::env::var("CI").is_ok_and(|v| v == "true") {
+        panic!(
+            "real data not found at {} (set SPATULA_DATA_DIR)",
+            dir.display()
+        );
+    }
+    eprintln!(
+        "skipped: real data not found at {} (set SPATULA_DATA_DIR)",
+        dir.display()
+    );
+    None
+}
+
+/// The joint state of SCENE.md § 5.
+pub fn bench_state(m: &Model) -> Vec<f64> {
+    let mut s = m.zero_state();
+    let set = [
+        ("torso_lift_joint", 0.0),
+        ("head_pan_joint", 0.160),
+        ("head_tilt_joint", 0.299),
+        ("r_shoulder_pan_joint", -1.712),
+        ("r_shoulder_lift_joint", -0.256),
+        ("r_upper_arm_roll_joint", -1.463),
+        ("r_elbow_flex_joint", -2.12),
+        ("r_forearm_roll_joint", 1.766),
+        ("r_wrist_flex_joint", -0.07),
+        ("r_wrist_roll_joint", 0.051),
+        ("l_shoulder_pan_joint", 1.712),
+        ("l_shoulder_lift_joint", -0.264),
+        ("l_upper_arm_roll_joint", 1.38),
+        ("l_elbow_flex_joint", -2.12),
+        ("l_forearm_roll_joint", 16.996),
+        ("l_wrist_flex_joint", -0.073),
+        ("l_wrist_roll_joint", 0.0),
+    ];
+    for (name, v) in set {
+        let k = m.joint(name).unwrap();
+        m.check_value(k, v).unwrap();
+        s[k] = v;
+    }
+    m.resolve_mimics(&mut s);
+    s
+}
+
+fn close(p: &Pose, xyz: [f64; 3], q: Option<[f64; 4]>, what: &str) {
+    let a = p.xyz();
+    for i in 0..3 {
+        assert!((a[i] - xyz[i]).abs() < 2e-4, "{what}: {p} vs {xyz:?}");
+    }
+    if let Some(q) = q {
+        let b = Pose::try_new(xyz, q).unwrap();
+        assert!(p.angle_to(&b) < 1e-3, "{what}: {p} vs {q:?}");
+    }
+}
+
+#[test]
+fn the_pr2_loads_with_every_link_joint_and_mesh() {
+    let Some(dir) = data_dir() else { return };
+    let m = load_urdf(
+        &dir.join("resources/robots/pr2.urdf"),
+        &UrdfOptions::default(),
+    )
+    .unwrap();
+    assert_eq!(m.links().len(), 88);
+    assert_eq!(m.joints().len(), 87);
+    let count = |k: JointKind| m.joints().iter().filter(|j| j.kind == k).count();
+    assert_eq!(count(JointKind::Fixed), 42);
+    assert_eq!(count(JointKind::Revolute), 21);
+    assert_eq!(count(JointKind::Continuous), 19);
+    assert_eq!(count(JointKind::Prismatic), 5);
+    // Every link that names collision meshes has shapes.
+    let with_collision = m.links().iter().filter(|l| !l.collision.is_empty()).count();
+    assert!(
+        with_collision >= 40,
+        "{with_collision} links with collision shapes"
+    );
+    let arms = discover_arms(&m);
+    let names: Vec<&str> = arms.iter().map(|a| a.name.as_str()).collect();
+    assert_eq!(names, vec!["left", "right"]);
+    for a in &arms {
+        assert_eq!(a.joints.len(), 7, "{}", a.name);
+        assert_eq!(m.links()[a.base].name, "torso_lift_link");
+    }
+}
+
+#[test]
+fn forward_kinematics_matches_the_benchmark_frames() {
+    let Some(dir) = data_dir() else { return };
+    let m = load_urdf(
+        &dir.join("resources/robots/pr2.urdf"),
+        &UrdfOptions::default(),
+    )
+    .unwrap();
+    let base = Pose::from_xyz(0.55, 0.70, 0.0);
+    let poses: Vec<Pose> = m
+        .link_poses(&bench_state(&m))
+        .iter()
+        .map(|p| base.compose(p))
+        .collect();
+    let at = |name: &str| poses[m.link(name).unwrap()];
+    close(
+        &at("wide_stereo_optical_frame"),
+        [0.64295, 0.75621, 1.26155],
+        Some([0.61254, -0.52161, 0.38505, -0.45217]),
+        "camera",
+    );
+    close(
+        &at("r_gripper_tool_frame"),
+        [0.8890, 0.2331, 0.8828],
+        Some([-0.0108, -0.01579, 0.20893, 0.97774]),
+        "right tool",
+    );
+    close(
+        &at("l_gripper_tool_frame"),
+        [0.8846, 1.1573, 0.9181],
+        Some([0.00998, -0.04978, -0.21685, 0.97488]),
+        "left tool",
+    );
+    close(
+        &at("r_shoulder_pan_link"),
+        [0.50, 0.512, 0.7907],
+        None,
+        "right shoulder",
+    );
+    close(
+        &at("l_shoulder_pan_link"),
+        [0.50, 0.888, 0.7907],
+        None,
+        "left shoulder",
+    );
+}
+
+#[test]
+fn the_kitchen_loads_with_its_counter_where_the_benchmark_says() {
+    let Some(dir) = data_dir() else { return };
+    let m = load_urdf(
+        &dir.join("resources/worlds/kitchen.urdf"),
+        &UrdfOptions::default(),
+    )
+    .unwrap();
+    assert_eq!(m.links().len(), 84);
+    assert_eq!(m.joints().len(), 83);
+    let poses = m.link_poses(&m.zero_state());
+    let sink = poses[m.link("sink_area").unwrap()];
+    close(&sink, [1.535, 0.29, 0.41], None, "sink_area frame");
+    assert!((sink.yaw().abs() - std::f64::consts::PI).abs() < 1e-9);
+    // The sink area mesh: a static link, so exact triangles; its top at z = 0.853725.
+    let link = &m.links()[m.link("sink_area").unwrap()];
+    let top = link
+        .collision
+        .iter()
+        .map(|s| s.aabb(&sink).1[2])
+        .fold(f64::NEG_INFINITY, f64::max);
+    assert!((top - 0.853725).abs() < 1e-5, "top {top}");
+}
