@@ -16,7 +16,7 @@ use rand_pcg::Pcg64;
 
 use crate::physics::CollisionScene;
 use crate::predicates::PredicateError;
-use crate::world::{Pose, World};
+use crate::world::{Entity, Pose, World};
 
 /// How candidate orientations are chosen.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -60,11 +60,13 @@ impl Default for PoseOnOptions {
     }
 }
 
-/// The top surface of one support in one world.
+/// The top surface of one support (an object or a link) in one world.
 #[derive(Clone, Debug)]
 pub struct TopSurface {
-    /// Support's index in world order.
-    pub support: usize,
+    /// The support.
+    pub support: Entity,
+    /// Its parts in the world's collision scene.
+    parts: Vec<usize>,
     /// World-frame x range of the support's bounds, metres.
     pub x: (f64, f64),
     /// World-frame y range of the support's bounds, metres.
@@ -76,13 +78,12 @@ pub struct TopSurface {
 impl TopSurface {
     /// The top surface of the object called `support`.
     pub fn of(world: &World, support: &str) -> Result<TopSurface, PredicateError> {
-        let i = world
-            .index_of(support)
-            .ok_or_else(|| world.unknown(support))?;
+        let e = world.resolve(support)?;
         // Bounds in f64, so a plate's top at 0.77 is 0.77 and not 0.76999998.
-        let (lo, hi) = world.object(support)?.aabb();
+        let (lo, hi) = world.entity_aabb(e);
         Ok(TopSurface {
-            support: i,
+            support: e,
+            parts: CollisionScene::of(world).entity_parts(e),
             x: (lo[0], hi[0]),
             y: (lo[1], hi[1]),
             top: hi[2],
@@ -98,9 +99,10 @@ impl TopSurface {
             PVec::new(0.0, 0.0, -1.0),
         );
         let max = (0.05 + tolerance) as f32;
-        let hit = scene.objects[self.support]
+        let hit = self
             .parts
             .iter()
+            .flat_map(|&p| scene.parts[p].shapes.iter())
             .filter_map(|(shape, pose)| shape.cast_ray(pose, &ray, max, true))
             .fold(None, |best: Option<f32>, t| {
                 Some(best.map_or(t, |b| b.min(t)))
@@ -138,7 +140,7 @@ impl PoseOnSampler {
         options: PoseOnOptions,
     ) -> Result<Self, PredicateError> {
         let obj = world.object(object)?;
-        if support == object {
+        if world.resolve(support)? == world.resolve(object)? {
             return Err(PredicateError::BadParameter(format!(
                 "cannot place `{object}` on itself; name another object as the support"
             )));

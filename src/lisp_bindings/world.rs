@@ -175,8 +175,9 @@ pub fn module() -> BuiltInModule {
         const F: &str = "object-info";
         let o = object_arg(F, a)?;
         let shapes = o
-            .shapes()
+            .parts()
             .iter()
+            .flat_map(|p| p.shapes.iter())
             .map(|s| shape_value(s.clone()))
             .collect::<SResult<Vec<_>>>()?;
         Ok(make_list(vec![

@@ -6,6 +6,7 @@
 //! when some pair of their shapes is closer than [`ContactParams::distance`] (default 1 mm)
 //! or interpenetrates. Rapier's "predicted" contacts, up to 2 cm apart, are not contacts.
 
+use std::ops::Range;
 use std::sync::{Arc, OnceLock};
 
 use parry3d::bounding_volume::{Aabb, BoundingVolume};
@@ -13,7 +14,7 @@ use parry3d::math::Pose as PPose;
 use parry3d::query;
 use parry3d::shape::SharedShape;
 
-use crate::world::{to_parry_pose, World};
+use crate::world::{to_parry_pose, Entity, World};
 
 /// How close two shapes must be to count as touching.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -41,15 +42,25 @@ pub struct ContactPoint {
     pub distance: f64,
 }
 
-/// An object's shapes in the world frame.
-pub(crate) struct PlacedObject {
-    pub(crate) parts: Vec<(SharedShape, PPose)>,
+/// A part's shapes in the world frame.
+pub(crate) struct PlacedPart {
+    /// The object it belongs to.
+    pub(crate) object: usize,
+    /// Its link, for a part of an articulated object.
+    pub(crate) link: Option<usize>,
+    pub(crate) shapes: Vec<(SharedShape, PPose)>,
     pub(crate) aabb: Aabb,
+    pub(crate) dynamic: bool,
 }
 
 /// The collision view of one world value. See the module docs.
+///
+/// It works on **parts**: a rigid object is one part, an articulated object one part per
+/// link with collision shapes. Parts of the same object never count as touching each
+/// other (a robot's links overlap at their joints).
 pub struct CollisionScene {
-    pub(crate) objects: Vec<PlacedObject>,
+    pub(crate) parts: Vec<PlacedPart>,
+    object_parts: Vec<Range<usize>>,
     default_pairs: OnceLock<Arc<Vec<(usize, usize)>>>,
 }
 
@@ -60,57 +71,104 @@ impl CollisionScene {
     }
 
     fn build(world: &World) -> CollisionScene {
-        let objects = world
-            .objects()
-            .map(|o| {
-                let pose = to_parry_pose(o.pose());
-                let parts: Vec<(SharedShape, PPose)> = o
-                    .shapes()
+        let mut parts = Vec::new();
+        let mut object_parts = Vec::with_capacity(world.len());
+        for (i, o) in world.objects().enumerate() {
+            let start = parts.len();
+            for part in o.parts() {
+                let pose = to_parry_pose(&part.pose);
+                let shapes: Vec<(SharedShape, PPose)> = part
+                    .shapes
                     .iter()
                     .map(|s| (s.collider().clone(), pose * *s.collider_local()))
                     .collect();
                 let mut aabb = Aabb::new_invalid();
-                for (shape, p) in &parts {
+                for (shape, p) in &shapes {
                     aabb.merge(&shape.compute_aabb(p));
                 }
-                PlacedObject { parts, aabb }
-            })
-            .collect();
+                parts.push(PlacedPart {
+                    object: i,
+                    link: part.link,
+                    shapes,
+                    aabb,
+                    dynamic: o.is_dynamic(),
+                });
+            }
+            object_parts.push(start..parts.len());
+        }
         CollisionScene {
-            objects,
+            parts,
+            object_parts,
             default_pairs: OnceLock::new(),
         }
     }
 
-    /// Number of objects (world order).
+    /// Number of parts.
     pub fn len(&self) -> usize {
-        self.objects.len()
+        self.parts.len()
     }
 
-    /// True for a scene without objects.
+    /// True for a scene without parts.
     pub fn is_empty(&self) -> bool {
-        self.objects.is_empty()
+        self.parts.is_empty()
     }
 
-    /// World bounds of object `i`.
-    pub fn aabb(&self, i: usize) -> Aabb {
-        self.objects[i].aabb
+    /// World bounds of part `p`.
+    pub fn aabb(&self, p: usize) -> Aabb {
+        self.parts[p].aabb
     }
 
-    /// The closest contact between objects `i` and `j` if they are within
-    /// `params.distance` of each other; `None` when they do not touch.
-    pub fn contact(&self, i: usize, j: usize, params: &ContactParams) -> Option<ContactPoint> {
-        if i == j {
+    /// The parts of object `i`.
+    pub fn object_parts(&self, i: usize) -> Range<usize> {
+        self.object_parts[i].clone()
+    }
+
+    /// The parts of an entity: all of an object's, or the one of a link (none for a link
+    /// without collision shapes).
+    pub fn entity_parts(&self, e: Entity) -> Vec<usize> {
+        match e {
+            Entity::Object(i) => self.object_parts(i).collect(),
+            Entity::Link(i, l) => self
+                .object_parts(i)
+                .filter(|&p| self.parts[p].link == Some(l))
+                .collect(),
+        }
+    }
+
+    /// The entity a part stands for: its link, or its (rigid) object.
+    pub fn part_entity(&self, p: usize) -> Entity {
+        let part = &self.parts[p];
+        match part.link {
+            Some(l) => Entity::Link(part.object, l),
+            None => Entity::Object(part.object),
+        }
+    }
+
+    /// The object of part `p`.
+    pub fn part_object(&self, p: usize) -> usize {
+        self.parts[p].object
+    }
+
+    /// Whether part `p` belongs to a dynamic object.
+    pub fn part_dynamic(&self, p: usize) -> bool {
+        self.parts[p].dynamic
+    }
+
+    /// The closest contact between parts `p` and `q` if they are within
+    /// `params.distance` of each other; `None` when they do not touch or belong to the same
+    /// object.
+    pub fn part_contact(&self, p: usize, q: usize, params: &ContactParams) -> Option<ContactPoint> {
+        let (a, b) = (&self.parts[p], &self.parts[q]);
+        if a.object == b.object {
             return None;
         }
         let eps = params.distance as f32;
-        let (a, b) = (&self.objects[i], &self.objects[j]);
         if !a.aabb.loosened(eps).intersects(&b.aabb) {
             return None;
         }
         let mut best: Option<ContactPoint> = None;
-        for (sa, pa) in &a.parts {
-            for (sb, pb) in &b.parts {
+        for (sa, pa) in &a.shapes {
+            for (sb, pb) in &b.shapes {
                 if let Some(c) = shape_contact(sa, pa, sb, pb, eps) {
                     if best.is_none_or(|b| c.distance < b.distance) {
                         best = Some(c);
@@ -121,7 +179,27 @@ impl CollisionScene {
         best
     }
 
-    /// Every touching pair `(i, j)` with `i < j`, in order.
+    /// The closest contact between any part of `a` and any part of `b`.
+    pub fn contact(
+        &self,
+        a: &[usize],
+        b: &[usize],
+        params: &ContactParams,
+    ) -> Option<ContactPoint> {
+        let mut best: Option<ContactPoint> = None;
+        for &p in a {
+            for &q in b {
+                if let Some(c) = self.part_contact(p, q, params) {
+                    if best.is_none_or(|b| c.distance < b.distance) {
+                        best = Some(c);
+                    }
+                }
+            }
+        }
+        best
+    }
+
+    /// Every touching pair of parts `(p, q)` with `p < q` from different objects, in order.
     pub fn touching_pairs(&self, params: &ContactParams) -> Arc<Vec<(usize, usize)>> {
         if *params == ContactParams::default() {
             self.default_pairs
@@ -135,17 +213,17 @@ impl CollisionScene {
     fn compute_pairs(&self, params: &ContactParams) -> Vec<(usize, usize)> {
         let eps = params.distance as f32;
         // Sweep along x over bounds loosened by the contact distance.
-        let mut order: Vec<usize> = (0..self.objects.len()).collect();
-        let lo = |i: usize| self.objects[i].aabb.mins.x - eps;
+        let mut order: Vec<usize> = (0..self.parts.len()).collect();
+        let lo = |i: usize| self.parts[i].aabb.mins.x - eps;
         order.sort_by(|&a, &b| lo(a).total_cmp(&lo(b)));
         let mut pairs = Vec::new();
         for (k, &i) in order.iter().enumerate() {
-            let hi = self.objects[i].aabb.maxs.x + eps;
+            let hi = self.parts[i].aabb.maxs.x + eps;
             for &j in &order[k + 1..] {
                 if lo(j) > hi {
                     break;
                 }
-                if self.contact(i, j, params).is_some() {
+                if self.part_contact(i, j, params).is_some() {
                     pairs.push((i.min(j), i.max(j)));
                 }
             }
@@ -154,22 +232,24 @@ impl CollisionScene {
         pairs
     }
 
-    /// Objects touching object `i`, in world order.
-    pub fn touching(&self, i: usize, params: &ContactParams) -> Vec<usize> {
+    /// Parts of other objects touching any of `parts`, sorted.
+    pub fn touching(&self, parts: &[usize], params: &ContactParams) -> Vec<usize> {
         let pairs = self.touching_pairs(params);
         let mut out: Vec<usize> = pairs
             .iter()
             .filter_map(|&(a, b)| {
-                if a == i {
+                if parts.contains(&a) {
                     Some(b)
-                } else if b == i {
+                } else if parts.contains(&b) {
                     Some(a)
                 } else {
                     None
                 }
             })
+            .filter(|q| !parts.contains(q))
             .collect();
         out.sort_unstable();
+        out.dedup();
         out
     }
 }

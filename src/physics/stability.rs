@@ -169,35 +169,39 @@ pub fn simulate(
 ) -> SimulationReport {
     let scene = CollisionScene::of(world);
     let objects: Vec<_> = world.objects().collect();
-    let n = objects.len();
+    let np = scene.len();
 
-    // Grow the island through dynamic objects.
+    // Grow the island over parts, through dynamic ones.
     let pairs = scene.touching_pairs(&params.contact);
-    let mut adjacency: Vec<Vec<usize>> = vec![Vec::new(); n];
+    let mut adjacency: Vec<Vec<usize>> = vec![Vec::new(); np];
     for &(a, b) in pairs.iter() {
         adjacency[a].push(b);
         adjacency[b].push(a);
     }
-    let mut in_island = vec![false; n];
+    let mut in_island = vec![false; np];
     let mut queue: VecDeque<usize> = VecDeque::new();
     for &w in watch {
-        if objects[w].is_dynamic() && !in_island[w] {
-            in_island[w] = true;
-            queue.push_back(w);
-        }
-    }
-    while let Some(i) = queue.pop_front() {
-        for &j in &adjacency[i] {
-            if !in_island[j] {
-                in_island[j] = true;
-                if objects[j].is_dynamic() {
-                    queue.push_back(j);
+        if objects[w].is_dynamic() {
+            for p in scene.object_parts(w) {
+                if !in_island[p] {
+                    in_island[p] = true;
+                    queue.push_back(p);
                 }
             }
         }
     }
-    let dynamic: Vec<usize> = (0..n)
-        .filter(|&i| in_island[i] && objects[i].is_dynamic())
+    while let Some(p) = queue.pop_front() {
+        for &q in &adjacency[p] {
+            if !in_island[q] {
+                in_island[q] = true;
+                if scene.part_dynamic(q) {
+                    queue.push_back(q);
+                }
+            }
+        }
+    }
+    let dynamic: Vec<usize> = (0..np)
+        .filter(|&p| in_island[p] && scene.part_dynamic(p))
         .collect();
     if dynamic.is_empty() {
         return SimulationReport {
@@ -207,20 +211,20 @@ pub fn simulate(
             fixed: 0,
         };
     }
-    // Fixed colliders: statics of the island plus everything near a dynamic island body.
+    // Fixed colliders: static parts of the island plus every part near a dynamic one.
     let margin = params.neighbourhood as f32;
-    let fixed: Vec<usize> = (0..n)
-        .filter(|&i| {
-            (in_island[i] && !objects[i].is_dynamic())
-                || (!in_island[i]
+    let fixed: Vec<usize> = (0..np)
+        .filter(|&p| {
+            (in_island[p] && !scene.part_dynamic(p))
+                || (!in_island[p]
                     && dynamic.iter().any(|&d| {
                         use parry3d::bounding_volume::BoundingVolume;
-                        scene.aabb(d).loosened(margin).intersects(&scene.aabb(i))
+                        scene.aabb(d).loosened(margin).intersects(&scene.aabb(p))
                     }))
         })
         .collect();
 
-    let lift = stack_levels(&scene, &dynamic, &adjacency, &objects);
+    let lift = stack_levels(&scene, &dynamic, &adjacency);
 
     let mut phys = PhysicsWorld::new();
     phys.gravity = {
@@ -231,20 +235,23 @@ pub fn simulate(
         dt: params.dt as f32,
         ..IntegrationParameters::default()
     };
+    // Dynamic parts are whole rigid objects.
     let mut handles: Vec<(usize, RigidBodyHandle)> = Vec::with_capacity(dynamic.len());
-    for (k, &i) in dynamic.iter().enumerate() {
+    for (k, &p) in dynamic.iter().enumerate() {
+        let i = scene.part_object(p);
         let o = objects[i];
+        let shapes = o.rigid_shapes().expect("dynamic objects are rigid");
         let mut pose = to_parry_pose(o.pose());
         pose.translation.z += (params.placement_gap * lift[k] as f64) as f32;
         let mut body = RigidBodyBuilder::dynamic().pose(pose).build();
         body.activation_mut().time_until_sleep = params.time_until_sleep as f32;
         let h = phys.insert_body(body);
-        let total: f64 = o.shapes().iter().map(|s| s.volume()).sum();
-        for s in o.shapes().iter() {
+        let total: f64 = shapes.iter().map(|s| s.volume()).sum();
+        for s in shapes.iter() {
             let share = if total > 0.0 {
                 s.volume() / total
             } else {
-                1.0 / o.shapes().len() as f64
+                1.0 / shapes.len() as f64
             };
             let c = ColliderBuilder::new(s.collider().clone())
                 .position(*s.collider_local())
@@ -255,28 +262,26 @@ pub fn simulate(
         }
         handles.push((i, h));
     }
-    for &i in &fixed {
-        let o = objects[i];
-        let h = phys.insert_body(RigidBodyBuilder::fixed().pose(to_parry_pose(o.pose())));
-        for s in o.shapes().iter() {
-            let c = ColliderBuilder::new(s.collider().clone())
-                .position(*s.collider_local())
-                .friction(o.friction() as f32)
+    // Fixed parts: their shapes placed in the world on one fixed body.
+    let ground = phys.insert_body(RigidBodyBuilder::fixed());
+    for &p in &fixed {
+        let friction = objects[scene.part_object(p)].friction() as f32;
+        for (shape, at) in &scene.parts[p].shapes {
+            let c = ColliderBuilder::new(shape.clone())
+                .position(*at)
+                .friction(friction)
                 .restitution(0.0);
-            phys.insert_collider(c, Some(h));
+            phys.insert_collider(c, Some(ground));
         }
     }
 
-    let is_watched: Vec<bool> = {
-        let mut v = vec![false; n];
-        for &w in watch {
-            v[w] = true;
-        }
-        v
-    };
-    let mut motions: Vec<ObjectMotion> = dynamic
+    let mut is_watched = vec![false; objects.len()];
+    for &w in watch {
+        is_watched[w] = true;
+    }
+    let mut motions: Vec<ObjectMotion> = handles
         .iter()
-        .map(|&i| ObjectMotion {
+        .map(|&(i, _)| ObjectMotion {
             object: i,
             translation: 0.0,
             rotation: 0.0,
@@ -284,7 +289,7 @@ pub fn simulate(
             moved_at: None,
         })
         .collect();
-    let start: Vec<_> = dynamic.iter().map(|&i| *objects[i].pose()).collect();
+    let start: Vec<_> = handles.iter().map(|&(i, _)| *objects[i].pose()).collect();
     let max_steps = (params.duration / params.dt).round().max(1.0) as usize;
     let mut steps = 0;
     while steps < max_steps {
@@ -321,6 +326,7 @@ pub fn simulate(
             break;
         }
     }
+    motions.sort_by_key(|m| m.object);
     SimulationReport {
         motions,
         steps,
@@ -329,32 +335,24 @@ pub fn simulate(
     }
 }
 
-/// Stack level of each dynamic island object (same order as `dynamic`): 1 for an object on
-/// a static support, one more than its highest dynamic support otherwise. An object
-/// supports another when they touch and its base is lower.
-fn stack_levels(
-    scene: &CollisionScene,
-    dynamic: &[usize],
-    adjacency: &[Vec<usize>],
-    objects: &[&std::sync::Arc<crate::world::Object>],
-) -> Vec<u32> {
-    let n = objects.len();
-    let mut level: Vec<Option<u32>> = vec![None; n];
-    for i in 0..n {
-        if !objects[i].is_dynamic() {
-            level[i] = Some(0);
-        }
-    }
+/// Stack level of each dynamic island part (same order as `dynamic`): 1 on a static
+/// support, one more than its highest dynamic support otherwise. A part supports another
+/// when they touch and its base is lower.
+fn stack_levels(scene: &CollisionScene, dynamic: &[usize], adjacency: &[Vec<usize>]) -> Vec<u32> {
+    let n = scene.len();
+    let mut level: Vec<Option<u32>> = (0..n)
+        .map(|p| (!scene.part_dynamic(p)).then_some(0))
+        .collect();
     let mut order: Vec<usize> = dynamic.to_vec();
     order.sort_by(|&a, &b| scene.aabb(a).mins.z.total_cmp(&scene.aabb(b).mins.z));
-    for &i in &order {
-        let base = scene.aabb(i).mins.z;
-        let below = adjacency[i]
+    for &p in &order {
+        let base = scene.aabb(p).mins.z;
+        let below = adjacency[p]
             .iter()
-            .filter(|&&j| scene.aabb(j).mins.z < base)
-            .filter_map(|&j| level[j])
+            .filter(|&&q| scene.aabb(q).mins.z < base)
+            .filter_map(|&q| level[q])
             .max();
-        level[i] = Some(below.map_or(1, |l| l + 1));
+        level[p] = Some(below.map_or(1, |l| l + 1));
     }
-    dynamic.iter().map(|&i| level[i].unwrap_or(1)).collect()
+    dynamic.iter().map(|&p| level[p].unwrap_or(1)).collect()
 }

@@ -1,16 +1,12 @@
-//! `contact(W, O1, O2)` in the paper's three modes.
+//! `contact(W, O1, O2)` in the paper's three modes. Objects and links are named alike
+//! (see `world::Entity`); parts of one object never touch each other.
 
 use super::PredicateError;
 use crate::physics::{CollisionScene, ContactParams, ContactPoint};
-use crate::world::World;
+use crate::world::{Entity, World};
 
-fn index(w: &World, name: &str) -> Result<usize, PredicateError> {
-    w.index_of(name)
-        .ok_or_else(|| PredicateError::World(w.unknown(name)))
-}
-
-/// Both objects given: do `a` and `b` touch (within `params.distance`)? An object does not
-/// touch itself.
+/// Both given: do `a` and `b` touch (within `params.distance`)? An object does not touch
+/// itself or its own links.
 pub fn contact(
     w: &World,
     a: &str,
@@ -27,28 +23,38 @@ pub fn contact_point(
     b: &str,
     params: &ContactParams,
 ) -> Result<Option<ContactPoint>, PredicateError> {
-    let (i, j) = (index(w, a)?, index(w, b)?);
-    Ok(CollisionScene::of(w).contact(i, j, params))
+    let (ea, eb) = (w.resolve(a)?, w.resolve(b)?);
+    let scene = CollisionScene::of(w);
+    Ok(scene.contact(&scene.entity_parts(ea), &scene.entity_parts(eb), params))
 }
 
-/// One object given: every object touching `a`, in world order.
+/// One given: everything touching `a` (objects, or links of articulated objects), in world
+/// order.
 pub fn contacts(w: &World, a: &str, params: &ContactParams) -> Result<Vec<String>, PredicateError> {
-    let i = index(w, a)?;
-    let names = w.names();
-    Ok(CollisionScene::of(w)
-        .touching(i, params)
+    let scene = CollisionScene::of(w);
+    let parts = scene.entity_parts(w.resolve(a)?);
+    let mut entities: Vec<Entity> = scene
+        .touching(&parts, params)
         .into_iter()
-        .map(|j| names[j].clone())
-        .collect())
+        .map(|p| scene.part_entity(p))
+        .collect();
+    entities.sort();
+    entities.dedup();
+    Ok(entities.into_iter().map(|e| w.entity_name(e)).collect())
 }
 
-/// No object given: every touching pair, each once, the earlier-asserted object first,
-/// sorted in world order.
+/// None given: every touching pair of different objects (or their links), each once, the
+/// earlier one first, in world order.
 pub fn contact_pairs(w: &World, params: &ContactParams) -> Vec<(String, String)> {
-    let names = w.names();
-    CollisionScene::of(w)
+    let scene = CollisionScene::of(w);
+    scene
         .touching_pairs(params)
         .iter()
-        .map(|&(i, j)| (names[i].clone(), names[j].clone()))
+        .map(|&(p, q)| {
+            (
+                w.entity_name(scene.part_entity(p)),
+                w.entity_name(scene.part_entity(q)),
+            )
+        })
         .collect()
 }

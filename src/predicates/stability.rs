@@ -2,16 +2,19 @@
 
 use super::PredicateError;
 use crate::physics::{simulate, SimulationReport, StabilityParams, StopWhen};
-use crate::world::World;
+use crate::world::{Entity, World};
 
 fn checked(params: &StabilityParams) -> Result<(), PredicateError> {
     params.validate().map_err(PredicateError::BadParameter)
 }
 
 /// Is object `o` stable: does it stay within the thresholds over the horizon? Static objects
-/// are always stable.
+/// and links of articulated objects are always stable.
 pub fn stable(w: &World, o: &str, params: &StabilityParams) -> Result<bool, PredicateError> {
-    let i = w.index_of(o).ok_or_else(|| w.unknown(o))?;
+    let i = match w.resolve(o)? {
+        Entity::Object(i) => i,
+        Entity::Link(..) => return Ok(true),
+    };
     checked(params)?;
     if !w.objects().nth(i).is_some_and(|obj| obj.is_dynamic()) {
         return Ok(true);
@@ -27,7 +30,7 @@ pub fn stability_report(
     o: &str,
     params: &StabilityParams,
 ) -> Result<SimulationReport, PredicateError> {
-    let i = w.index_of(o).ok_or_else(|| w.unknown(o))?;
+    let i = w.resolve(o)?.object();
     checked(params)?;
     Ok(simulate(w, &[i], params, StopWhen::AllDecided))
 }

@@ -11,7 +11,7 @@ use std::collections::HashMap;
 use std::fmt::Write as _;
 use std::sync::{Arc, Mutex};
 
-use super::{Catalog, Object, ObjectType, Physical, Pose, Shape, WorldError};
+use super::{Articulation, Body, Catalog, Object, ObjectType, Pose, Shape, WorldError};
 
 /// Standard gravity, pointing down world z (m/s²).
 pub const GRAVITY: [f64; 3] = [0.0, 0.0, -9.81];
@@ -247,17 +247,32 @@ impl World {
         )
     }
 
-    /// A new world with other physical properties for one object.
-    pub fn with_physical(&self, name: &str, physical: Physical) -> Result<World, WorldError> {
+    /// A new world with an articulated object (a robot or an environment) added, its base
+    /// at `pose`. Fails when the name is taken.
+    pub fn assert_articulated(
+        &self,
+        name: &str,
+        articulation: Articulation,
+        pose: Pose,
+    ) -> Result<World, WorldError> {
+        self.insert(Object::articulated(name, articulation, pose))
+    }
+
+    /// A new world where the articulated object `name` has the articulation `make` returns
+    /// for its current one (new joint values, new arms). Fails, changing nothing, when
+    /// `name` is unknown or rigid, or when `make` fails.
+    pub fn update_articulation(
+        &self,
+        name: &str,
+        make: impl FnOnce(&Articulation) -> Result<Articulation, crate::robot::RobotError>,
+    ) -> Result<World, WorldError> {
         let i = self.index_of(name).ok_or_else(|| self.unknown(name))?;
         let o = &self.data.objects[i];
-        let replaced = Object::new(
-            o.name(),
-            o.type_name(),
-            o.shapes().clone(),
-            *o.pose(),
-            physical,
-        )?;
+        let a = o.articulation().ok_or_else(|| WorldError::NotArticulated {
+            name: name.to_string(),
+            type_name: o.type_name().to_string(),
+        })?;
+        let replaced = o.with_articulation(make(a)?);
         let mut objects = (*self.data.objects).clone();
         objects[i] = Arc::new(replaced);
         Ok(World::from_parts(
@@ -279,7 +294,7 @@ impl World {
                 Ok(b) => {
                     a.type_name() == b.type_name()
                         && a.physical() == b.physical()
-                        && (Arc::ptr_eq(a.shapes(), b.shapes()) || a.shapes() == b.shapes())
+                        && a.body() == b.body()
                         && a.pose().distance(b.pose()) <= tolerance
                         && a.pose().angle_to(b.pose()) <= tolerance
                 }
@@ -323,13 +338,33 @@ impl World {
                 bits(p.friction),
                 p.motion.as_str()
             );
-            for sh in o.shapes().iter() {
-                let _ = writeln!(
-                    s,
-                    "  shape {} at {}",
-                    sh.geometry().describe(),
-                    pose_bits(sh.local_pose())
-                );
+            match o.body() {
+                Body::Rigid(shapes) => {
+                    for sh in shapes.iter() {
+                        let _ = writeln!(
+                            s,
+                            "  shape {} at {}",
+                            sh.geometry().describe(),
+                            pose_bits(sh.local_pose())
+                        );
+                    }
+                }
+                Body::Articulated(a) => {
+                    let _ = writeln!(
+                        s,
+                        "  model {} from {:?} joints {}",
+                        a.model().name(),
+                        a.model().source(),
+                        a.state()
+                            .iter()
+                            .map(|v| bits(*v))
+                            .collect::<Vec<_>>()
+                            .join(" ")
+                    );
+                    for arm in a.arms() {
+                        let _ = writeln!(s, "  arm {:?}", arm);
+                    }
+                }
             }
         }
         for t in self.catalog().types() {

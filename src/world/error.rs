@@ -38,6 +38,25 @@ pub enum WorldError {
     /// that moves).
     #[error("bad shape: {0}")]
     BadShape(String),
+    /// A robot operation on an object that is not articulated.
+    #[error("`{name}` is a `{type_name}`, not a robot or an articulated model")]
+    NotArticulated {
+        /// The object.
+        name: String,
+        /// Its type.
+        type_name: String,
+    },
+    /// A link name that fits several articulated objects.
+    #[error("`{name}` is a link of several objects; say which: {}", choices.join(", "))]
+    AmbiguousLink {
+        /// The bare link name.
+        name: String,
+        /// Qualified names that match.
+        choices: Vec<String>,
+    },
+    /// An error of a robot model (URDF, joint values, arms).
+    #[error(transparent)]
+    Robot(#[from] crate::robot::RobotError),
     /// A physical property out of range (mass, friction, ...).
     #[error("bad {property}: {value}; {accepted}")]
     BadProperty {

@@ -2,17 +2,21 @@
 //!
 //! Units are metres, radians, kilograms; frames are right-handed with z up.
 
+mod articulation;
 mod catalog;
 mod database;
+mod entity;
 mod error;
 mod kitchen;
 mod object;
 
+pub use articulation::Articulation;
 pub use catalog::{Catalog, ObjectType};
 pub use database::{ObjectOptions, World, GRAVITY};
+pub use entity::Entity;
 pub use error::WorldError;
 pub use kitchen::kitchen_world;
-pub use object::{Motion, Object, Physical};
+pub use object::{Body, Motion, Object, Part, Physical};
 
 pub use crate::geometry::{
     from_parry_pose, mesh_shape, read_mesh, to_parry_pose, Geometry, GeometryError, MeshData,

@@ -2,7 +2,7 @@
 
 use std::sync::Arc;
 
-use super::{Pose, Shape, WorldError};
+use super::{Articulation, Pose, Shape, WorldError};
 
 /// Whether physics may move an object.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -57,24 +57,46 @@ impl Physical {
     }
 }
 
-/// An object in a world. Immutable; worlds share objects through `Arc`.
+/// What an object is made of.
 #[derive(Clone, Debug)]
+pub enum Body {
+    /// One rigid body: shapes in the object frame.
+    Rigid(Arc<[Shape]>),
+    /// A robot or an environment: links on joints. Always static in physics: the model is
+    /// fixed to the world and its joints hold their values.
+    Articulated(Arc<Articulation>),
+}
+
+impl PartialEq for Body {
+    fn eq(&self, other: &Self) -> bool {
+        match (self, other) {
+            (Body::Rigid(a), Body::Rigid(b)) => Arc::ptr_eq(a, b) || a == b,
+            (Body::Articulated(a), Body::Articulated(b)) => Arc::ptr_eq(a, b) || a == b,
+            _ => false,
+        }
+    }
+}
+
+/// A piece of an object that collides: the whole of a rigid object, or one link with
+/// collision shapes.
+#[derive(Clone, Copy, Debug)]
+pub struct Part<'a> {
+    /// The link's index in the model, or `None` for a rigid object.
+    pub link: Option<usize>,
+    /// Pose of the part's frame in the world.
+    pub pose: Pose,
+    /// Its shapes, in the part's frame.
+    pub shapes: &'a [Shape],
+}
+
+/// An object in a world. Immutable; worlds share objects through `Arc`.
+#[derive(Clone, Debug, PartialEq)]
 pub struct Object {
     name: Arc<str>,
     type_name: Arc<str>,
-    shapes: Arc<[Shape]>,
+    body: Body,
     pose: Pose,
     physical: Physical,
-}
-
-impl PartialEq for Object {
-    fn eq(&self, other: &Self) -> bool {
-        self.name == other.name
-            && self.type_name == other.type_name
-            && self.pose == other.pose
-            && self.physical == other.physical
-            && (Arc::ptr_eq(&self.shapes, &other.shapes) || self.shapes == other.shapes)
-    }
 }
 
 impl Object {
@@ -110,10 +132,79 @@ impl Object {
         Ok(Object {
             name: name.into(),
             type_name: type_name.into(),
-            shapes,
+            body: Body::Rigid(shapes),
             pose,
             physical,
         })
+    }
+
+    /// An articulated object (a robot, a kitchen) with its base at `pose`. Its type is the
+    /// model's name; it is static.
+    pub fn articulated(name: &str, articulation: Articulation, pose: Pose) -> Object {
+        let physical = Physical {
+            mass: articulation.mass(),
+            friction: 0.5,
+            motion: Motion::Static,
+        };
+        Object {
+            name: name.into(),
+            type_name: articulation.model().name().into(),
+            body: Body::Articulated(Arc::new(articulation)),
+            pose,
+            physical,
+        }
+    }
+
+    /// What the object is made of.
+    pub fn body(&self) -> &Body {
+        &self.body
+    }
+
+    /// The articulation of a robot or environment, `None` for a rigid object.
+    pub fn articulation(&self) -> Option<&Arc<Articulation>> {
+        match &self.body {
+            Body::Articulated(a) => Some(a),
+            Body::Rigid(_) => None,
+        }
+    }
+
+    /// The same object with another articulation (a new joint state or arm set).
+    pub fn with_articulation(&self, articulation: Articulation) -> Object {
+        Object {
+            body: Body::Articulated(Arc::new(articulation)),
+            ..self.clone()
+        }
+    }
+
+    /// The pieces that collide, in order: the object itself when rigid, else each link with
+    /// collision shapes, in the model's link order.
+    pub fn parts(&self) -> Vec<Part<'_>> {
+        match &self.body {
+            Body::Rigid(shapes) => vec![Part {
+                link: None,
+                pose: self.pose,
+                shapes,
+            }],
+            Body::Articulated(a) => a
+                .model()
+                .links()
+                .iter()
+                .enumerate()
+                .filter(|(_, l)| !l.collision.is_empty())
+                .map(|(i, l)| Part {
+                    link: Some(i),
+                    pose: self.pose.compose(&a.link_poses()[i]),
+                    shapes: &l.collision,
+                })
+                .collect(),
+        }
+    }
+
+    /// World pose of link `link` of an articulated object.
+    pub fn link_pose(&self, link: usize) -> Option<Pose> {
+        self.articulation()
+            .and_then(|a| a.link_poses().get(link))
+            .map(|p| self.pose.compose(p))
     }
 
     /// The object's unique name.
@@ -126,9 +217,13 @@ impl Object {
         &self.type_name
     }
 
-    /// Its collision shapes, in the object frame.
-    pub fn shapes(&self) -> &Arc<[Shape]> {
-        &self.shapes
+    /// The collision shapes of a rigid object, in the object frame (`None` when
+    /// articulated: see [`Object::parts`]).
+    pub fn rigid_shapes(&self) -> Option<&Arc<[Shape]>> {
+        match &self.body {
+            Body::Rigid(s) => Some(s),
+            Body::Articulated(_) => None,
+        }
     }
 
     /// Pose of the object's origin in the world frame. For catalog objects the origin is the
@@ -175,16 +270,25 @@ impl Object {
         self.aabb_at(&self.pose)
     }
 
-    /// World-frame axis-aligned bounds if the object stood at `pose`.
+    /// World-frame axis-aligned bounds if the object stood at `pose`. An articulated
+    /// object without collision shapes has the point bounds of its pose.
     pub fn aabb_at(&self, pose: &Pose) -> ([f64; 3], [f64; 3]) {
+        let moved = self.at_pose(*pose);
+        let parts = moved.parts();
         let mut lo = [f64::INFINITY; 3];
         let mut hi = [f64::NEG_INFINITY; 3];
-        for s in self.shapes.iter() {
-            let (a, b) = s.aabb(pose);
-            for i in 0..3 {
-                lo[i] = lo[i].min(a[i]);
-                hi[i] = hi[i].max(b[i]);
+        for part in &parts {
+            for s in part.shapes {
+                let (a, b) = s.aabb(&part.pose);
+                for i in 0..3 {
+                    lo[i] = lo[i].min(a[i]);
+                    hi[i] = hi[i].max(b[i]);
+                }
             }
+        }
+        if lo[0] > hi[0] {
+            let p = pose.xyz();
+            return (p, p);
         }
         (lo, hi)
     }

@@ -1,0 +1,148 @@
+//! Articulated objects: a robot or an environment model with a joint state.
+//!
+//! An [`Articulation`] is part of a world value: the shared, immutable [`Model`], the value
+//! of every joint, the pose of every link in the object's frame (forward kinematics, done
+//! once when the state is set) and the arms used for reaching. Changing a joint makes a new
+//! articulation, and so a new world.
+
+use std::sync::Arc;
+
+use crate::geometry::Pose;
+use crate::robot::{discover_arms, Arm, Model, RobotError};
+
+/// A model, its joint state and what follows from it.
+#[derive(Clone, Debug)]
+pub struct Articulation {
+    model: Arc<Model>,
+    state: Vec<f64>,
+    link_poses: Vec<Pose>,
+    arms: Vec<Arm>,
+}
+
+impl PartialEq for Articulation {
+    fn eq(&self, other: &Self) -> bool {
+        (Arc::ptr_eq(&self.model, &other.model) || self.model == other.model)
+            && self.state == other.state
+            && self.arms == other.arms
+    }
+}
+
+impl Articulation {
+    /// The model at its zero state (every joint at 0 or the nearest limit), with the arms
+    /// discovered from its tool frames.
+    pub fn new(model: Arc<Model>) -> Articulation {
+        let state = model.zero_state();
+        let link_poses = model.link_poses(&state);
+        let arms = discover_arms(&model);
+        Articulation {
+            model,
+            state,
+            link_poses,
+            arms,
+        }
+    }
+
+    /// The model.
+    pub fn model(&self) -> &Arc<Model> {
+        &self.model
+    }
+
+    /// Value of every joint, by joint index (mimic joints resolved, fixed joints 0).
+    pub fn state(&self) -> &[f64] {
+        &self.state
+    }
+
+    /// Pose of each link in the object's frame.
+    pub fn link_poses(&self) -> &[Pose] {
+        &self.link_poses
+    }
+
+    /// The arms used for reaching and blocking.
+    pub fn arms(&self) -> &[Arm] {
+        &self.arms
+    }
+
+    /// The arm called `name`, or an error listing the arms.
+    pub fn arm(&self, name: &str) -> Result<&Arm, RobotError> {
+        self.arms.iter().find(|a| a.name == name).ok_or_else(|| {
+            let known: Vec<&str> = self.arms.iter().map(|a| a.name.as_str()).collect();
+            RobotError::BadRequest(format!(
+                "robot `{}` has no arm `{name}`; arms: {}",
+                self.model.name(),
+                if known.is_empty() {
+                    "(none: configure one with set-robot-arm)".to_string()
+                } else {
+                    known.join(", ")
+                }
+            ))
+        })
+    }
+
+    /// The value of the free joint called `name`.
+    pub fn joint_value(&self, name: &str) -> Result<f64, RobotError> {
+        Ok(self.state[self.model.joint(name)?])
+    }
+
+    /// A new articulation with some joints set by name. Every value is checked (finite,
+    /// within limits, not a mimic joint) before anything changes.
+    pub fn with_joints(&self, values: &[(&str, f64)]) -> Result<Articulation, RobotError> {
+        let mut state = self.state.clone();
+        for (name, v) in values {
+            let k = self.model.joint(name)?;
+            self.model.check_value(k, *v)?;
+            state[k] = *v;
+        }
+        self.with_state(state)
+    }
+
+    /// A new articulation with the whole state (one value per joint; mimic and fixed
+    /// joints are recomputed).
+    pub fn with_state(&self, mut state: Vec<f64>) -> Result<Articulation, RobotError> {
+        if state.len() != self.state.len() {
+            return Err(RobotError::BadRequest(format!(
+                "a joint state of {} values for a model with {} joints",
+                state.len(),
+                self.state.len()
+            )));
+        }
+        self.model.resolve_mimics(&mut state);
+        let link_poses = self.model.link_poses(&state);
+        Ok(Articulation {
+            model: self.model.clone(),
+            state,
+            link_poses,
+            arms: self.arms.clone(),
+        })
+    }
+
+    /// A new articulation whose arm `arm.name` is replaced (or added).
+    pub fn with_arm(&self, arm: Arm) -> Articulation {
+        let mut arms: Vec<Arm> = self
+            .arms
+            .iter()
+            .filter(|a| a.name != arm.name)
+            .cloned()
+            .collect();
+        arms.push(arm);
+        arms.sort_by(|a, b| a.name.cmp(&b.name));
+        Articulation {
+            arms,
+            ..self.clone()
+        }
+    }
+
+    /// Total mass of the links that give one, kilograms (1 when none does).
+    pub fn mass(&self) -> f64 {
+        let m: f64 = self
+            .model
+            .links()
+            .iter()
+            .filter_map(|l| l.inertial.map(|i| i.mass))
+            .sum();
+        if m > 0.0 {
+            m
+        } else {
+            1.0
+        }
+    }
+}
