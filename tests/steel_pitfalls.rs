@@ -69,7 +69,7 @@ fn host_panics_become_errors_and_the_session_survives() {
     let e = s.eval("(assert! #f)").unwrap_err();
     assert_eq!(e.kind, EvalErrorKind::Panic, "{}", e.report);
     assert_eq!(eval(&mut s, "(+ 1 2)"), "3");
-    assert_eq!(eval(&mut s, "(length (object-names w))"), "10");
+    assert_eq!(eval(&mut s, "(length (object-names w))"), "11");
     // A handler that re-raises inside another handler.
     let nested = s.eval(
         "(with-handler (lambda (e) 'outer)

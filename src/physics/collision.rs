@@ -232,6 +232,43 @@ impl CollisionScene {
         pairs
     }
 
+    /// Parts touching any of `shapes` (placed in the world), except those `skip` rejects,
+    /// sorted. For shapes that are not in the scene, such as a robot arm at a candidate
+    /// configuration.
+    pub fn parts_touching_shapes(
+        &self,
+        shapes: &[(SharedShape, PPose)],
+        skip: impl Fn(usize) -> bool,
+        params: &ContactParams,
+    ) -> Vec<usize> {
+        let eps = params.distance as f32;
+        let boxes: Vec<Aabb> = shapes
+            .iter()
+            .map(|(s, p)| s.compute_aabb(p).loosened(eps))
+            .collect();
+        let mut all = Aabb::new_invalid();
+        for b in &boxes {
+            all.merge(b);
+        }
+        let mut out = Vec::new();
+        for (q, part) in self.parts.iter().enumerate() {
+            if skip(q) || !all.intersects(&part.aabb) {
+                continue;
+            }
+            let hit = shapes.iter().zip(&boxes).any(|((sa, pa), ba)| {
+                ba.intersects(&part.aabb)
+                    && part
+                        .shapes
+                        .iter()
+                        .any(|(sb, pb)| shape_contact(sa, pa, sb, pb, eps).is_some())
+            });
+            if hit {
+                out.push(q);
+            }
+        }
+        out
+    }
+
     /// Parts of other objects touching any of `parts`, sorted.
     pub fn touching(&self, parts: &[usize], params: &ContactParams) -> Vec<usize> {
         let pairs = self.touching_pairs(params);

@@ -3,10 +3,17 @@
 //! They never change the world they are given. Unknown names are errors that list the
 //! known ones.
 
+mod blocking;
 mod contact;
 mod error;
+mod reachability;
 mod stability;
 
+pub use blocking::{blocking, BlockingParams};
 pub use contact::{contact, contact_pairs, contact_point, contacts};
 pub use error::PredicateError;
+pub use reachability::{
+    arm_chain, grasps_of, reach_attempts, reach_pose, reachable, reachable_arms, robot,
+    ReachAttempt, ReachParams,
+};
 pub use stability::{stability_report, stable, stable_objects, world_stable};

@@ -87,6 +87,23 @@ impl Chain {
         Ok(c)
     }
 
+    /// An upper bound on how far the tip can be from the base frame's origin, metres: the
+    /// sum of every joint origin's offset plus the travel of prismatic joints.
+    pub fn max_reach(&self, model: &Model) -> f64 {
+        self.segments
+            .iter()
+            .map(|s| {
+                let j = &model.joints()[s.joint];
+                let [x, y, z] = j.origin.xyz();
+                let travel = match (j.kind, j.limits) {
+                    (JointKind::Prismatic, Some(l)) => l.lower.abs().max(l.upper.abs()),
+                    _ => 0.0,
+                };
+                (x * x + y * y + z * z).sqrt() + travel
+            })
+            .sum()
+    }
+
     /// Number of variables.
     pub fn len(&self) -> usize {
         self.joints.len()

@@ -5,14 +5,18 @@
 //! of a world value (see `world::Articulation`).
 
 mod arm;
+mod builtin;
 mod error;
+mod grasp;
 mod ik;
 mod kinematics;
 mod model;
 mod urdf;
 
 pub use arm::{discover_arms, Arm};
+pub use builtin::{spatula_pr2, PARK, SPATULA_PR2_URDF};
 pub use error::{close_names, RobotError};
+pub use grasp::{grasp_poses, GraspKind, GraspParams};
 pub use ik::{solve as solve_ik, IkParams, IkResult};
 pub use kinematics::Chain;
 pub use model::{joint_motion, Inertial, Joint, JointKind, Limits, Link, Mimic, Model, Visual};

@@ -1,6 +1,7 @@
 //! The default scene: a small kitchen with the objects of the pancake story.
 
-use super::{ObjectOptions, Pose, World};
+use super::{Articulation, ObjectOptions, Pose, World};
+use crate::robot::{spatula_pr2, PARK};
 
 /// The default kitchen (see the README for a map). x points from the room into the counter,
 /// y runs along it, z is up; the floor is at z = 0.
@@ -11,6 +12,8 @@ use super::{ObjectOptions, Pose, World};
 /// - `table` (top at 0.75) at (-0.40, 0.40).
 /// - On the counter: `mondamin` (the pancake-mix bottle), `cup-1`, `bowl-1`, `spatula-1`.
 /// - On the table: `plate-1`.
+/// - `pr2`, spatula's PR2-like robot, at (0.55, 0.60) facing the counter (+x), arms parked,
+///   head tilted down at the counter; it reaches the front half of the counter.
 ///
 /// Every object stands exactly on its support (z = support height) and is stable.
 pub fn kitchen_world() -> World {
@@ -51,5 +54,11 @@ pub fn kitchen_world() -> World {
         "plate-1",
         Pose::from_xyz(-0.40, 0.40, table_top),
     );
-    w
+    let mut joints: Vec<(&str, f64)> = PARK.to_vec();
+    joints.extend([("head_pan_joint", 0.0), ("head_tilt_joint", 0.5)]);
+    let robot = Articulation::new(spatula_pr2())
+        .with_joints(&joints)
+        .expect("the park configuration is within the limits");
+    w.assert_articulated("pr2", robot, Pose::from_xyz(0.55, 0.60, 0.0))
+        .expect("the default kitchen is well formed")
 }

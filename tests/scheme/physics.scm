@@ -13,9 +13,9 @@
   (contacts k 'counter) '(floor stove mondamin cup-1 bowl-1 spatula-1))
 (test "contact-pairs lists each pair once"
   (contact-pairs k)
-  '((floor counter) (floor stove) (floor table) (counter stove) (counter mondamin)
-    (counter cup-1) (counter bowl-1) (counter spatula-1) (stove pancake-maker)
-    (table plate-1)))
+  '((floor counter) (floor stove) (floor table) (floor base_link) (counter stove)
+    (counter mondamin) (counter cup-1) (counter bowl-1) (counter spatula-1)
+    (stove pancake-maker) (table plate-1)))
 (test "a gap of 2 mm is not contact"
   (contact? (assert-pose k 'cup-1 (make-pose 1.3 0.55 0.902)) 'cup-1 'counter) #f)
 (test "a gap of 0.5 mm is contact (within 1 mm)"
@@ -38,7 +38,7 @@
   (stable? (assert-pose k 'cup-1 (make-pose 1.3 0.55 1.2)) 'cup-1) #f)
 (test "stable-objects leaves out what falls"
   (stable-objects (assert-pose k 'cup-1 (make-pose 1.3 0.55 1.2)))
-  '(floor counter stove table pancake-maker mondamin bowl-1 spatula-1 plate-1))
+  '(floor counter stove table pancake-maker mondamin bowl-1 spatula-1 plate-1 pr2))
 (test "world-stable? with a falling cup" (world-stable? (assert-pose k 'cup-1 (make-pose 1.3 0.55 1.2))) #f)
 (test "static objects are stable" (stable? k 'counter) #t)
 (test "stability-report says what moved"

@@ -9,7 +9,7 @@
 
 (test "poseo: bound object" (run* (p) (poseo k 'cup-1 p)) (list (pose k 'cup-1)))
 (test "poseo: which object is at this pose" (run* (o) (poseo k o (pose k 'bowl-1))) '(bowl-1))
-(test "poseo: all objects with poses" (length (run* (o p) (poseo k o p))) 10)
+(test "poseo: all objects with poses" (length (run* (o p) (poseo k o p))) 11)
 
 (test "assert-poseo moves the object in the new world"
   (run* (p) (fresh (w2) (assert-poseo k 'cup-1 (make-pose 1.5 0.6 0.9) w2) (poseo w2 'cup-1 p)))
@@ -32,7 +32,7 @@
 (test "contacto: one bound" (run* (q) (contacto k 'table q)) '(floor plate-1))
 (test "contacto: the other bound" (run* (q) (contacto k q 'table)) '(floor plate-1))
 (test "contacto: none bound gives every ordered pair"
-  (length (run* (a b) (contacto k a b))) 20)
+  (length (run* (a b) (contacto k a b))) 22)
 (test "contacto: ordered pairs come both ways"
   (run* (a) (contacto k a 'plate-1)) '(table))
 (test "contacto: the same variable twice" (run* (a) (contacto k a a)) '())

@@ -43,7 +43,7 @@
   (string? (object-type-info w0 'bottle)) #t)
 (test "kitchen-world objects"
   (object-names (kitchen-world))
-  '(floor counter stove table pancake-maker mondamin cup-1 bowl-1 spatula-1 plate-1))
+  '(floor counter stove table pancake-maker mondamin cup-1 bowl-1 spatula-1 plate-1 pr2))
 (test "current-world starts as the kitchen" (object-names (current-world)) (object-names (kitchen-world)))
 (test "set-current-world!"
   (begin (set-current-world! w2) (object-names (current-world)))

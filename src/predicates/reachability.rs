@@ -1,0 +1,214 @@
+//! `reachable(W, R, O)` and `reachable(W, R, O, S)` (paper III-C): can an arm of robot R
+//! take object O with the side or the top grasp? Approximate, as in the paper: IK only, no
+//! collisions (see `blocking` for those).
+
+use super::PredicateError;
+use crate::geometry::Pose;
+use crate::robot::{grasp_poses, solve_ik, Arm, Chain, GraspKind, GraspParams, IkParams, IkResult};
+use crate::world::{Articulation, Object, World};
+
+/// Parameters of reaching. Defaults in brackets.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ReachParams {
+    /// The IK solver.
+    pub ik: IkParams,
+    /// The grasps.
+    pub grasp: GraspParams,
+    /// Let the joint above each arm's base move too (the PR2's torso) [false].
+    pub include_torso: bool,
+}
+
+/// One reaching attempt: an arm, a grasp and what IK found.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ReachAttempt {
+    /// The arm's name.
+    pub arm: String,
+    /// The grasp (`None` for a plain pose target).
+    pub grasp: Option<GraspKind>,
+    /// The joints IK moved, base first.
+    pub joints: Vec<usize>,
+    /// What IK found.
+    pub result: IkResult,
+}
+
+/// The robot called `name`: its index, object and articulation.
+pub fn robot<'w>(
+    w: &'w World,
+    name: &str,
+) -> Result<(usize, &'w Object, &'w Articulation), PredicateError> {
+    let i = w.index_of(name).ok_or_else(|| w.unknown(name))?;
+    let o = w.object(name)?;
+    let a = o.articulation().ok_or_else(|| {
+        PredicateError::World(crate::world::WorldError::NotArticulated {
+            name: name.to_string(),
+            type_name: o.type_name().to_string(),
+        })
+    })?;
+    Ok((i, o, a))
+}
+
+/// The chain IK moves for `arm`, and the world pose of its base.
+pub fn arm_chain(
+    robot: &Object,
+    a: &Articulation,
+    arm: &Arm,
+    include_torso: bool,
+) -> Result<(Chain, Pose), PredicateError> {
+    let model = a.model();
+    let mut chain = arm.chain(model);
+    if include_torso {
+        chain = chain
+            .with_joint_above(model)
+            .map_err(|e| PredicateError::World(e.into()))?;
+    }
+    let base = robot.pose().compose(&a.link_poses()[chain.base]);
+    Ok((chain, base))
+}
+
+/// IK for `arm` of `robot` to put its tool frame at `target` (world frame).
+pub fn reach_pose(
+    w: &World,
+    robot_name: &str,
+    arm: &str,
+    target: &Pose,
+    params: &ReachParams,
+) -> Result<ReachAttempt, PredicateError> {
+    let (_, o, a) = robot(w, robot_name)?;
+    let arm = a
+        .arm(arm)
+        .map_err(|e| PredicateError::World(e.into()))?
+        .clone();
+    attempt(o, a, &arm, None, target, params, params.ik.seed)
+}
+
+fn attempt(
+    o: &Object,
+    a: &Articulation,
+    arm: &Arm,
+    grasp: Option<GraspKind>,
+    target: &Pose,
+    params: &ReachParams,
+    seed: u64,
+) -> Result<ReachAttempt, PredicateError> {
+    let model = a.model();
+    let (chain, base) = arm_chain(o, a, arm, params.include_torso)?;
+    let start: Vec<f64> = chain.joints.iter().map(|&k| a.state()[k]).collect();
+    // Out of reach whatever the joints: no need to iterate.
+    if base.distance(target) > chain.max_reach(model) + params.ik.position_tolerance {
+        let tip = chain.tip_pose(model, &base, &start, a.state());
+        return Ok(ReachAttempt {
+            arm: arm.name.clone(),
+            grasp,
+            joints: chain.joints.clone(),
+            result: IkResult {
+                q: start,
+                position_error: tip.distance(target),
+                orientation_error: tip.angle_to(target),
+                success: false,
+                attempt: 0,
+                iterations: 0,
+            },
+        });
+    }
+    let ik = IkParams { seed, ..params.ik };
+    let result = solve_ik(model, &chain, &base, target, a.state(), &start, &ik)
+        .map_err(|e| PredicateError::World(e.into()))?;
+    Ok(ReachAttempt {
+        arm: arm.name.clone(),
+        grasp,
+        joints: chain.joints.clone(),
+        result,
+    })
+}
+
+/// The grasp poses (grasp, pre-grasp) of `object` for `robot`.
+pub fn grasps_of(
+    w: &World,
+    robot_name: &str,
+    object: &str,
+    params: &GraspParams,
+) -> Result<Vec<(GraspKind, Pose, Pose)>, PredicateError> {
+    params.validate().map_err(PredicateError::BadParameter)?;
+    let (_, o, _) = robot(w, robot_name)?;
+    let target = w.resolve(object)?;
+    let bounds = w.entity_aabb(target);
+    Ok(GraspKind::ALL
+        .iter()
+        .map(|&g| {
+            let (grasp, pre) = grasp_poses(g, bounds, o.pose().xyz(), params);
+            (g, grasp, pre)
+        })
+        .collect())
+}
+
+/// Every attempt to reach `object` with each arm (or just `arm`) and each grasp, in order
+/// (arms by name, side before top). With `stop_at_first`, stops after the first success.
+pub fn reach_attempts(
+    w: &World,
+    robot_name: &str,
+    object: &str,
+    arm: Option<&str>,
+    params: &ReachParams,
+    stop_at_first: bool,
+) -> Result<Vec<ReachAttempt>, PredicateError> {
+    let (_, o, a) = robot(w, robot_name)?;
+    let arms: Vec<Arm> = match arm {
+        Some(name) => vec![a
+            .arm(name)
+            .map_err(|e| PredicateError::World(e.into()))?
+            .clone()],
+        None => a.arms().to_vec(),
+    };
+    if arms.is_empty() {
+        return Err(PredicateError::BadParameter(format!(
+            "robot `{robot_name}` has no arms; configure one with set-robot-arm"
+        )));
+    }
+    let grasps = grasps_of(w, robot_name, object, &params.grasp)?;
+    let mut out = Vec::new();
+    for arm in &arms {
+        for (g, grasp, pre) in &grasps {
+            let mut at = attempt(o, a, arm, Some(*g), grasp, params, params.ik.seed)?;
+            if at.result.success && params.grasp.check_pre_grasp {
+                let p = attempt(o, a, arm, Some(*g), pre, params, params.ik.seed)?;
+                at.result.success = p.result.success;
+            }
+            let success = at.result.success;
+            out.push(at);
+            if success && stop_at_first {
+                return Ok(out);
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// Can any arm of `robot` (or `arm`) take `object` with either grasp?
+pub fn reachable(
+    w: &World,
+    robot_name: &str,
+    object: &str,
+    arm: Option<&str>,
+    params: &ReachParams,
+) -> Result<bool, PredicateError> {
+    Ok(reach_attempts(w, robot_name, object, arm, params, true)?
+        .iter()
+        .any(|a| a.result.success))
+}
+
+/// The arms that can take `object`, by name.
+pub fn reachable_arms(
+    w: &World,
+    robot_name: &str,
+    object: &str,
+    params: &ReachParams,
+) -> Result<Vec<String>, PredicateError> {
+    let (_, _, a) = robot(w, robot_name)?;
+    let mut out = Vec::new();
+    for arm in a.arms() {
+        if reachable(w, robot_name, object, Some(&arm.name), params)? {
+            out.push(arm.name.clone());
+        }
+    }
+    Ok(out)
+}
