@@ -11,9 +11,10 @@
 (require-builtin spatula/world)
 (require-builtin spatula/physics)
 (require-builtin spatula/sampling)
+(require-builtin spatula/robot)
 
 (provide objecto poseo assert-poseo similar-worldo contacto stableo world-stableo
-         pose-ono)
+         pose-ono link-poseo reachableo reachable-armo blockingo)
 
 ;; Term -> Boolean: no logic variable anywhere inside.
 (define (ground? t)
@@ -109,8 +110,8 @@
         (else
           (%mk-disj-list st (list a b)
             (apply append
-                   (map (lambda (x) (map (lambda (y) (list x y)) (contacts w x)))
-                        (object-names w)))))))))
+                   (map (lambda (pr) (list pr (list (cadr pr) (car pr))))
+                        (contact-pairs w)))))))))
 
 ;; stableo: W bound; O bound (does it stay put?) or fresh (one answer per stable object).
 (define (stableo w o)
@@ -146,3 +147,61 @@
     (if st2
         (cons st2 (lambda () (let ((r (sample-stream st p sampler))) r)))
         (lambda () (let ((r (sample-stream st p sampler))) r)))))
+
+;; ---------------------------------------------------------------------------
+;; Robots. W and the robot R must be bound; the paper binds R and lets O be fresh.
+
+(define (need-robot relation w r)
+  (cond
+    ((%mk-var? r) (mode-error relation "the robot R must be bound, e.g. 'pr2"))
+    ((not (robot? w r))
+     (mode-error relation (string-append (describe r) " is not a robot in this world")))
+    (else r)))
+
+;; Objects a robot might reach: every object that is not articulated.
+(define (graspable-objects w)
+  (filter (lambda (o) (not (robot? w o))) (object-names w)))
+
+;; link-poseo: W, R bound; the link bound (P unified with its pose) or fresh (each link).
+(define (link-poseo w r link p)
+  (lambda (st)
+    (let* ((w (need-world "link-poseo" (walked st w)))
+           (r (need-robot "link-poseo" w (walked st r)))
+           (link (walked st link)))
+      (if (%mk-var? link)
+          (%mk-disj-list st (list link p)
+                         (map (lambda (l) (list l (link-pose w r l))) (link-names w r)))
+          ((== p (link-pose w r link)) st)))))
+
+;; reachableo: W, R bound; O bound (can an arm take it?) or fresh (each reachable object).
+(define (reachableo w r o)
+  (lambda (st)
+    (let* ((w (need-world "reachableo" (walked st w)))
+           (r (need-robot "reachableo" w (walked st r)))
+           (o (walked st o)))
+      (if (%mk-var? o)
+          (%mk-disj-list st (list o)
+                         (map list (filter (lambda (x) (reachable? w r x)) (graspable-objects w))))
+          (if (reachable? w r o) st #f)))))
+
+;; reachable-armo: W, R bound; O bound or fresh; the arm S bound or fresh.
+(define (reachable-armo w r o s)
+  (lambda (st)
+    (let* ((w (need-world "reachable-armo" (walked st w)))
+           (r (need-robot "reachable-armo" w (walked st r)))
+           (o (walked st o))
+           (objects (if (%mk-var? o) (graspable-objects w) (list o))))
+      (%mk-disj-list st (list o s)
+        (apply append
+               (map (lambda (x) (map (lambda (arm) (list x arm)) (reachable-arms w r x)))
+                    objects))))))
+
+;; blockingo: W, R bound; O bound or fresh; B is the list of what might block a grasp.
+(define (blockingo w r o b)
+  (lambda (st)
+    (let* ((w (need-world "blockingo" (walked st w)))
+           (r (need-robot "blockingo" w (walked st r)))
+           (o (walked st o))
+           (objects (if (%mk-var? o) (graspable-objects w) (list o))))
+      (%mk-disj-list st (list o b)
+        (map (lambda (x) (list x (blocking w r x))) objects)))))

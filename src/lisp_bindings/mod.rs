@@ -7,6 +7,7 @@
 //! | `spatula/logic` | `logic.rs` | logic variables, substitutions, walk, unify (miniKanren's core) |
 //! | `spatula/world` | `world.rs` | worlds, objects, poses, types, shapes |
 //! | `spatula/physics` | `physics.rs` | contact, stability, their parameters |
+//! | `spatula/robot` | `robot.rs` | URDF models, joint states, link poses, arms, IK, reachability, blocking |
 //! | `spatula/sampling` | `sampling.rs` | pose samplers, seeds |
 //! | `spatula/mk` | `lib/mk.scm` | miniKanren |
 //! | `spatula/relations` | `lib/relations.scm` | goals over worlds (`stableo`, `pose-ono`, ...) |
@@ -31,6 +32,7 @@ mod convert;
 mod logic;
 mod physics;
 mod print;
+mod robot;
 mod sampling;
 mod session;
 pub mod signatures;
@@ -62,6 +64,7 @@ const PRELUDE: &str = "
 (require-builtin spatula/world)
 (require-builtin spatula/physics)
 (require-builtin spatula/sampling)
+(require-builtin spatula/robot)
 (require \"spatula/mk\")
 (require \"spatula/relations\")
 (require \"spatula/test\")
@@ -75,5 +78,6 @@ fn builtin_modules() -> Vec<steel::steel_vm::builtin::BuiltInModule> {
         world::module(),
         physics::module(),
         sampling::module(),
+        robot::module(),
     ]
 }

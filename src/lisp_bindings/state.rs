@@ -15,6 +15,12 @@ pub struct SessionState {
     pub current_world: World,
     /// Stability and contact parameters used by `stable?`, `contact?` and the relations.
     pub physics: StabilityParams,
+    /// Reaching parameters (IK, grasps, torso) used by `reachable?`, `blocking`, `ik`.
+    pub reach: crate::predicates::ReachParams,
+    /// IK solutions per arm and grasp that `blocking` checks.
+    pub blocking_solutions: usize,
+    /// Directories searched for `package://` meshes before the environment variables.
+    pub package_path: Vec<std::path::PathBuf>,
     /// The session seed (`--seed N`).
     pub seed: u64,
     /// How many seeds `(next-seed!)` has handed out since the seed was set.
@@ -27,6 +33,9 @@ impl SessionState {
         SessionState {
             current_world: kitchen_world(),
             physics: StabilityParams::default(),
+            reach: crate::predicates::ReachParams::default(),
+            blocking_solutions: crate::predicates::BlockingParams::default().solutions,
+            package_path: Vec::new(),
             seed,
             seeds_drawn: 0,
         }

@@ -86,7 +86,7 @@ fn object_arg(fname: &str, a: &[SteelVal]) -> SResult<std::sync::Arc<crate::worl
     Ok(o)
 }
 
-fn world_value(w: World) -> SResult<SteelVal> {
+pub(super) fn world_value(w: World) -> SResult<SteelVal> {
     use steel::rvals::IntoSteelVal;
     w.into_steelval()
 }
@@ -192,15 +192,15 @@ pub fn module() -> BuiltInModule {
     });
     scheme_fn!(m, "object-bounds", "world name", |a| {
         const F: &str = "object-bounds";
-        let o = object_arg(F, a)?;
-        Ok(bounds_value(o.aabb()))
+        let w = world(F, &a[0])?;
+        let e = w.resolve(&name(F, "the name", &a[1])?).map_err(fail(F))?;
+        Ok(bounds_value(w.entity_aabb(e)))
     });
     scheme_fn!(m, "pose", "world name", |a| {
         const F: &str = "pose";
         let w = world(F, &a[0])?;
-        Ok(pose_value(
-            &w.pose(&name(F, "the name", &a[1])?).map_err(fail(F))?,
-        ))
+        let e = w.resolve(&name(F, "the name", &a[1])?).map_err(fail(F))?;
+        Ok(pose_value(&w.entity_pose(e)))
     });
     scheme_fn!(m, "assert-pose", "world name pose", |a| {
         const F: &str = "assert-pose";

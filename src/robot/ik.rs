@@ -38,6 +38,9 @@ pub struct IkParams {
     pub damping: f64,
     /// Largest change of one joint per iteration, radians or metres [0.4].
     pub max_step: f64,
+    /// An attempt gives up when its error has not dropped by 1 % over this many iterations
+    /// [12].
+    pub patience: usize,
     /// Seed of the restarts [0].
     pub seed: u64,
 }
@@ -53,6 +56,7 @@ impl Default for IkParams {
             orientation_weight: 0.5,
             damping: 0.05,
             max_step: 0.4,
+            patience: 12,
             seed: 0,
         }
     }
@@ -171,11 +175,22 @@ fn descend(
             q[k] = q[k].clamp(*lo, *hi);
         }
     }
+    let mut best = f64::INFINITY;
+    let mut since_best = 0;
     loop {
         let (tip, jac) = chain.jacobian(model, base, &q, state);
         let (dp, dr) = errors(&tip);
         let e = nalgebra::Vector6::new(dp.x, dp.y, dp.z, w * dr.x, w * dr.y, w * dr.z);
-        if e.norm() < params.convergence || iterations >= params.max_iterations {
+        let norm = e.norm();
+        if norm < best * 0.99 {
+            best = norm;
+            since_best = 0;
+        } else {
+            since_best += 1;
+        }
+        // Stuck in a local minimum or against the limits: restarting is the better bet.
+        let stuck = since_best > params.patience;
+        if norm < params.convergence || iterations >= params.max_iterations || stuck {
             let position_error = dp.norm();
             let orientation_error = dr.norm();
             let success = position_error <= params.position_tolerance

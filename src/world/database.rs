@@ -224,7 +224,17 @@ impl World {
     pub fn move_objects(&self, moves: &[(&str, Pose)]) -> Result<World, WorldError> {
         let mut objects = (*self.data.objects).clone();
         for (name, pose) in moves {
-            let i = self.index_of(name).ok_or_else(|| self.unknown(name))?;
+            let Some(i) = self.index_of(name) else {
+                if let Ok(super::Entity::Link(o, _)) = self.resolve(name) {
+                    let owner = self.objects().nth(o).expect("object index").name();
+                    return Err(WorldError::Robot(crate::robot::RobotError::BadRequest(
+                        format!(
+                            "`{name}` is a link of `{owner}`: links move with their joints; set the joint state, or move `{owner}`"
+                        ),
+                    )));
+                }
+                return Err(self.unknown(name));
+            };
             objects[i] = Arc::new(objects[i].at_pose(*pose));
         }
         Ok(World::from_parts(

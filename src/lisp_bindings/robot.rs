@@ -1,0 +1,475 @@
+//! Scheme module `spatula/robot`: URDF models in worlds, joint states, link poses, arms,
+//! inverse kinematics, reachability and blocking.
+
+use std::path::{Path, PathBuf};
+
+use steel::rvals::SteelVal;
+use steel::steel_vm::builtin::BuiltInModule;
+
+use super::convert::{
+    boolean, count, error, fail, finite, list, make_list, name, options, pose, pose_value, show,
+    string, symbol, symbols, world, SResult,
+};
+use super::state::current_state;
+use super::world::world_value;
+use crate::predicates::{self, BlockingParams, ReachParams};
+use crate::robot::{load_urdf, spatula_pr2, Arm, CollisionMode, UrdfOptions};
+use crate::world::{Articulation, Entity, World};
+
+/// The articulation of the robot named by `a[1]` in the world `a[0]`.
+fn robot_arg(
+    fname: &str,
+    a: &[SteelVal],
+) -> SResult<(World, String, std::sync::Arc<Articulation>)> {
+    let w = world(fname, &a[0])?;
+    let r = name(fname, "the robot", &a[1])?;
+    let o = w.object(&r).map_err(fail(fname))?;
+    let art = o.articulation().cloned().ok_or_else(|| {
+        error(format!(
+            "{fname}: `{r}` is a `{}`, not a robot or an articulated model; robots: {}",
+            o.type_name(),
+            robots_of(&w)
+        ))
+    })?;
+    Ok((w, r, art))
+}
+
+fn robots_of(w: &World) -> String {
+    let names: Vec<&str> = w
+        .objects()
+        .filter(|o| o.articulation().is_some())
+        .map(|o| o.name())
+        .collect();
+    if names.is_empty() {
+        "(none; load one with assert-urdf)".into()
+    } else {
+        names.join(", ")
+    }
+}
+
+/// `((joint . value) ...)` into pairs, each value a finite number.
+fn joint_values(fname: &str, v: &SteelVal) -> SResult<Vec<(String, f64)>> {
+    let items = list(fname, "the joint values", v)?;
+    items
+        .iter()
+        .map(|item| {
+            let bad = || {
+                error(format!(
+                    "{fname}: joint values are pairs (joint . value) such as (torso_lift_joint . 0.1), got {}",
+                    show(item)
+                ))
+            };
+            match item {
+                SteelVal::Pair(p) => Ok((
+                    name(fname, "a joint", p.car_ref()).map_err(|_| bad())?,
+                    finite(fname, "a joint value (radians or metres)", p.cdr_ref())?,
+                )),
+                SteelVal::ListV(l) if l.len() == 2 => Ok((
+                    name(fname, "a joint", &l[0]).map_err(|_| bad())?,
+                    finite(fname, "a joint value (radians or metres)", &l[1])?,
+                )),
+                _ => Err(bad()),
+            }
+        })
+        .collect()
+}
+
+fn pair(k: &str, v: f64) -> SteelVal {
+    let (mut a, mut b) = (symbol(k), SteelVal::NumV(v));
+    steel::primitives::lists::cons(&mut a, &mut b).unwrap_or(SteelVal::Void)
+}
+
+fn reach_params(fname: &str, rest: &[SteelVal]) -> SResult<ReachParams> {
+    let mut p = current_state().lock().reach;
+    for (k, v) in options(fname, rest, &["torso", "seed", "restarts"])? {
+        match k.as_str() {
+            "torso" => p.include_torso = boolean(fname, "'torso", &v)?,
+            "seed" => p.ik.seed = count(fname, "'seed", &v)?,
+            _ => p.ik.restarts = count(fname, "'restarts", &v)? as usize,
+        }
+    }
+    Ok(p)
+}
+
+fn arm_value(model: &crate::robot::Model, arm: &Arm) -> SteelVal {
+    make_list(vec![
+        symbol(&arm.name),
+        make_list(vec![symbol("base"), symbol(&model.links()[arm.base].name)]),
+        make_list(vec![symbol("tool"), symbol(&model.links()[arm.tool].name)]),
+        make_list(
+            std::iter::once(symbol("joints"))
+                .chain(arm.joints.iter().map(|&k| symbol(&model.joints()[k].name)))
+                .collect(),
+        ),
+    ])
+}
+
+/// The `spatula/robot` module.
+pub fn module() -> BuiltInModule {
+    let mut m = BuiltInModule::new("spatula/robot");
+
+    scheme_fn!(m, "assert-urdf", "world name path pose . options", |a| {
+        const F: &str = "assert-urdf";
+        let w = world(F, &a[0])?;
+        let n = name(F, "the name", &a[1])?;
+        let p = pose(F, "the base pose", &a[3])?;
+        let mut urdf = UrdfOptions {
+            package_path: current_state().lock().package_path.clone(),
+            ..UrdfOptions::default()
+        };
+        let mut joints = Vec::new();
+        for (k, v) in options(F, &a[4..], &["collision", "joints"])? {
+            match k.as_str() {
+                "collision" => {
+                    urdf.collision = match name(F, "'collision", &v)?.as_str() {
+                        "auto" => CollisionMode::Auto,
+                        "convex" => CollisionMode::Convex,
+                        "triangles" => CollisionMode::Triangles,
+                        other => {
+                            return Err(error(format!(
+                                "{F}: 'collision must be 'auto, 'convex or 'triangles, got '{other}"
+                            )))
+                        }
+                    }
+                }
+                _ => joints = joint_values(F, &v)?,
+            }
+        }
+        let model = match &a[2] {
+            SteelVal::SymbolV(s) if s.as_str() == "spatula-pr2" => spatula_pr2(),
+            v => load_urdf(
+                Path::new(&string(F, "the path (or 'spatula-pr2)", v)?),
+                &urdf,
+            )
+            .map_err(fail(F))?,
+        };
+        let set: Vec<(&str, f64)> = joints.iter().map(|(j, v)| (j.as_str(), *v)).collect();
+        let art = Articulation::new(model)
+            .with_joints(&set)
+            .map_err(fail(F))?;
+        world_value(w.assert_articulated(&n, art, p).map_err(fail(F))?)
+    });
+    scheme_fn!(m, "robot?", "world name", |a| {
+        let w = world("robot?", &a[0])?;
+        Ok(SteelVal::BoolV(match &a[1] {
+            SteelVal::SymbolV(s) | SteelVal::StringV(s) => {
+                w.object(s).is_ok_and(|o| o.articulation().is_some())
+            }
+            _ => false,
+        }))
+    });
+    scheme_fn!(m, "link-names", "world robot", |a| {
+        let (_, _, art) = robot_arg("link-names", a)?;
+        let names: Vec<&str> = art
+            .model()
+            .links()
+            .iter()
+            .map(|l| l.name.as_str())
+            .collect();
+        Ok(symbols(&names))
+    });
+    scheme_fn!(m, "joint-names", "world robot", |a| {
+        let (_, _, art) = robot_arg("joint-names", a)?;
+        let m = art.model();
+        let names: Vec<&str> = m
+            .free_joints()
+            .map(|k| m.joints()[k].name.as_str())
+            .collect();
+        Ok(symbols(&names))
+    });
+    scheme_fn!(m, "joint-limits", "world robot joint", |a| {
+        const F: &str = "joint-limits";
+        let (_, _, art) = robot_arg(F, a)?;
+        let k = art
+            .model()
+            .joint(&name(F, "the joint", &a[2])?)
+            .map_err(fail(F))?;
+        Ok(match art.model().joints()[k].limits {
+            Some(l) => make_list(vec![SteelVal::NumV(l.lower), SteelVal::NumV(l.upper)]),
+            None => SteelVal::BoolV(false),
+        })
+    });
+    scheme_fn!(m, "joint-state", "world robot", |a| {
+        let (_, _, art) = robot_arg("joint-state", a)?;
+        let m = art.model();
+        Ok(make_list(
+            m.free_joints()
+                .map(|k| pair(&m.joints()[k].name, art.state()[k]))
+                .collect(),
+        ))
+    });
+    scheme_fn!(m, "set-joint-state", "world robot values", |a| {
+        const F: &str = "set-joint-state";
+        let (w, r, _) = robot_arg(F, a)?;
+        let values = joint_values(F, &a[2])?;
+        let set: Vec<(&str, f64)> = values.iter().map(|(j, v)| (j.as_str(), *v)).collect();
+        world_value(
+            w.update_articulation(&r, |art| art.with_joints(&set))
+                .map_err(fail(F))?,
+        )
+    });
+    scheme_fn!(m, "link-pose", "world robot link", |a| {
+        const F: &str = "link-pose";
+        let (w, r, art) = robot_arg(F, a)?;
+        let l = art
+            .model()
+            .link(&name(F, "the link", &a[2])?)
+            .map_err(fail(F))?;
+        let i = w.index_of(&r).expect("the robot is in the world");
+        Ok(pose_value(&w.entity_pose(Entity::Link(i, l))))
+    });
+    scheme_fn!(m, "robot-arms", "world robot", |a| {
+        let (_, _, art) = robot_arg("robot-arms", a)?;
+        let names: Vec<&str> = art.arms().iter().map(|x| x.name.as_str()).collect();
+        Ok(symbols(&names))
+    });
+    scheme_fn!(m, "arm-info", "world robot arm", |a| {
+        const F: &str = "arm-info";
+        let (_, _, art) = robot_arg(F, a)?;
+        let arm = art.arm(&name(F, "the arm", &a[2])?).map_err(fail(F))?;
+        Ok(arm_value(art.model(), arm))
+    });
+    scheme_fn!(
+        m,
+        "set-robot-arm",
+        "world robot arm base-link tool-link",
+        |a| {
+            const F: &str = "set-robot-arm";
+            let (w, r, art) = robot_arg(F, a)?;
+            let arm = Arm::new(
+                art.model(),
+                &name(F, "the arm name", &a[2])?,
+                &name(F, "the base link", &a[3])?,
+                &name(F, "the tool link", &a[4])?,
+            )
+            .map_err(fail(F))?;
+            world_value(
+                w.update_articulation(&r, |x| Ok(x.with_arm(arm.clone())))
+                    .map_err(fail(F))?,
+            )
+        }
+    );
+    scheme_fn!(m, "ik", "world robot arm pose . options", |a| {
+        const F: &str = "ik";
+        let (w, r, art) = robot_arg(F, a)?;
+        let arm = name(F, "the arm", &a[2])?;
+        let target = pose(F, "the target pose (of the tool frame)", &a[3])?;
+        let params = reach_params(F, &a[4..])?;
+        let at = predicates::reach_pose(&w, &r, &arm, &target, &params).map_err(fail(F))?;
+        if !at.result.success {
+            return Ok(SteelVal::BoolV(false));
+        }
+        let m = art.model();
+        Ok(make_list(
+            at.joints
+                .iter()
+                .zip(&at.result.q)
+                .map(|(&k, &v)| pair(&m.joints()[k].name, v))
+                .collect(),
+        ))
+    });
+    scheme_fn!(m, "reachable?", "world robot object [arm]", |a| {
+        const F: &str = "reachable?";
+        let (w, r, _) = robot_arg(F, a)?;
+        let o = name(F, "the object", &a[2])?;
+        let arm = a.get(3).map(|v| name(F, "the arm", v)).transpose()?;
+        let params = current_state().lock().reach;
+        Ok(SteelVal::BoolV(
+            predicates::reachable(&w, &r, &o, arm.as_deref(), &params).map_err(fail(F))?,
+        ))
+    });
+    scheme_fn!(m, "reachable-arms", "world robot object", |a| {
+        const F: &str = "reachable-arms";
+        let (w, r, _) = robot_arg(F, a)?;
+        let o = name(F, "the object", &a[2])?;
+        let params = current_state().lock().reach;
+        Ok(symbols(
+            &predicates::reachable_arms(&w, &r, &o, &params).map_err(fail(F))?,
+        ))
+    });
+    scheme_fn!(m, "reachable-pose?", "world robot pose arm", |a| {
+        const F: &str = "reachable-pose?";
+        let (w, r, _) = robot_arg(F, a)?;
+        let target = pose(F, "the pose (of the tool frame)", &a[2])?;
+        let arm = name(F, "the arm", &a[3])?;
+        let params = current_state().lock().reach;
+        Ok(SteelVal::BoolV(
+            predicates::reach_pose(&w, &r, &arm, &target, &params)
+                .map_err(fail(F))?
+                .result
+                .success,
+        ))
+    });
+    scheme_fn!(m, "reach-report", "world robot object", |a| {
+        const F: &str = "reach-report";
+        let (w, r, _) = robot_arg(F, a)?;
+        let o = name(F, "the object", &a[2])?;
+        let params = current_state().lock().reach;
+        let attempts =
+            predicates::reach_attempts(&w, &r, &o, None, &params, false).map_err(fail(F))?;
+        Ok(make_list(
+            attempts
+                .iter()
+                .map(|at| {
+                    make_list(vec![
+                        symbol(&at.arm),
+                        symbol(at.grasp.map_or("pose", |g| g.name())),
+                        make_list(vec![symbol("reached"), SteelVal::BoolV(at.result.success)]),
+                        make_list(vec![
+                            symbol("position-error"),
+                            SteelVal::NumV(at.result.position_error),
+                        ]),
+                        make_list(vec![
+                            symbol("orientation-error"),
+                            SteelVal::NumV(at.result.orientation_error),
+                        ]),
+                    ])
+                })
+                .collect(),
+        ))
+    });
+    scheme_fn!(m, "blocking", "world robot object", |a| {
+        const F: &str = "blocking";
+        let (w, r, _) = robot_arg(F, a)?;
+        let o = name(F, "the object", &a[2])?;
+        let params = {
+            let s = current_state();
+            let s = s.lock();
+            BlockingParams {
+                reach: s.reach,
+                solutions: s.blocking_solutions,
+                contact: s.physics.contact,
+            }
+        };
+        Ok(symbols(
+            &predicates::blocking(&w, &r, &o, &params).map_err(fail(F))?,
+        ))
+    });
+    scheme_fn!(m, "package-path", "", |_a| {
+        let dirs = current_state().lock().package_path.clone();
+        Ok(make_list(
+            dirs.iter()
+                .map(|d| SteelVal::StringV(d.display().to_string().into()))
+                .collect(),
+        ))
+    });
+    scheme_fn!(m, "set-package-path!", "directories", |a| {
+        const F: &str = "set-package-path!";
+        let dirs: Vec<PathBuf> = list(F, "the directories", &a[0])?
+            .iter()
+            .map(|d| string(F, "a directory", d).map(PathBuf::from))
+            .collect::<SResult<_>>()?;
+        if let Some(d) = dirs.iter().find(|d| !d.is_dir()) {
+            return Err(error(format!("{F}: {} is not a directory", d.display())));
+        }
+        current_state().lock().package_path = dirs;
+        Ok(SteelVal::Void)
+    });
+    scheme_fn!(m, "reach-parameters", "", |_a| {
+        let s = current_state();
+        let s = s.lock();
+        let p = s.reach;
+        Ok(make_list(
+            [
+                ("max-iterations", p.ik.max_iterations as f64),
+                ("restarts", p.ik.restarts as f64),
+                ("position-tolerance", p.ik.position_tolerance),
+                ("orientation-tolerance", p.ik.orientation_tolerance),
+                ("orientation-weight", p.ik.orientation_weight),
+                ("damping", p.ik.damping),
+                ("grasp-height", p.grasp.height),
+                ("side-offset", p.grasp.side_offset),
+                ("top-offset", p.grasp.top_offset),
+                ("pre-grasp-distance", p.grasp.pre_grasp_distance),
+                ("blocking-solutions", s.blocking_solutions as f64),
+            ]
+            .iter()
+            .map(|(k, v)| make_list(vec![symbol(k), SteelVal::NumV(*v)]))
+            .chain([
+                make_list(vec![symbol("torso"), SteelVal::BoolV(p.include_torso)]),
+                make_list(vec![
+                    symbol("check-pre-grasp"),
+                    SteelVal::BoolV(p.grasp.check_pre_grasp),
+                ]),
+            ])
+            .collect(),
+        ))
+    });
+    scheme_fn!(m, "set-reach-parameter!", "key value", |a| {
+        const F: &str = "set-reach-parameter!";
+        const KEYS: &[&str] = &[
+            "max-iterations",
+            "restarts",
+            "position-tolerance",
+            "orientation-tolerance",
+            "orientation-weight",
+            "damping",
+            "grasp-height",
+            "side-offset",
+            "top-offset",
+            "pre-grasp-distance",
+            "blocking-solutions",
+            "torso",
+            "check-pre-grasp",
+        ];
+        let key = name(F, "the key", &a[0])?;
+        if !KEYS.contains(&key.as_str()) {
+            let known: Vec<String> = KEYS.iter().map(|k| format!("'{k}")).collect();
+            return Err(error(format!(
+                "{F}: unknown parameter '{key}; known: {}",
+                known.join(" ")
+            )));
+        }
+        let shared = current_state();
+        let mut s = shared.lock();
+        let mut p = s.reach;
+        let mut solutions = s.blocking_solutions;
+        let positive = |v: f64, what: &str| -> SResult<f64> {
+            if v > 0.0 {
+                Ok(v)
+            } else {
+                Err(error(format!("{F}: {what} must be positive, got {v}")))
+            }
+        };
+        match key.as_str() {
+            "torso" => p.include_torso = boolean(F, "'torso", &a[1])?,
+            "check-pre-grasp" => p.grasp.check_pre_grasp = boolean(F, "'check-pre-grasp", &a[1])?,
+            "max-iterations" => {
+                p.ik.max_iterations = count(F, "'max-iterations", &a[1])?.max(1) as usize
+            }
+            "restarts" => p.ik.restarts = count(F, "'restarts", &a[1])? as usize,
+            "blocking-solutions" => {
+                solutions = count(F, "'blocking-solutions", &a[1])?.max(1) as usize
+            }
+            k => {
+                let v = finite(F, "the value", &a[1])?;
+                match k {
+                    "position-tolerance" => {
+                        p.ik.position_tolerance = positive(v, "position-tolerance")?
+                    }
+                    "orientation-tolerance" => {
+                        p.ik.orientation_tolerance = positive(v, "orientation-tolerance")?
+                    }
+                    "orientation-weight" => {
+                        if v < 0.0 {
+                            return Err(error(format!(
+                                "{F}: orientation-weight must be >= 0, got {v}"
+                            )));
+                        }
+                        p.ik.orientation_weight = v
+                    }
+                    "damping" => p.ik.damping = positive(v, "damping")?,
+                    "grasp-height" => p.grasp.height = v,
+                    "side-offset" => p.grasp.side_offset = v,
+                    "top-offset" => p.grasp.top_offset = v,
+                    _ => p.grasp.pre_grasp_distance = v,
+                }
+            }
+        }
+        p.grasp.validate().map_err(|e| error(format!("{F}: {e}")))?;
+        s.reach = p;
+        s.blocking_solutions = solutions;
+        Ok(SteelVal::Void)
+    });
+    m
+}
