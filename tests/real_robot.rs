@@ -173,3 +173,134 @@ fn the_kitchen_loads_with_its_counter_where_the_benchmark_says() {
         .fold(f64::NEG_INFINITY, f64::max);
     assert!((top - 0.853725).abs() < 1e-5, "top {top}");
 }
+
+#[test]
+fn spatula_pr2_has_the_kinematics_of_the_real_pr2() {
+    let Some(dir) = data_dir() else { return };
+    let real = load_urdf(
+        &dir.join("resources/robots/pr2.urdf"),
+        &UrdfOptions::default(),
+    )
+    .unwrap();
+    let own = spatula::robot::spatula_pr2();
+    let real_poses = real.link_poses(&bench_state(&real));
+    let own_poses = own.link_poses(&bench_state(&own));
+    let mut compared = 0;
+    for (i, l) in own.links().iter().enumerate() {
+        let j = real
+            .link(&l.name)
+            .unwrap_or_else(|_| panic!("{} not in the real PR2", l.name));
+        assert!(
+            own_poses[i].distance(&real_poses[j]) < 1e-9
+                && own_poses[i].angle_to(&real_poses[j]) < 1e-9,
+            "{}: {} vs {}",
+            l.name,
+            own_poses[i],
+            real_poses[j]
+        );
+        compared += 1;
+    }
+    assert_eq!(compared, own.links().len());
+    assert!(compared >= 40);
+}
+
+/// The benchmark scene: the real kitchen, the real PR2 in its § 5 state, the cup at GOOD.
+fn bench_world(dir: &std::path::Path) -> spatula::world::World {
+    use spatula::world::{mesh_shape, Articulation, MeshMode, ObjectOptions, World};
+    let kitchen = load_urdf(
+        &dir.join("resources/worlds/kitchen.urdf"),
+        &UrdfOptions::default(),
+    )
+    .unwrap();
+    let pr2 = load_urdf(
+        &dir.join("resources/robots/pr2.urdf"),
+        &UrdfOptions::default(),
+    )
+    .unwrap();
+    let state = bench_state(&pr2);
+    let robot = Articulation::new(pr2).with_state(state).unwrap();
+    let cup = mesh_shape(
+        &dir.join("resources/objects/jeroen_cup.stl"),
+        MeshMode::Convex,
+        [1.0; 3],
+    )
+    .unwrap();
+    World::new()
+        .assert_articulated("kitchen", Articulation::new(kitchen), Pose::identity())
+        .unwrap()
+        .assert_articulated("pr2", robot, Pose::from_xyz(0.55, 0.70, 0.0))
+        .unwrap()
+        .assert_object(
+            "cup",
+            "cup",
+            Pose::from_xyz(1.36, 0.68, 0.8557),
+            &ObjectOptions {
+                mass: Some(0.1),
+                shapes: Some(vec![cup]),
+                ..Default::default()
+            },
+        )
+        .unwrap()
+}
+
+#[test]
+fn on_the_real_scene_the_pr2_reaches_good_but_not_far() {
+    use spatula::predicates::{reachable, ReachParams};
+    let Some(dir) = data_dir() else { return };
+    let w = bench_world(&dir);
+    let p = ReachParams::default();
+    assert!(reachable(&w, "pr2", "cup", None, &p).unwrap(), "GOOD");
+    let far = w
+        .move_object("cup", Pose::from_xyz(1.52, 0.70, 0.8557))
+        .unwrap();
+    assert!(!reachable(&far, "pr2", "cup", None, &p).unwrap(), "FAR");
+}
+
+#[test]
+fn on_the_real_scene_a_box_in_front_of_the_cup_blocks_it() {
+    use spatula::predicates::{blocking, BlockingParams};
+    use spatula::world::{Geometry, ObjectOptions, Shape};
+    let Some(dir) = data_dir() else { return };
+    let w = bench_world(&dir);
+    let params = BlockingParams::default();
+    assert!(blocking(&w, "pr2", "cup", &params).unwrap().is_empty());
+    let board = Shape::at(
+        Geometry::Box {
+            size: [0.02, 0.3, 0.25],
+        },
+        Pose::from_xyz(0.0, 0.0, 0.125),
+    )
+    .unwrap();
+    let blocked = w
+        .assert_object(
+            "box",
+            "board",
+            Pose::from_xyz(1.29, 0.68, 0.8538),
+            &ObjectOptions {
+                shapes: Some(vec![board]),
+                ..Default::default()
+            },
+        )
+        .unwrap();
+    assert_eq!(
+        blocking(&blocked, "pr2", "cup", &params).unwrap(),
+        vec!["board"]
+    );
+}
+
+#[test]
+fn a_kitchen_link_is_a_support_for_the_sampler() {
+    use spatula::costmap::{PoseOnOptions, PoseOnSampler};
+    let Some(dir) = data_dir() else { return };
+    let w = bench_world(&dir);
+    let mut s = PoseOnSampler::new(&w, "sink_area", "cup", PoseOnOptions::default()).unwrap();
+    for _ in 0..20 {
+        let p = s.next_pose().unwrap();
+        let [x, y, z] = p.xyz();
+        assert!((z - (0.853725 + 1e-4)).abs() < 1e-5, "{p}");
+        assert!(
+            (1.2409..=1.8285).contains(&x) && (-0.7435..=1.3235).contains(&y),
+            "{p}"
+        );
+    }
+}

@@ -13,6 +13,7 @@ const FILES: &[&str] = &[
     "world.scm",
     "physics.scm",
     "bad-input.scm",
+    "robots.scm",
 ];
 
 fn check(file: &str) {
@@ -53,4 +54,5 @@ scheme_tests! {
     world => "world.scm",
     physics => "physics.scm",
     bad_input => "bad-input.scm",
+    robots => "robots.scm",
 }

@@ -4,8 +4,8 @@
 //! then random ones), giving different arm configurations that put the tool at the grasp.
 //! The links of the arm (everything the arm's first joint moves, gripper included) are
 //! checked for contact against the world at each configuration. B is every object or link
-//! in contact, except the robot itself, the target and what the target touches (its
-//! support).
+//! in contact, except the robot itself, the target and its support (what it touches, or
+//! what lies at most 2 cm under it).
 
 use super::reachability::{arm_chain, grasps_of, robot, ReachParams};
 use super::PredicateError;
@@ -45,9 +45,10 @@ pub fn blocking(
     let model = a.model();
     let target = w.resolve(object)?;
     let scene = CollisionScene::of(w);
-    // Excluded: the robot, the target, and everything the target touches.
+    // Excluded: the robot, the target, and what it touches or stands on.
     let target_parts = scene.entity_parts(target);
-    let supports = scene.touching(&target_parts, &params.contact);
+    let mut supports = scene.touching(&target_parts, &params.contact);
+    supports.extend(parts_below(&scene, &target_parts));
     let skip =
         |q: usize| scene.part_object(q) == ri || target_parts.contains(&q) || supports.contains(&q);
     let grasps = grasps_of(w, robot_name, object, &params.reach.grasp)?;
@@ -78,6 +79,11 @@ pub fn blocking(
                 let r = solve_ik(model, &chain, &base, grasp, a.state(), &begin, &ik)
                     .map_err(|e| PredicateError::World(e.into()))?;
                 if !r.success {
+                    // The first solve already tried several starts: an arm and grasp it
+                    // cannot reach is not worth more seeds.
+                    if s == 0 {
+                        break;
+                    }
                     continue;
                 }
                 let mut state = a.state().to_vec();
@@ -104,6 +110,27 @@ pub fn blocking(
     entities.sort();
     entities.dedup();
     Ok(entities.into_iter().map(|e| w.entity_name(e)).collect())
+}
+
+/// Parts whose top lies at most 2 cm under the bottom of `parts` and that overlap them in x
+/// and y: what they stand on, even when placed a little above it.
+fn parts_below(scene: &CollisionScene, parts: &[usize]) -> Vec<usize> {
+    const BELOW: f32 = 0.02;
+    let mut out = Vec::new();
+    for &p in parts {
+        let a = scene.aabb(p);
+        for q in 0..scene.len() {
+            let b = scene.aabb(q);
+            let overlaps = a.mins.x < b.maxs.x
+                && b.mins.x < a.maxs.x
+                && a.mins.y < b.maxs.y
+                && b.mins.y < a.maxs.y;
+            if overlaps && b.maxs.z <= a.mins.z + 1e-4 && b.maxs.z >= a.mins.z - BELOW {
+                out.push(q);
+            }
+        }
+    }
+    out
 }
 
 fn is_below(model: &crate::robot::Model, mut link: usize, top: usize) -> bool {
