@@ -43,6 +43,9 @@ pub struct UrdfOptions {
     pub package_path: Vec<PathBuf>,
     /// How collision meshes become shapes.
     pub collision: CollisionMode,
+    /// Reuse models and meshes read before [true]; false reads everything again (for
+    /// measuring load times).
+    pub cache: bool,
 }
 
 impl Default for UrdfOptions {
@@ -50,6 +53,7 @@ impl Default for UrdfOptions {
         UrdfOptions {
             package_path: Vec::new(),
             collision: CollisionMode::Auto,
+            cache: true,
         }
     }
 }
@@ -85,9 +89,11 @@ pub fn load_urdf(path: &Path, options: &UrdfOptions) -> Result<Arc<Model>, Robot
         environment_package_path(),
     );
     let cache = CACHE.get_or_init(|| Mutex::new(HashMap::new()));
-    if let Some((t, m)) = cache.lock().unwrap_or_else(|p| p.into_inner()).get(&key) {
-        if *t == modified {
-            return Ok(m.clone());
+    if options.cache {
+        if let Some((t, m)) = cache.lock().unwrap_or_else(|p| p.into_inner()).get(&key) {
+            if *t == modified {
+                return Ok(m.clone());
+            }
         }
     }
     let text = std::fs::read_to_string(&canonical).map_err(io)?;
@@ -341,7 +347,7 @@ fn shapes_of(
         urdf_rs::Geometry::Mesh { filename, scale } => {
             let path = resolve_mesh(filename, link, base_dir, options)?;
             let scale = scale.as_ref().map(|s| s.0).unwrap_or([1.0; 3]);
-            return cached_mesh(&path, mode, scale)
+            return cached_mesh(&path, mode, scale, options.cache)
                 .map(|shapes| shapes.iter().map(|s| s.placed(local)).collect())
                 .map_err(geo);
         }
@@ -356,7 +362,11 @@ fn cached_mesh(
     path: &Path,
     mode: MeshMode,
     scale: [f64; 3],
+    use_cache: bool,
 ) -> Result<Arc<Vec<Shape>>, crate::geometry::GeometryError> {
+    if !use_cache {
+        return Ok(Arc::new(mesh_shapes(path, mode, scale)?));
+    }
     static CACHE: OnceLock<MeshCache> = OnceLock::new();
     let cache = CACHE.get_or_init(|| Mutex::new(HashMap::new()));
     let key = (path.to_path_buf(), mode, scale.map(f64::to_bits));

@@ -1,0 +1,216 @@
+//! Benchmarks of robots: loading the real PR2, forward kinematics, IK (spatula's damped
+//! least squares against the `k` crate's Jacobian solver on the same targets), reachable?
+//! and blocking on the benchmark scene. Needs `../shared/data/pycram` (or
+//! `$SPATULA_DATA_DIR/pycram`); prints why and skips the real-data groups without it.
+//! Results with date and machine are in BENCHMARKS.md.
+//!
+//! Run: `cargo bench --bench robot`.
+
+use std::path::PathBuf;
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use rand::{Rng, SeedableRng};
+use spatula::geometry::Pose;
+use spatula::predicates::{blocking, reachable, BlockingParams, ReachParams};
+use spatula::robot::{load_urdf, solve_ik, Chain, IkParams, Model, UrdfOptions, PARK};
+use spatula::world::{mesh_shape, Articulation, MeshMode, ObjectOptions, World};
+
+fn data_dir() -> Option<PathBuf> {
+    let dir = std::env::var_os("SPATULA_DATA_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../shared/data"))
+        .join("pycram");
+    if dir.is_dir() {
+        Some(dir)
+    } else {
+        eprintln!("skipping the real-data benchmarks: no {}", dir.display());
+        None
+    }
+}
+
+fn bench_state(m: &Model) -> Vec<f64> {
+    let mut s = m.zero_state();
+    for (j, v) in PARK
+        .iter()
+        .chain(&[("head_pan_joint", 0.160), ("head_tilt_joint", 0.299)])
+    {
+        s[m.joint(j).unwrap()] = *v;
+    }
+    m.resolve_mimics(&mut s);
+    s
+}
+
+/// `n` reachable tool targets of the right arm, in the torso frame: forward kinematics of
+/// random joint values within the limits (seeded).
+fn targets(m: &Model, chain: &Chain, n: usize) -> Vec<(Vec<f64>, Pose)> {
+    let mut rng = rand_pcg::Pcg64::seed_from_u64(7);
+    let state = bench_state(m);
+    (0..n)
+        .map(|_| {
+            let q: Vec<f64> = chain
+                .limits(m)
+                .iter()
+                .map(|l| match l {
+                    Some((lo, hi)) => rng.random_range(*lo..=*hi),
+                    None => rng.random_range(-std::f64::consts::PI..std::f64::consts::PI),
+                })
+                .collect();
+            let p = chain.tip_pose(m, &Pose::identity(), &q, &state);
+            (q, p)
+        })
+        .collect()
+}
+
+fn robot(c: &mut Criterion) {
+    let Some(dir) = data_dir() else { return };
+    let urdf = dir.join("resources/robots/pr2.urdf");
+    let uncached = UrdfOptions {
+        cache: false,
+        ..UrdfOptions::default()
+    };
+    let mut g = c.benchmark_group("pr2");
+    g.sample_size(20);
+    g.bench_function("load the real PR2 with meshes (no cache)", |b| {
+        b.iter(|| load_urdf(&urdf, &uncached).unwrap())
+    });
+    g.finish();
+    let m = load_urdf(&urdf, &UrdfOptions::default()).unwrap();
+    let state = bench_state(&m);
+    c.bench_function("forward kinematics, all 88 links", |b| {
+        b.iter(|| m.link_poses(&state))
+    });
+    let chain = Chain::new(
+        &m,
+        m.link("torso_lift_link").unwrap(),
+        m.link("r_gripper_tool_frame").unwrap(),
+    )
+    .unwrap();
+    let start: Vec<f64> = chain.joints.iter().map(|&k| state[k]).collect();
+    c.bench_function("forward kinematics, right arm tool frame", |b| {
+        b.iter(|| chain.tip_pose(&m, &Pose::identity(), &start, &state))
+    });
+
+    // IK: the same 100 reachable targets for both solvers, from the park configuration.
+    let goals = targets(&m, &chain, 100);
+    let params = IkParams::default();
+    let ours =
+        |p: &Pose| solve_ik(&m, &chain, &Pose::identity(), p, &state, &start, &params).unwrap();
+    let ours_ok = goals.iter().filter(|(_, p)| ours(p).success).count();
+    let single = IkParams {
+        restarts: 0,
+        ..params
+    };
+    let ours_single_ok = goals
+        .iter()
+        .filter(|(_, p)| {
+            solve_ik(&m, &chain, &Pose::identity(), p, &state, &start, &single)
+                .unwrap()
+                .success
+        })
+        .count();
+
+    let kchain = k::Chain::<f64>::from_urdf_file(&urdf).unwrap();
+    let arm = k::SerialChain::from_end_to_root(
+        kchain.find("r_gripper_tool_joint").unwrap(),
+        kchain.find("r_shoulder_pan_joint").unwrap(),
+    );
+    let solver = k::JacobianIkSolver::new(
+        params.position_tolerance,
+        params.orientation_tolerance,
+        0.5,
+        100,
+    );
+    let k_start: Vec<f64> = start.clone();
+    // k works in the robot's root frame, from the world transforms of the whole tree.
+    kchain.update_transforms();
+    let torso = m.link_poses(&state)[m.link("torso_lift_link").unwrap()];
+    let theirs = |p: &Pose| {
+        arm.set_joint_positions_clamped(&k_start);
+        let world_target = torso.compose(p);
+        let iso = world_target.isometry();
+        let target = k::Isometry3::from_parts(
+            k::Translation3::new(iso.translation.x, iso.translation.y, iso.translation.z),
+            k::UnitQuaternion::from_quaternion(k::nalgebra::Quaternion::new(
+                iso.rotation.w,
+                iso.rotation.i,
+                iso.rotation.j,
+                iso.rotation.k,
+            )),
+        );
+        k::InverseKinematicsSolver::solve(&solver, &arm, &target).is_ok()
+    };
+    let k_ok = goals.iter().filter(|(_, p)| theirs(p)).count();
+    println!(
+        "IK success on 100 random reachable right-arm targets from park: spatula {ours_ok}% \
+         ({ours_single_ok}% without restarts), k {k_ok}%"
+    );
+    let mut i = 0;
+    c.bench_function("ik: spatula DLS, random reachable targets", |b| {
+        b.iter(|| {
+            i = (i + 1) % goals.len();
+            ours(&goals[i].1)
+        })
+    });
+    let mut i = 0;
+    c.bench_function("ik: k JacobianIkSolver, same targets", |b| {
+        b.iter(|| {
+            i = (i + 1) % goals.len();
+            theirs(&goals[i].1)
+        })
+    });
+    // A target in reach of the shoulder that no configuration attains: behind the robot.
+    let behind = Pose::from_xyz(-0.45, -0.19, 0.0);
+    c.bench_function("ik: spatula DLS, failure (behind the shoulder)", |b| {
+        b.iter(|| assert!(!ours(&behind).success))
+    });
+
+    // The benchmark scene of SCENE.md with the cup at GOOD and at FAR.
+    let kitchen = load_urdf(
+        &dir.join("resources/worlds/kitchen.urdf"),
+        &UrdfOptions::default(),
+    )
+    .unwrap();
+    let pr2 = Articulation::new(m.clone())
+        .with_state(state.clone())
+        .unwrap();
+    let cup = mesh_shape(
+        &dir.join("resources/objects/jeroen_cup.stl"),
+        MeshMode::Convex,
+        [1.0; 3],
+    )
+    .unwrap();
+    let w = World::new()
+        .assert_articulated("kitchen", Articulation::new(kitchen), Pose::identity())
+        .unwrap()
+        .assert_articulated("pr2", pr2, Pose::from_xyz(0.55, 0.70, 0.0))
+        .unwrap()
+        .assert_object(
+            "cup",
+            "cup",
+            Pose::from_xyz(1.36, 0.68, 0.8557),
+            &ObjectOptions {
+                mass: Some(0.1),
+                shapes: Some(vec![cup]),
+                ..Default::default()
+            },
+        )
+        .unwrap();
+    let far = w
+        .move_object("cup", Pose::from_xyz(1.52, 0.70, 0.8557))
+        .unwrap();
+    let rp = ReachParams::default();
+    c.bench_function("reachable? cup at GOOD (reachable, early exit)", |b| {
+        b.iter(|| assert!(reachable(&w, "pr2", "cup", None, &rp).unwrap()))
+    });
+    c.bench_function("reachable? cup at FAR (both arms, both grasps fail)", |b| {
+        b.iter(|| assert!(!reachable(&far, "pr2", "cup", None, &rp).unwrap()))
+    });
+    let bp = BlockingParams::default();
+    c.bench_function(
+        "blocking cup at GOOD (4 solutions per arm and grasp)",
+        |b| b.iter(|| blocking(&w, "pr2", "cup", &bp).unwrap()),
+    );
+}
+
+criterion_group!(benches, robot);
+criterion_main!(benches);
