@@ -13,12 +13,12 @@ use crate::physics::{CollisionScene, ContactParams};
 use crate::robot::{solve_ik, IkParams};
 use crate::world::{to_parry_pose, Entity, World};
 
-/// Parameters of blocking. Defaults in brackets.
+/// Parameters of blocking. Defaults in parentheses.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct BlockingParams {
     /// Reaching (IK, grasps, torso).
     pub reach: ReachParams,
-    /// IK solutions sought per arm and grasp [4].
+    /// IK solutions sought per arm and grasp (default 4).
     pub solutions: usize,
     /// What counts as contact.
     pub contact: ContactParams,

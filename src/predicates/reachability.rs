@@ -7,14 +7,14 @@ use crate::geometry::Pose;
 use crate::robot::{grasp_poses, solve_ik, Arm, Chain, GraspKind, GraspParams, IkParams, IkResult};
 use crate::world::{Articulation, Object, World};
 
-/// Parameters of reaching. Defaults in brackets.
+/// Parameters of reaching. Defaults in parentheses.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct ReachParams {
     /// The IK solver.
     pub ik: IkParams,
     /// The grasps.
     pub grasp: GraspParams,
-    /// Let the joint above each arm's base move too (the PR2's torso) [false].
+    /// Let the joint above each arm's base move too (the PR2's torso) (default false).
     pub include_torso: bool,
 }
 

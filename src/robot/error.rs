@@ -18,7 +18,7 @@ pub enum RobotError {
     /// The text is not well-formed XML or not a URDF.
     #[error("{source_name} is not a valid URDF: {reason}")]
     Format {
-        /// File or "<string>".
+        /// File name, or `<string>`.
         source_name: String,
         /// What is wrong, with the line where known.
         reason: String,
@@ -26,7 +26,7 @@ pub enum RobotError {
     /// The link/joint graph is not a tree (two roots, a loop, a link with two parents).
     #[error("{source_name}: the links do not form a tree: {reason}")]
     Structure {
-        /// File or "<string>".
+        /// File name, or `<string>`.
         source_name: String,
         /// What is wrong.
         reason: String,

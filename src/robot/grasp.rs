@@ -40,20 +40,20 @@ impl GraspKind {
     }
 }
 
-/// Where and how grasps hold an object. Defaults in brackets.
+/// Where and how grasps hold an object. Defaults in parentheses.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct GraspParams {
     /// Height of the grasp point as a fraction of the object's height above its base
-    /// [0.5: the middle].
+    /// (default 0.5: the middle).
     pub height: f64,
     /// Tool frame held back from the grasp point along the approach, side grasp, metres
-    /// [0].
+    /// (default 0).
     pub side_offset: f64,
-    /// Tool frame held above the grasp point, top grasp, metres [0].
+    /// Tool frame held above the grasp point, top grasp, metres (default 0).
     pub top_offset: f64,
-    /// Distance of the pre-grasp pose behind the grasp pose, metres [0.1].
+    /// Distance of the pre-grasp pose behind the grasp pose, metres (default 0.1).
     pub pre_grasp_distance: f64,
-    /// Whether reaching also needs the pre-grasp pose [false, as in the paper].
+    /// Whether reaching also needs the pre-grasp pose (default false, as in the paper).
     pub check_pre_grasp: bool,
 }
 

@@ -18,30 +18,30 @@ use super::kinematics::Chain;
 use super::model::Model;
 use crate::geometry::Pose;
 
-/// Parameters of the solver. Defaults in brackets.
+/// Parameters of the solver. Defaults in parentheses.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct IkParams {
-    /// Iterations per attempt [100].
+    /// Iterations per attempt (default 100).
     pub max_iterations: usize,
-    /// Random restarts after the first attempt [4].
+    /// Random restarts after the first attempt (default 4).
     pub restarts: usize,
-    /// An attempt stops once the weighted error is below this [1e-4].
+    /// An attempt stops once the weighted error is below this (default 1e-4).
     pub convergence: f64,
-    /// A solution must be this close in position, metres [0.005].
+    /// A solution must be this close in position, metres (default 0.005).
     pub position_tolerance: f64,
-    /// ... and in orientation, radians [0.05].
+    /// ... and in orientation, radians (default 0.05).
     pub orientation_tolerance: f64,
-    /// Weight of the orientation error against the position error [0.5]; 0 solves for
+    /// Weight of the orientation error against the position error (default 0.5); 0 solves for
     /// position only (and ignores `orientation_tolerance`).
     pub orientation_weight: f64,
-    /// Damping λ [0.05].
+    /// Damping λ (default 0.05).
     pub damping: f64,
-    /// Largest change of one joint per iteration, radians or metres [0.4].
+    /// Largest change of one joint per iteration, radians or metres (default 0.4).
     pub max_step: f64,
     /// An attempt gives up when its error has not dropped by 1 % over this many iterations
-    /// [12].
+    /// (default 12).
     pub patience: usize,
-    /// Seed of the restarts [0].
+    /// Seed of the restarts (default 0).
     pub seed: u64,
 }
 

@@ -43,7 +43,7 @@ pub struct UrdfOptions {
     pub package_path: Vec<PathBuf>,
     /// How collision meshes become shapes.
     pub collision: CollisionMode,
-    /// Reuse models and meshes read before [true]; false reads everything again (for
+    /// Reuse models and meshes read before (default true); false reads everything again (for
     /// measuring load times).
     pub cache: bool,
 }
