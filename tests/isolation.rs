@@ -150,6 +150,31 @@ proptest! {
 }
 
 #[test]
+fn robot_functions_and_relations_never_change_their_world() {
+    let mut s = Session::with_seed(5).unwrap();
+    s.eval("(define w (kitchen-world))").unwrap();
+    let before = s.eval("(world-snapshot w)").unwrap()[0].to_string();
+    for call in [
+        "(set-joint-state w 'pr2 '((torso_lift_joint . 0.3)))",
+        "(set-joint-state w 'pr2 '((torso_lift_joint . 9)))",
+        "(set-robot-arm w 'pr2 'right 'torso_lift_link 'r_gripper_palm_link)",
+        "(reachable? w 'pr2 'cup-1)",
+        "(reachable-arms w 'pr2 'bowl-1)",
+        "(ik w 'pr2 'left (make-pose 1.1 0.7 0.95))",
+        "(blocking w 'pr2 'mondamin)",
+        "(run* (o) (reachableo w 'pr2 o))",
+        "(run* (o b) (blockingo w 'pr2 o b))",
+        "(run 3 (l p) (link-poseo w 'pr2 l p))",
+        "(assert-urdf w 'robby 'spatula-pr2 (make-pose -2 0 0))",
+        "(assert-pose w 'base_link (make-pose 0 0 0))",
+    ] {
+        let _ = s.eval(call);
+        let after = s.eval("(world-snapshot w)").unwrap()[0].to_string();
+        assert_eq!(before, after, "changed by {call}");
+    }
+}
+
+#[test]
 fn scheme_functions_and_relations_never_change_their_world() {
     let mut s = Session::with_seed(11).unwrap();
     let calls = [

@@ -105,6 +105,10 @@
   "mesh `package://nowhere/arm.stl` of link `arm` not found; looked in:")
 (test-error "a URDF with a zero mass" (assert-urdf k 'r2 "tests/data/zero-mass.urdf" (make-pose 0 0 0)) "link `arm`: mass 0")
 (test-error "a URDF with a joint loop" (assert-urdf k 'r2 "tests/data/loop.urdf" (make-pose 0 0 0)) "child of two joints")
+(test-error "a URDF link with an empty collision" (assert-urdf k 'r2 "tests/data/no-geometry.urdf" (make-pose 0 0 0))
+  "has no geometry")
+(test-error "a URDF with a negative inertia" (assert-urdf k 'r2 "tests/data/bad-inertia.urdf" (make-pose 0 0 0))
+  "inertia ixx = -0.001; principal inertias must be positive")
 (test-error "a taken name" (assert-urdf k 'pr2 'spatula-pr2 (make-pose 0 0 0)) "`pr2` is already in the world")
 
 ;; Loading URDFs.
