@@ -236,6 +236,12 @@ pub fn make_list(items: Vec<SteelVal>) -> SteelVal {
     items.into_steelval().unwrap_or(SteelVal::Void)
 }
 
+/// `(cons a b)`: a list when `b` is one, else a pair.
+pub fn cons(a: SteelVal, b: SteelVal) -> SteelVal {
+    let (mut a, mut b) = (a, b);
+    steel::primitives::lists::cons(&mut a, &mut b).unwrap_or(SteelVal::Void)
+}
+
 /// A symbol.
 pub fn symbol(s: &str) -> SteelVal {
     SteelVal::SymbolV(s.into())

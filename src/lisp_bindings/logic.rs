@@ -17,7 +17,7 @@ use steel::gc::ShareableMut;
 use steel::rvals::{Custom, CustomType, IntoSteelVal, SteelVal};
 use steel::steel_vm::builtin::BuiltInModule;
 
-use super::convert::{error, make_list, show, SResult};
+use super::convert::{cons, error, make_list, show, SResult};
 
 /// A logic variable: an identity and nothing else.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -103,11 +103,6 @@ fn decompose(v: &SteelVal) -> Option<(SteelVal, SteelVal)> {
 
 fn empty_list() -> SteelVal {
     make_list(Vec::new())
-}
-
-fn cons(a: SteelVal, b: SteelVal) -> SteelVal {
-    let (mut a, mut b) = (a, b);
-    steel::primitives::lists::cons(&mut a, &mut b).unwrap_or(SteelVal::Void)
 }
 
 fn walk(mut u: SteelVal, s: &OrdMap<u64, SteelVal>) -> SteelVal {

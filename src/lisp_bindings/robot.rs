@@ -7,8 +7,8 @@ use steel::rvals::SteelVal;
 use steel::steel_vm::builtin::BuiltInModule;
 
 use super::convert::{
-    boolean, count, error, fail, finite, list, make_list, name, options, pose, pose_value, show,
-    string, symbol, symbols, world, SResult,
+    boolean, cons, count, error, fail, finite, list, make_list, name, options, pose, pose_value,
+    show, string, symbol, symbols, world, SResult,
 };
 use super::state::current_state;
 use super::world::world_value;
@@ -75,8 +75,7 @@ fn joint_values(fname: &str, v: &SteelVal) -> SResult<Vec<(String, f64)>> {
 }
 
 fn pair(k: &str, v: f64) -> SteelVal {
-    let (mut a, mut b) = (symbol(k), SteelVal::NumV(v));
-    steel::primitives::lists::cons(&mut a, &mut b).unwrap_or(SteelVal::Void)
+    cons(symbol(k), SteelVal::NumV(v))
 }
 
 fn reach_params(fname: &str, rest: &[SteelVal]) -> SResult<ReachParams> {

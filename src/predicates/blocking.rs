@@ -76,8 +76,7 @@ pub fn blocking(
                 } else {
                     random_start(model, &chain, ik.seed)
                 };
-                let r = solve_ik(model, &chain, &base, grasp, a.state(), &begin, &ik)
-                    .map_err(|e| PredicateError::World(e.into()))?;
+                let r = solve_ik(model, &chain, &base, grasp, a.state(), &begin, &ik)?;
                 if !r.success {
                     // The first solve already tried several starts: an arm and grasp it
                     // cannot reach is not worth more seeds.
@@ -146,14 +145,7 @@ fn is_below(model: &crate::robot::Model, mut link: usize, top: usize) -> bool {
 }
 
 fn random_start(model: &crate::robot::Model, chain: &crate::robot::Chain, seed: u64) -> Vec<f64> {
-    use rand::{Rng, SeedableRng};
+    use rand::SeedableRng;
     let mut rng = rand_pcg::Pcg64::seed_from_u64(seed ^ 0x5EED_B10C);
-    chain
-        .limits(model)
-        .iter()
-        .map(|l| match l {
-            Some((lo, hi)) => rng.random_range(*lo..=*hi),
-            None => rng.random_range(-std::f64::consts::PI..=std::f64::consts::PI),
-        })
-        .collect()
+    crate::robot::random_configuration(&chain.limits(model), &mut rng)
 }

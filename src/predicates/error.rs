@@ -14,3 +14,9 @@ pub enum PredicateError {
     #[error("{0}")]
     BadParameter(String),
 }
+
+impl From<crate::robot::RobotError> for PredicateError {
+    fn from(e: crate::robot::RobotError) -> Self {
+        PredicateError::World(e.into())
+    }
+}

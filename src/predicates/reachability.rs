@@ -57,9 +57,7 @@ pub fn arm_chain(
     let model = a.model();
     let mut chain = arm.chain(model);
     if include_torso {
-        chain = chain
-            .with_joint_above(model)
-            .map_err(|e| PredicateError::World(e.into()))?;
+        chain = chain.with_joint_above(model)?;
     }
     let base = robot.pose().compose(&a.link_poses()[chain.base]);
     Ok((chain, base))
@@ -74,10 +72,7 @@ pub fn reach_pose(
     params: &ReachParams,
 ) -> Result<ReachAttempt, PredicateError> {
     let (_, o, a) = robot(w, robot_name)?;
-    let arm = a
-        .arm(arm)
-        .map_err(|e| PredicateError::World(e.into()))?
-        .clone();
+    let arm = a.arm(arm)?.clone();
     attempt(o, a, &arm, None, target, params, params.ik.seed)
 }
 
@@ -111,8 +106,7 @@ fn attempt(
         });
     }
     let ik = IkParams { seed, ..params.ik };
-    let result = solve_ik(model, &chain, &base, target, a.state(), &start, &ik)
-        .map_err(|e| PredicateError::World(e.into()))?;
+    let result = solve_ik(model, &chain, &base, target, a.state(), &start, &ik)?;
     Ok(ReachAttempt {
         arm: arm.name.clone(),
         grasp,
@@ -153,10 +147,7 @@ pub fn reach_attempts(
 ) -> Result<Vec<ReachAttempt>, PredicateError> {
     let (_, o, a) = robot(w, robot_name)?;
     let arms: Vec<Arm> = match arm {
-        Some(name) => vec![a
-            .arm(name)
-            .map_err(|e| PredicateError::World(e.into()))?
-            .clone()],
+        Some(name) => vec![a.arm(name)?.clone()],
         None => a.arms().to_vec(),
     };
     if arms.is_empty() {

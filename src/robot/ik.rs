@@ -119,13 +119,7 @@ pub fn solve(
         let q0: Vec<f64> = if attempt == 0 {
             start.to_vec()
         } else {
-            limits
-                .iter()
-                .map(|l| match l {
-                    Some((lo, hi)) => rng.random_range(*lo..=*hi),
-                    None => rng.random_range(-std::f64::consts::PI..=std::f64::consts::PI),
-                })
-                .collect()
+            random_configuration(&limits, &mut rng)
         };
         let r = descend(model, chain, base, target, state, q0, &limits, params);
         iterations += r.iterations;
@@ -143,6 +137,17 @@ pub fn solve(
     let mut best = best.expect("at least one attempt");
     best.iterations = iterations;
     Ok(best)
+}
+
+/// Joint values drawn uniformly within `limits` (`[-pi, pi]` for continuous joints).
+pub fn random_configuration(limits: &[Option<(f64, f64)>], rng: &mut impl Rng) -> Vec<f64> {
+    limits
+        .iter()
+        .map(|l| match l {
+            Some((lo, hi)) => rng.random_range(*lo..=*hi),
+            None => rng.random_range(-std::f64::consts::PI..=std::f64::consts::PI),
+        })
+        .collect()
 }
 
 fn score(r: &IkResult, params: &IkParams) -> f64 {

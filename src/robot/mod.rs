@@ -17,7 +17,7 @@ pub use arm::{discover_arms, Arm};
 pub use builtin::{spatula_pr2, PARK, SPATULA_PR2_URDF};
 pub use error::{close_names, RobotError};
 pub use grasp::{grasp_poses, GraspKind, GraspParams};
-pub use ik::{solve as solve_ik, IkParams, IkResult};
+pub use ik::{random_configuration, solve as solve_ik, IkParams, IkResult};
 pub use kinematics::Chain;
 pub use model::{joint_motion, Inertial, Joint, JointKind, Limits, Link, Mimic, Model, Visual};
 pub use urdf::{
