@@ -12,9 +12,10 @@
 (require-builtin spatula/physics)
 (require-builtin spatula/sampling)
 (require-builtin spatula/robot)
+(require-builtin spatula/render)
 
 (provide objecto poseo assert-poseo similar-worldo contacto stableo world-stableo
-         pose-ono link-poseo reachableo reachable-armo blockingo)
+         pose-ono link-poseo reachableo reachable-armo blockingo visibleo occludingo)
 
 ;; Term -> Boolean: no logic variable anywhere inside.
 (define (ground? t)
@@ -205,3 +206,37 @@
            (objects (if (%mk-var? o) (graspable-objects w) (list o))))
       (%mk-disj-list st (list o b)
         (map (lambda (x) (list x (blocking w r x))) objects)))))
+
+;; ---------------------------------------------------------------------------
+;; Visibility. W and the camera must be bound: generating a camera pose from which
+;; something is visible needs sampling in at least five dimensions (the paper, III-B).
+
+(define (need-camera relation c)
+  (if (%mk-var? c)
+      (mode-error relation
+        "the camera must be bound (a camera or an optical-frame pose): generating camera poses needs sampling the robot's base and head joints, which this relation does not do")
+      c))
+
+;; visibleo: W and the camera bound; O bound (is it visible?) or fresh (each visible object).
+(define (visibleo w cam o)
+  (lambda (st)
+    (let* ((w (need-world "visibleo" (walked st w)))
+           (cam (need-camera "visibleo" (walked st cam)))
+           (o (walked st o)))
+      (if (%mk-var? o)
+          (%mk-disj-list st (list o) (map list (visible-objects w cam)))
+          (if (visible? w cam o) st #f)))))
+
+;; occludingo: W and the camera bound; O2 occludes O1. Both bound (a check), O2 fresh (each
+;; occluder of O1), O1 fresh (each object with its occluders).
+(define (occludingo w cam o1 o2)
+  (lambda (st)
+    (let* ((w (need-world "occludingo" (walked st w)))
+           (cam (need-camera "occludingo" (walked st cam)))
+           (o1 (walked st o1))
+           (o2 (walked st o2))
+           (targets (if (%mk-var? o1) (object-names w) (list o1))))
+      (%mk-disj-list st (list o1 o2)
+        (apply append
+               (map (lambda (t) (map (lambda (x) (list t x)) (occluders w cam t)))
+                    targets))))))

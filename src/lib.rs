@@ -7,6 +7,7 @@
 //! ```
 //!
 //! - [`geometry`]: poses, collision shapes, mesh files.
+//! - [`render`]: cameras, ID images (CPU ray casting, wgpu), pictures.
 //! - [`robot`]: URDF models, kinematic chains, IK, arms.
 //! - [`world`]: the immutable [`world::World`] value: objects, shapes, types, poses.
 //! - [`physics`]: collision scenes cached per world value, stability simulations on copies.
@@ -26,6 +27,7 @@ pub mod geometry;
 pub mod lisp_bindings;
 pub mod physics;
 pub mod predicates;
+pub mod render;
 pub mod robot;
 pub mod testing;
 pub mod world;

@@ -7,6 +7,7 @@
 //! | `spatula/logic` | `logic.rs` | logic variables, substitutions, walk, unify (miniKanren's core) |
 //! | `spatula/world` | `world.rs` | worlds, objects, poses, types, shapes |
 //! | `spatula/physics` | `physics.rs` | contact, stability, their parameters |
+//! | `spatula/render` | `render.rs` | cameras, visibility, occluders, pictures |
 //! | `spatula/robot` | `robot.rs` | URDF models, joint states, link poses, arms, IK, reachability, blocking |
 //! | `spatula/sampling` | `sampling.rs` | pose samplers, seeds |
 //! | `spatula/mk` | `lib/mk.scm` | miniKanren |
@@ -32,6 +33,7 @@ mod convert;
 mod logic;
 mod physics;
 mod print;
+mod render;
 mod robot;
 mod sampling;
 mod session;
@@ -65,6 +67,7 @@ const PRELUDE: &str = "
 (require-builtin spatula/physics)
 (require-builtin spatula/sampling)
 (require-builtin spatula/robot)
+(require-builtin spatula/render)
 (require \"spatula/mk\")
 (require \"spatula/relations\")
 (require \"spatula/test\")
@@ -79,5 +82,6 @@ fn builtin_modules() -> Vec<steel::steel_vm::builtin::BuiltInModule> {
         physics::module(),
         sampling::module(),
         robot::module(),
+        render::module(),
     ]
 }

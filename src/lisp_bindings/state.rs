@@ -19,6 +19,10 @@ pub struct SessionState {
     pub reach: crate::predicates::ReachParams,
     /// IK solutions per arm and grasp that `blocking` checks.
     pub blocking_solutions: usize,
+    /// Default camera intrinsics for `make-camera`, `camera-at-link` and pose cameras.
+    pub camera: crate::render::Intrinsics,
+    /// Visibility threshold and render backend.
+    pub visibility: crate::predicates::VisibilityParams,
     /// Directories searched for `package://` meshes before the environment variables.
     pub package_path: Vec<std::path::PathBuf>,
     /// The session seed (`--seed N`).
@@ -36,6 +40,8 @@ impl SessionState {
             reach: crate::predicates::ReachParams::default(),
             blocking_solutions: crate::predicates::BlockingParams::default().solutions,
             package_path: Vec::new(),
+            camera: crate::render::Intrinsics::default(),
+            visibility: crate::predicates::VisibilityParams::default(),
             seed,
             seeds_drawn: 0,
         }

@@ -10,6 +10,9 @@ pub enum PredicateError {
     /// An unknown object or another world error.
     #[error(transparent)]
     World(#[from] WorldError),
+    /// A render that could not be made (bad camera, no GPU, a file).
+    #[error(transparent)]
+    Render(#[from] crate::render::RenderError),
     /// A parameter out of range; the message names it and what is accepted.
     #[error("{0}")]
     BadParameter(String),

@@ -8,6 +8,7 @@ mod contact;
 mod error;
 mod reachability;
 mod stability;
+mod visibility;
 
 pub use blocking::{blocking, BlockingParams};
 pub use contact::{contact, contact_pairs, contact_point, contacts};
@@ -17,3 +18,7 @@ pub use reachability::{
     ReachAttempt, ReachParams,
 };
 pub use stability::{stability_report, stable, stable_objects, world_stable};
+pub use visibility::{
+    occluders, visibility, visibility_report, visible, visible_objects, VisibilityParams,
+    VisibilityReport,
+};

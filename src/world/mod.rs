@@ -16,7 +16,7 @@ pub use database::{ObjectOptions, World, GRAVITY};
 pub use entity::Entity;
 pub use error::WorldError;
 pub use kitchen::kitchen_world;
-pub use object::{Body, Motion, Object, Part, Physical};
+pub use object::{Body, Motion, Object, Part, Physical, VisualPart};
 
 pub use crate::geometry::{
     from_parry_pose, mesh_shape, read_mesh, to_parry_pose, Geometry, GeometryError, MeshData,

@@ -89,6 +89,19 @@ pub struct Part<'a> {
     pub shapes: &'a [Shape],
 }
 
+/// A piece of an object that is seen: a rigid object, or a link with visual shapes.
+#[derive(Clone, Debug)]
+pub struct VisualPart<'a> {
+    /// The link's index in the model, or `None` for a rigid object.
+    pub link: Option<usize>,
+    /// Pose of the part's frame in the world.
+    pub pose: Pose,
+    /// Its visual shapes, in the part's frame.
+    pub shapes: Vec<&'a Shape>,
+    /// Its colour, when the model gives one.
+    pub rgba: Option<[f64; 4]>,
+}
+
 /// An object in a world. Immutable; worlds share objects through `Arc`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Object {
@@ -195,6 +208,33 @@ impl Object {
                     link: Some(i),
                     pose: self.pose.compose(&a.link_poses()[i]),
                     shapes: &l.collision,
+                })
+                .collect(),
+        }
+    }
+
+    /// The pieces that are seen, for rendering: the object itself when rigid (its collision
+    /// shapes are its looks), else each link with visual shapes, with the URDF colour of
+    /// its first coloured visual.
+    pub fn visual_parts(&self) -> Vec<VisualPart<'_>> {
+        match &self.body {
+            Body::Rigid(shapes) => vec![VisualPart {
+                link: None,
+                pose: self.pose,
+                shapes: shapes.iter().collect(),
+                rgba: None,
+            }],
+            Body::Articulated(a) => a
+                .model()
+                .links()
+                .iter()
+                .enumerate()
+                .filter(|(_, l)| !l.visual.is_empty())
+                .map(|(i, l)| VisualPart {
+                    link: Some(i),
+                    pose: self.pose.compose(&a.link_poses()[i]),
+                    shapes: l.visual.iter().map(|v| &v.shape).collect(),
+                    rgba: l.visual.iter().find_map(|v| v.rgba),
                 })
                 .collect(),
         }

@@ -1,0 +1,194 @@
+//! The render scene of a world: every visual part's shapes in the world frame, a colour per
+//! part, and a BVH over all shapes for ray casting. Built once per world value.
+//!
+//! Shapes are rendered as boxes or triangle meshes: cylinders, spheres, capsules and convex
+//! hulls are tessellated (32 segments around) once per shape, so that ray casting is fast
+//! (parry casts rays on convex shapes by GJK, about 2 µs a ray; on a triangle mesh's BVH a
+//! fraction of that) and both backends draw exactly the same triangles.
+
+use std::collections::HashMap;
+use std::sync::{Arc, Mutex, OnceLock, Weak};
+
+use parry3d::bounding_volume::{Aabb, BoundingVolume};
+use parry3d::math::Pose as PPose;
+use parry3d::partitioning::{Bvh, BvhBuildStrategy};
+use parry3d::shape::SharedShape;
+
+use crate::world::{to_parry_pose, Entity, World};
+
+/// A part that is seen: a rigid object or a link with visual shapes.
+pub struct RenderPart {
+    /// What it is.
+    pub entity: Entity,
+    /// Its shapes placed in the world.
+    pub shapes: Vec<(SharedShape, PPose)>,
+    /// For each shape, whether it is convex (a primitive or a hull: its triangles face
+    /// outwards, so faces turned away from the camera can be skipped).
+    pub convex: Vec<bool>,
+    /// World bounds of all its shapes, `(min, max)`.
+    pub bounds: ([f64; 3], [f64; 3]),
+    /// Its colour, RGB in 0..1.
+    pub color: [f32; 3],
+}
+
+/// See the module docs.
+pub struct RenderScene {
+    /// The parts, in world order.
+    pub parts: Vec<RenderPart>,
+    /// For each BVH leaf: (part, shape within the part).
+    pub(crate) leaves: Vec<(usize, usize)>,
+    pub(crate) bvh: Bvh,
+}
+
+/// A colour for an object without one: a fixed palette indexed by a hash of its type.
+pub fn palette_color(key: &str) -> [f32; 3] {
+    const PALETTE: [[f32; 3]; 10] = [
+        [0.90, 0.45, 0.20],
+        [0.25, 0.55, 0.85],
+        [0.30, 0.70, 0.35],
+        [0.85, 0.75, 0.25],
+        [0.65, 0.40, 0.75],
+        [0.85, 0.35, 0.45],
+        [0.35, 0.75, 0.75],
+        [0.60, 0.50, 0.35],
+        [0.55, 0.60, 0.25],
+        [0.45, 0.45, 0.60],
+    ];
+    let h = key
+        .bytes()
+        .fold(2166136261u32, |h, b| (h ^ b as u32).wrapping_mul(16777619));
+    PALETTE[(h % PALETTE.len() as u32) as usize]
+}
+
+impl RenderScene {
+    /// The render scene of `world`, built once per world value.
+    pub fn of(world: &World) -> Arc<RenderScene> {
+        world.cached(RenderScene::build)
+    }
+
+    fn build(world: &World) -> RenderScene {
+        let mut parts = Vec::new();
+        for (i, o) in world.objects().enumerate() {
+            for vp in o.visual_parts() {
+                let at = to_parry_pose(&vp.pose);
+                let shapes: Vec<(SharedShape, PPose)> = vp
+                    .shapes
+                    .iter()
+                    .map(|s| (render_shape(s.collider()), at * *s.collider_local()))
+                    .collect();
+                let convex = vp
+                    .shapes
+                    .iter()
+                    .map(|s| s.collider().as_trimesh().is_none())
+                    .collect();
+                let mut lo = [f64::INFINITY; 3];
+                let mut hi = [f64::NEG_INFINITY; 3];
+                for s in &vp.shapes {
+                    let (a, b) = s.aabb(&vp.pose);
+                    for k in 0..3 {
+                        lo[k] = lo[k].min(a[k]);
+                        hi[k] = hi[k].max(b[k]);
+                    }
+                }
+                let entity = match vp.link {
+                    Some(l) => Entity::Link(i, l),
+                    None => Entity::Object(i),
+                };
+                let color = match vp.rgba {
+                    Some(c) => [c[0] as f32, c[1] as f32, c[2] as f32],
+                    None => palette_color(o.type_name()),
+                };
+                parts.push(RenderPart {
+                    entity,
+                    shapes,
+                    convex,
+                    bounds: (lo, hi),
+                    color,
+                });
+            }
+        }
+        let mut leaves = Vec::new();
+        let mut boxes: Vec<Aabb> = Vec::new();
+        for (p, part) in parts.iter().enumerate() {
+            for (k, (s, at)) in part.shapes.iter().enumerate() {
+                leaves.push((p, k));
+                boxes.push(s.compute_aabb(at).loosened(1e-5));
+            }
+        }
+        let bvh = Bvh::from_leaves(BvhBuildStrategy::Binned, &boxes);
+        RenderScene { parts, leaves, bvh }
+    }
+
+    /// The parts of an entity: an object's (all its links, for a model) or a link's.
+    pub fn entity_parts(&self, e: Entity) -> Vec<usize> {
+        self.parts
+            .iter()
+            .enumerate()
+            .filter(|(_, p)| match e {
+                Entity::Object(i) => p.entity.object() == i,
+                Entity::Link(..) => p.entity == e,
+            })
+            .map(|(k, _)| k)
+            .collect()
+    }
+
+    /// World bounds of several parts.
+    pub fn bounds_of(&self, parts: &[usize]) -> Option<([f64; 3], [f64; 3])> {
+        let mut lo = [f64::INFINITY; 3];
+        let mut hi = [f64::NEG_INFINITY; 3];
+        for &p in parts {
+            let (a, b) = self.parts[p].bounds;
+            for k in 0..3 {
+                lo[k] = lo[k].min(a[k]);
+                hi[k] = hi[k].max(b[k]);
+            }
+        }
+        (lo[0] <= hi[0]).then_some((lo, hi))
+    }
+}
+
+type ShapeCache = Mutex<HashMap<usize, (Weak<dyn parry3d::shape::Shape>, SharedShape)>>;
+
+/// The shape a collision shape is rendered as: itself for boxes and triangle meshes, its
+/// tessellation for the rest (cached per shape for the whole process).
+fn render_shape(shape: &SharedShape) -> SharedShape {
+    if shape.as_cuboid().is_some() || shape.as_trimesh().is_some() {
+        return shape.clone();
+    }
+    static CACHE: OnceLock<ShapeCache> = OnceLock::new();
+    let cache = CACHE.get_or_init(|| Mutex::new(HashMap::new()));
+    let key = Arc::as_ptr(&shape.0) as *const () as usize;
+    let mut map = cache.lock().unwrap_or_else(|p| p.into_inner());
+    if let Some((weak, made)) = map.get(&key) {
+        if weak.upgrade().is_some_and(|s| Arc::ptr_eq(&s, &shape.0)) {
+            return made.clone();
+        }
+    }
+    let (vertices, triangles) = tessellate(shape.0.as_ref());
+    let made = SharedShape::trimesh(vertices, triangles).unwrap_or_else(|_| shape.clone());
+    map.retain(|_, (w, _)| w.strong_count() > 0);
+    map.insert(key, (Arc::downgrade(&shape.0), made.clone()));
+    made
+}
+
+/// Triangles of a parry shape in its own frame.
+pub(crate) fn tessellate(shape: &dyn parry3d::shape::Shape) -> (Vec<glam::Vec3>, Vec<[u32; 3]>) {
+    const SEGMENTS: u32 = 32;
+    if let Some(c) = shape.as_cuboid() {
+        c.to_trimesh()
+    } else if let Some(c) = shape.as_cylinder() {
+        c.to_trimesh(SEGMENTS)
+    } else if let Some(b) = shape.as_ball() {
+        b.to_trimesh(SEGMENTS, SEGMENTS / 2)
+    } else if let Some(c) = shape.as_capsule() {
+        c.to_trimesh(SEGMENTS, SEGMENTS / 2)
+    } else if let Some(c) = shape.as_convex_polyhedron() {
+        c.to_trimesh()
+    } else if let Some(t) = shape.as_trimesh() {
+        (t.vertices().to_vec(), t.indices().to_vec())
+    } else {
+        // Shapes spatula does not make: draw their bounding box.
+        let bb = shape.compute_local_aabb();
+        parry3d::shape::Cuboid::new(bb.half_extents()).to_trimesh()
+    }
+}
