@@ -155,3 +155,29 @@ fn help_lists_the_commands() {
     }
     assert!(Path::new(env!("CARGO_BIN_EXE_spatula")).exists());
 }
+
+#[test]
+fn forcing_the_gpu_without_an_adapter_says_what_to_install() {
+    // No Vulkan driver here: asking wgpu for Vulkan only finds no adapter.
+    let f = temp_file(
+        "gpu.scm",
+        "(set-render-backend! 'gpu)\n(visible? (kitchen-world) (camera-at-link (kitchen-world) 'pr2 'wide_stereo_optical_frame) 'cup-1)\n",
+    );
+    let out = spatula()
+        .arg("run")
+        .arg(&f)
+        .env("WGPU_BACKEND", "vulkan")
+        .env("VK_ICD_FILENAMES", "/nonexistent.json")
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    if out.status.success() {
+        eprintln!("skipped: a Vulkan adapter exists here");
+        return;
+    }
+    assert!(
+        stderr.contains("no GPU adapter for the `gpu` render backend"),
+        "{stderr}"
+    );
+    assert!(stderr.contains("mesa-vulkan-drivers"), "{stderr}");
+}

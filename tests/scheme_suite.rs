@@ -14,6 +14,7 @@ const FILES: &[&str] = &[
     "physics.scm",
     "bad-input.scm",
     "robots.scm",
+    "visibility.scm",
 ];
 
 fn check(file: &str) {
@@ -55,4 +56,5 @@ scheme_tests! {
     physics => "physics.scm",
     bad_input => "bad-input.scm",
     robots => "robots.scm",
+    visibility => "visibility.scm",
 }

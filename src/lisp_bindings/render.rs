@@ -84,12 +84,17 @@ fn camera_arg(fname: &str, v: &SteelVal) -> SResult<Camera> {
     if let Some(c) = custom::<CameraValue>(v) {
         return Ok(c.0);
     }
-    let p = pose(fname, "the camera", v).map_err(|_| {
-        error(format!(
+    if !matches!(v, SteelVal::ListV(_)) {
+        return Err(error(format!(
             "{fname}: the camera must be a camera (make-camera, camera-at-link) or the pose of an optical frame (z forward, x right, y down), got {}",
             show(v)
-        ))
-    })?;
+        )));
+    }
+    let p = pose(
+        fname,
+        "the camera pose (optical frame: z forward, x right, y down)",
+        v,
+    )?;
     let i = current_state().lock().camera;
     Camera::new(p, i).map_err(fail(fname))
 }

@@ -26,9 +26,13 @@ pub fn rasterize(
     for &p in parts {
         let part = &scene.parts[p];
         for (k, (shape, at)) in part.shapes.iter().enumerate() {
-            let (vs, ts) = match shape.as_trimesh() {
-                Some(t) => (t.vertices().to_vec(), t.indices().to_vec()),
-                None => tessellate(shape.0.as_ref()),
+            let made;
+            let (vs, ts): (&[glam::Vec3], &[[u32; 3]]) = match shape.as_trimesh() {
+                Some(t) => (t.vertices(), t.indices()),
+                None => {
+                    made = tessellate(shape.0.as_ref());
+                    (&made.0, &made.1)
+                }
             };
             let cam: Vec<CamPoint> = vs
                 .iter()
@@ -50,7 +54,7 @@ pub fn rasterize(
                 }
                 c
             });
-            for t in &ts {
+            for t in ts {
                 let tri = [cam[t[0] as usize], cam[t[1] as usize], cam[t[2] as usize]];
                 if let Some(c) = centre {
                     if faces_away(&tri, c) {

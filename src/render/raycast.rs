@@ -84,6 +84,10 @@ pub fn cast_pixel_until(
         PVec::new(d[0] as f32, d[1] as f32, d[2] as f32),
     );
     let hit = |part: usize, shape: usize, best: f32| -> Option<(f32, f32)> {
+        if let Some(planes) = &scene.parts[part].planes[shape] {
+            let (t, n) = super::scene::ray_convex(planes, ray.origin, ray.dir, best)?;
+            return Some((t, n.dot(ray.dir).abs()));
+        }
         let (s, at) = &scene.parts[part].shapes[shape];
         let h = s.cast_ray_and_get_normal(at, &ray, best, false)?;
         let n = h.normal;

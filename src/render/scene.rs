@@ -25,6 +25,10 @@ pub struct RenderPart {
     /// For each shape, whether it is convex (a primitive or a hull: its triangles face
     /// outwards, so faces turned away from the camera can be skipped).
     pub convex: Vec<bool>,
+    /// For each convex shape, its face planes in the world, `(n, c)` with `n·x + c <= 0`
+    /// inside: a ray meets a convex polyhedron in a few dozen dot products, much faster
+    /// than through a triangle mesh's BVH, and at the same faces.
+    pub planes: Vec<Option<Vec<[f32; 4]>>>,
     /// World bounds of all its shapes, `(min, max)`.
     pub bounds: ([f64; 3], [f64; 3]),
     /// Its colour, RGB in 0..1.
@@ -76,10 +80,24 @@ impl RenderScene {
                     .iter()
                     .map(|s| (render_shape(s.collider()), at * *s.collider_local()))
                     .collect();
-                let convex = vp
+                let convex: Vec<bool> = vp
                     .shapes
                     .iter()
                     .map(|s| s.collider().as_trimesh().is_none())
+                    .collect();
+                let planes = vp
+                    .shapes
+                    .iter()
+                    .zip(&shapes)
+                    .zip(&convex)
+                    .map(|((s, (_, world_at)), &c)| {
+                        c.then(|| {
+                            local_planes(s.collider())
+                                .iter()
+                                .map(|p| transform_plane(p, world_at))
+                                .collect()
+                        })
+                    })
                     .collect();
                 let mut lo = [f64::INFINITY; 3];
                 let mut hi = [f64::NEG_INFINITY; 3];
@@ -102,6 +120,7 @@ impl RenderScene {
                     entity,
                     shapes,
                     convex,
+                    planes,
                     bounds: (lo, hi),
                     color,
                 });
@@ -191,4 +210,98 @@ pub(crate) fn tessellate(shape: &dyn parry3d::shape::Shape) -> (Vec<glam::Vec3>,
         let bb = shape.compute_local_aabb();
         parry3d::shape::Cuboid::new(bb.half_extents()).to_trimesh()
     }
+}
+
+type PlaneCache = Mutex<HashMap<usize, (Weak<dyn parry3d::shape::Shape>, Arc<Vec<[f32; 4]>>)>>;
+
+/// Face planes of a convex shape's tessellation in its own frame, outward normals, one per
+/// distinct face (cached per shape for the whole process).
+fn local_planes(shape: &SharedShape) -> Arc<Vec<[f32; 4]>> {
+    static CACHE: OnceLock<PlaneCache> = OnceLock::new();
+    let cache = CACHE.get_or_init(|| Mutex::new(HashMap::new()));
+    let key = Arc::as_ptr(&shape.0) as *const () as usize;
+    if let Some((weak, made)) = cache.lock().unwrap_or_else(|p| p.into_inner()).get(&key) {
+        if weak.upgrade().is_some_and(|s| Arc::ptr_eq(&s, &shape.0)) {
+            return made.clone();
+        }
+    }
+    let (vs, ts) = tessellate(shape.0.as_ref());
+    let n = vs.len().max(1) as f32;
+    let centre = vs.iter().fold(glam::Vec3::ZERO, |a, v| a + *v) / n;
+    let mut planes: Vec<[f32; 4]> = Vec::new();
+    for t in &ts {
+        let (a, b, c) = (vs[t[0] as usize], vs[t[1] as usize], vs[t[2] as usize]);
+        let mut normal = (b - a).cross(c - a);
+        if normal.length() < 1e-12 {
+            continue;
+        }
+        normal = normal.normalize();
+        if normal.dot(a - centre) < 0.0 {
+            normal = -normal;
+        }
+        let d = -normal.dot(a);
+        let same = planes.iter().any(|p| {
+            glam::Vec3::new(p[0], p[1], p[2]).dot(normal) > 0.99999 && (p[3] - d).abs() < 1e-6
+        });
+        if !same {
+            planes.push([normal.x, normal.y, normal.z, d]);
+        }
+    }
+    let made = Arc::new(planes);
+    cache
+        .lock()
+        .unwrap_or_else(|p| p.into_inner())
+        .insert(key, (Arc::downgrade(&shape.0), made.clone()));
+    made
+}
+
+fn transform_plane(p: &[f32; 4], at: &PPose) -> [f32; 4] {
+    let n = at.rotation * glam::Vec3::new(p[0], p[1], p[2]);
+    let d = p[3] - n.dot(at.translation);
+    [n.x, n.y, n.z, d]
+}
+
+/// Where a ray enters a convex polyhedron given by its planes, within `(0, max]`, and the
+/// entering face's normal: `None` when it misses. A ray starting inside hits where it
+/// leaves.
+pub(crate) fn ray_convex(
+    planes: &[[f32; 4]],
+    o: glam::Vec3,
+    d: glam::Vec3,
+    max: f32,
+) -> Option<(f32, glam::Vec3)> {
+    let mut enter = f32::NEG_INFINITY;
+    let mut exit = f32::INFINITY;
+    let mut enter_n = glam::Vec3::ZERO;
+    let mut exit_n = glam::Vec3::ZERO;
+    for p in planes {
+        let n = glam::Vec3::new(p[0], p[1], p[2]);
+        let dist = n.dot(o) + p[3];
+        let den = n.dot(d);
+        if den.abs() < 1e-12 {
+            if dist > 0.0 {
+                return None;
+            }
+            continue;
+        }
+        let t = -dist / den;
+        if den < 0.0 {
+            if t > enter {
+                enter = t;
+                enter_n = n;
+            }
+        } else if t < exit {
+            exit = t;
+            exit_n = n;
+        }
+        if enter > exit {
+            return None;
+        }
+    }
+    let (t, n) = if enter >= 0.0 {
+        (enter, enter_n)
+    } else {
+        (exit, exit_n)
+    };
+    (t >= 0.0 && t <= max && enter <= exit).then_some((t, n))
 }
