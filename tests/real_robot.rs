@@ -304,3 +304,98 @@ fn a_kitchen_link_is_a_support_for_the_sampler() {
         );
     }
 }
+
+/// The benchmark scene with the milk, cereal and bowl too (SCENE.md § 4, nominal poses).
+fn bench_world_with_objects(dir: &std::path::Path) -> spatula::world::World {
+    use spatula::world::{mesh_shape, MeshMode, ObjectOptions};
+    let mut w = bench_world(dir);
+    for (name, file, [x, y, z]) in [
+        ("milk", "milk.stl", [1.66, 0.92, 0.9435]),
+        ("cereal", "breakfast_cereal.stl", [1.58, 0.62, 0.9577]),
+        ("bowl", "bowl.stl", [1.45, 0.45, 0.8883]),
+    ] {
+        let shape = mesh_shape(&dir.join("resources/objects").join(file), MeshMode::Convex, [1.0; 3]).unwrap();
+        w = w
+            .assert_object(
+                "box",
+                name,
+                Pose::from_xyz(x, y, z),
+                &ObjectOptions {
+                    mass: Some(0.1),
+                    shapes: Some(vec![shape]),
+                    ..Default::default()
+                },
+            )
+            .unwrap();
+    }
+    w
+}
+
+/// SCENE.md § 9.2's camera: the PR2's wide_stereo_optical_frame, 320 x 200, 50° vertical.
+fn bench_camera(w: &spatula::world::World) -> spatula::render::Camera {
+    use spatula::render::{Camera, Intrinsics};
+    let o = w.object("pr2").unwrap();
+    let l = o.articulation().unwrap().model().link("wide_stereo_optical_frame").unwrap();
+    Camera::new(
+        o.link_pose(l).unwrap(),
+        Intrinsics {
+            hfov: 2.0 * ((25f64).to_radians().tan() * 1.6).atan(),
+            width: 320,
+            height: 200,
+            near: 0.1,
+            far: 10.0,
+        },
+    )
+    .unwrap()
+}
+
+#[test]
+fn on_the_real_scene_the_milk_is_visible_until_the_cup_stands_in_front() {
+    use spatula::predicates::{visibility_report, VisibilityParams};
+    use spatula::render::Backend;
+    let Some(dir) = data_dir() else { return };
+    let w = bench_world_with_objects(&dir);
+    let cam = bench_camera(&w);
+    let p = VisibilityParams {
+        backend: Backend::Cpu,
+        ..VisibilityParams::default()
+    };
+    // SCENE.md § 10: GOOD — fully visible, about 465 pixels; OCCLUDING — pct about 0.61.
+    let good = visibility_report(&w, &cam, "milk", &p).unwrap();
+    assert!(good.visible && good.ratio > 0.97, "{good:?}");
+    assert!((440..=490).contains(&good.expected_pixels), "{good:?}");
+    let occluding = w.move_object("cup", Pose::from_xyz(1.40, 0.86, 0.8557)).unwrap();
+    let r = visibility_report(&occluding, &cam, "milk", &p).unwrap();
+    assert!(!r.visible && (0.55..0.68).contains(&r.ratio), "{r:?}");
+    assert_eq!(r.occluders[0].0, "cup");
+}
+
+#[test]
+fn on_the_real_scene_gpu_and_cpu_count_the_same_pixels() {
+    use spatula::render::{three_renders, Backend};
+    let Some(dir) = data_dir() else { return };
+    let w = bench_world_with_objects(&dir);
+    let cam = bench_camera(&w);
+    if spatula::render::id_image(&w, &cam, None, Backend::Gpu).is_err() {
+        eprintln!("skipped: no wgpu adapter ({})", spatula::render::gpu_status());
+        return;
+    }
+    let occluding = w.move_object("cup", Pose::from_xyz(1.40, 0.86, 0.8557)).unwrap();
+    for (world, target) in [(&w, "milk"), (&w, "cereal"), (&w, "bowl"), (&occluding, "milk"), (&w, "sink_area")] {
+        let e = world.resolve(target).unwrap();
+        let a = three_renders(world, e, &cam, Backend::Cpu).unwrap();
+        let b = three_renders(world, e, &cam, Backend::Gpu).unwrap();
+        let seen = |r: &spatula::render::ThreeRenders| r.seen.iter().flatten().count();
+        let close = |x: usize, y: usize| (x as f64 - y as f64).abs() <= 3.0 + 0.03 * x.max(y) as f64;
+        assert!(
+            close(a.expected, b.expected) && close(a.mask.len(), b.mask.len()) && close(seen(&a), seen(&b)),
+            "{target}: cpu {} {} {} vs gpu {} {} {}",
+            a.expected,
+            a.mask.len(),
+            seen(&a),
+            b.expected,
+            b.mask.len(),
+            seen(&b)
+        );
+    }
+}
