@@ -5,33 +5,14 @@
 //! Outside CI a missing data folder skips these tests with a message; under `CI=true` it is
 //! a failure.
 
-use std::path::PathBuf;
+mod common;
+
+use common::data_dir;
 
 use spatula::costmap::{PoseOnOptions, PoseOnSampler};
 use spatula::physics::{ContactParams, StabilityParams};
 use spatula::predicates::{contacts, stable};
 use spatula::world::{mesh_shape, MeshMode, ObjectOptions, Pose, World};
-
-fn data_dir() -> Option<PathBuf> {
-    let dir = std::env::var_os("SPATULA_DATA_DIR")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../shared/data"))
-        .join("pycram");
-    if dir.is_dir() {
-        return Some(dir);
-    }
-    if std::env::var("CI").is_ok_and(|v| v == "true") {
-        panic!(
-            "real data not found at {} (set SPATULA_DATA_DIR)",
-            dir.display()
-        );
-    }
-    eprintln!(
-        "skipped: real data not found at {} (set SPATULA_DATA_DIR)",
-        dir.display()
-    );
-    None
-}
 
 fn object_world(dir: &std::path::Path, file: &str) -> World {
     let shape = mesh_shape(

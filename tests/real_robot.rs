@@ -5,31 +5,12 @@
 //! Outside CI a missing data folder skips these tests with a message; under `CI=true` it is
 //! a failure.
 
-use std::path::PathBuf;
+mod common;
+
+use common::data_dir;
 
 use spatula::geometry::Pose;
 use spatula::robot::{discover_arms, load_urdf, JointKind, Model, UrdfOptions};
-
-fn data_dir() -> Option<PathBuf> {
-    let dir = std::env::var_os("SPATULA_DATA_DIR")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../shared/data"))
-        .join("pycram");
-    if dir.is_dir() {
-        return Some(dir);
-    }
-    if std::env::var("CI").is_ok_and(|v| v == "true") {
-        panic!(
-            "real data not found at {} (set SPATULA_DATA_DIR)",
-            dir.display()
-        );
-    }
-    eprintln!(
-        "skipped: real data not found at {} (set SPATULA_DATA_DIR)",
-        dir.display()
-    );
-    None
-}
 
 /// The joint state of SCENE.md § 5.
 pub fn bench_state(m: &Model) -> Vec<f64> {
@@ -314,7 +295,12 @@ fn bench_world_with_objects(dir: &std::path::Path) -> spatula::world::World {
         ("cereal", "breakfast_cereal.stl", [1.58, 0.62, 0.9577]),
         ("bowl", "bowl.stl", [1.45, 0.45, 0.8883]),
     ] {
-        let shape = mesh_shape(&dir.join("resources/objects").join(file), MeshMode::Convex, [1.0; 3]).unwrap();
+        let shape = mesh_shape(
+            &dir.join("resources/objects").join(file),
+            MeshMode::Convex,
+            [1.0; 3],
+        )
+        .unwrap();
         w = w
             .assert_object(
                 "box",
@@ -335,7 +321,12 @@ fn bench_world_with_objects(dir: &std::path::Path) -> spatula::world::World {
 fn bench_camera(w: &spatula::world::World) -> spatula::render::Camera {
     use spatula::render::{Camera, Intrinsics};
     let o = w.object("pr2").unwrap();
-    let l = o.articulation().unwrap().model().link("wide_stereo_optical_frame").unwrap();
+    let l = o
+        .articulation()
+        .unwrap()
+        .model()
+        .link("wide_stereo_optical_frame")
+        .unwrap();
     Camera::new(
         o.link_pose(l).unwrap(),
         Intrinsics {
@@ -364,7 +355,9 @@ fn on_the_real_scene_the_milk_is_visible_until_the_cup_stands_in_front() {
     let good = visibility_report(&w, &cam, "milk", &p).unwrap();
     assert!(good.visible && good.ratio > 0.97, "{good:?}");
     assert!((440..=490).contains(&good.expected_pixels), "{good:?}");
-    let occluding = w.move_object("cup", Pose::from_xyz(1.40, 0.86, 0.8557)).unwrap();
+    let occluding = w
+        .move_object("cup", Pose::from_xyz(1.40, 0.86, 0.8557))
+        .unwrap();
     let r = visibility_report(&occluding, &cam, "milk", &p).unwrap();
     assert!(!r.visible && (0.55..0.68).contains(&r.ratio), "{r:?}");
     assert_eq!(r.occluders[0].0, "cup");
@@ -377,18 +370,32 @@ fn on_the_real_scene_gpu_and_cpu_count_the_same_pixels() {
     let w = bench_world_with_objects(&dir);
     let cam = bench_camera(&w);
     if spatula::render::id_image(&w, &cam, None, Backend::Gpu).is_err() {
-        eprintln!("skipped: no wgpu adapter ({})", spatula::render::gpu_status());
+        eprintln!(
+            "skipped: no wgpu adapter ({})",
+            spatula::render::gpu_status()
+        );
         return;
     }
-    let occluding = w.move_object("cup", Pose::from_xyz(1.40, 0.86, 0.8557)).unwrap();
-    for (world, target) in [(&w, "milk"), (&w, "cereal"), (&w, "bowl"), (&occluding, "milk"), (&w, "sink_area")] {
+    let occluding = w
+        .move_object("cup", Pose::from_xyz(1.40, 0.86, 0.8557))
+        .unwrap();
+    for (world, target) in [
+        (&w, "milk"),
+        (&w, "cereal"),
+        (&w, "bowl"),
+        (&occluding, "milk"),
+        (&w, "sink_area"),
+    ] {
         let e = world.resolve(target).unwrap();
         let a = three_renders(world, e, &cam, Backend::Cpu).unwrap();
         let b = three_renders(world, e, &cam, Backend::Gpu).unwrap();
         let seen = |r: &spatula::render::ThreeRenders| r.seen.iter().flatten().count();
-        let close = |x: usize, y: usize| (x as f64 - y as f64).abs() <= 3.0 + 0.03 * x.max(y) as f64;
+        let close =
+            |x: usize, y: usize| (x as f64 - y as f64).abs() <= 3.0 + 0.03 * x.max(y) as f64;
         assert!(
-            close(a.expected, b.expected) && close(a.mask.len(), b.mask.len()) && close(seen(&a), seen(&b)),
+            close(a.expected, b.expected)
+                && close(a.mask.len(), b.mask.len())
+                && close(seen(&a), seen(&b)),
             "{target}: cpu {} {} {} vs gpu {} {} {}",
             a.expected,
             a.mask.len(),

@@ -1,0 +1,27 @@
+//! Helpers shared by the integration tests that read the real data in place.
+
+use std::path::PathBuf;
+
+/// `$SPATULA_DATA_DIR/pycram`, or `../shared/data/pycram` beside the crate. Outside CI a
+/// missing folder skips the calling test with a message (`None`); under `CI=true` it is a
+/// failure, so the real-data tests cannot silently stop running.
+pub fn data_dir() -> Option<PathBuf> {
+    let dir = std::env::var_os("SPATULA_DATA_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../shared/data"))
+        .join("pycram");
+    if dir.is_dir() {
+        return Some(dir);
+    }
+    if std::env::var("CI").is_ok_and(|v| v == "true") {
+        panic!(
+            "real data not found at {} (set SPATULA_DATA_DIR)",
+            dir.display()
+        );
+    }
+    eprintln!(
+        "skipped: real data not found at {} (set SPATULA_DATA_DIR)",
+        dir.display()
+    );
+    None
+}
