@@ -5,15 +5,11 @@
 //!
 //! Run: `cargo bench --bench render`.
 
-use std::path::PathBuf;
-
 use criterion::{criterion_group, criterion_main, Criterion};
+use spatula::bench_scene;
 use spatula::predicates::{occluders, visible, VisibilityParams};
 use spatula::render::{id_image, Backend, Camera, Intrinsics};
-use spatula::robot::{load_urdf, UrdfOptions, PARK};
-use spatula::world::{
-    kitchen_world, mesh_shape, Articulation, MeshMode, ObjectOptions, Pose, World,
-};
+use spatula::world::{kitchen_world, Pose, World};
 
 fn head_camera(w: &World, robot: &str, link: &str, i: Intrinsics) -> Camera {
     let o = w.object(robot).unwrap();
@@ -90,86 +86,19 @@ fn default_scene(c: &mut Criterion) {
 }
 
 fn real_scene(c: &mut Criterion) {
-    let dir = std::env::var_os("SPATULA_DATA_DIR")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../shared/data"))
-        .join("pycram");
-    if !dir.is_dir() {
-        eprintln!("skipping the real-kitchen benchmarks: no {}", dir.display());
+    let Some(dir) = bench_scene::data_dir() else {
+        eprintln!("skipping the real-kitchen benchmarks: no real data (set SPATULA_DATA_DIR)");
         return;
-    }
-    let kitchen = load_urdf(
-        &dir.join("resources/worlds/kitchen.urdf"),
-        &UrdfOptions::default(),
-    )
-    .unwrap();
-    let pr2 = load_urdf(
-        &dir.join("resources/robots/pr2.urdf"),
-        &UrdfOptions::default(),
-    )
-    .unwrap();
-    let mut joints: Vec<(&str, f64)> = PARK.to_vec();
-    joints.extend([("head_pan_joint", 0.160), ("head_tilt_joint", 0.299)]);
-    let mesh = |f: &str| {
-        mesh_shape(
-            &dir.join("resources/objects").join(f),
-            MeshMode::Convex,
-            [1.0; 3],
-        )
-        .unwrap()
     };
-    let put = |w: World, n: &str, f: &str, p: Pose| {
-        w.assert_object(
-            "box",
-            n,
-            p,
-            &ObjectOptions {
-                mass: Some(0.1),
-                shapes: Some(vec![mesh(f)]),
-                ..Default::default()
-            },
-        )
-        .unwrap()
-    };
-    let w = World::new()
-        .assert_articulated("kitchen", Articulation::new(kitchen), Pose::identity())
-        .unwrap()
-        .assert_articulated(
-            "pr2",
-            Articulation::new(pr2).with_joints(&joints).unwrap(),
-            Pose::from_xyz(0.55, 0.70, 0.0),
-        )
-        .unwrap();
-    let w = put(w, "milk", "milk.stl", Pose::from_xyz(1.66, 0.92, 0.9435));
-    let w = put(
-        w,
-        "cereal",
-        "breakfast_cereal.stl",
-        Pose::from_xyz(1.58, 0.62, 0.9577),
-    );
-    let w = put(w, "bowl", "bowl.stl", Pose::from_xyz(1.45, 0.45, 0.8883));
-    let good = put(
-        w,
-        "cup",
-        "jeroen_cup.stl",
-        Pose::from_xyz(1.36, 0.68, 0.8557),
-    );
+    let good = bench_scene::bench_world_with_objects(&dir).unwrap();
     let occluding = good
-        .move_object("cup", Pose::from_xyz(1.40, 0.86, 0.8557))
+        .move_object("cup", {
+            let [x, y, z] = bench_scene::OCCLUDING;
+            Pose::from_xyz(x, y, z)
+        })
         .unwrap();
     // SCENE.md's camera: 320 x 200, 50 degrees vertical (73.4 horizontal), near 0.1, far 10.
-    let cam = head_camera(
-        &good,
-        "pr2",
-        "wide_stereo_optical_frame",
-        Intrinsics {
-            hfov: 2.0 * ((25f64).to_radians().tan() * 1.6).atan(),
-            width: 320,
-            height: 200,
-            near: 0.1,
-            far: 10.0,
-        },
-    );
+    let cam = bench_scene::bench_camera(&good).unwrap();
     let p = params(Backend::Cpu);
     let r = spatula::predicates::visibility_report(&good, &cam, "milk", &p).unwrap();
     let o = spatula::predicates::visibility_report(&occluding, &cam, "milk", &p).unwrap();

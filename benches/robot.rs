@@ -6,38 +6,23 @@
 //!
 //! Run: `cargo bench --bench robot`.
 
-use std::path::PathBuf;
-
 use criterion::{criterion_group, criterion_main, Criterion};
 use rand::{Rng, SeedableRng};
+use spatula::bench_scene;
 use spatula::geometry::Pose;
 use spatula::predicates::{blocking, reachable, BlockingParams, ReachParams};
-use spatula::robot::{load_urdf, solve_ik, Chain, IkParams, Model, UrdfOptions, PARK};
-use spatula::world::{mesh_shape, Articulation, MeshMode, ObjectOptions, World};
+use spatula::robot::{load_urdf, solve_ik, Chain, IkParams, Model, UrdfOptions};
 
-fn data_dir() -> Option<PathBuf> {
-    let dir = std::env::var_os("SPATULA_DATA_DIR")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../shared/data"))
-        .join("pycram");
-    if dir.is_dir() {
-        Some(dir)
-    } else {
-        eprintln!("skipping the real-data benchmarks: no {}", dir.display());
-        None
+fn data_dir() -> Option<std::path::PathBuf> {
+    let d = bench_scene::data_dir();
+    if d.is_none() {
+        eprintln!("skipping the real-data benchmarks: no real data (set SPATULA_DATA_DIR)");
     }
+    d
 }
 
 fn bench_state(m: &Model) -> Vec<f64> {
-    let mut s = m.zero_state();
-    for (j, v) in PARK
-        .iter()
-        .chain(&[("head_pan_joint", 0.160), ("head_tilt_joint", 0.299)])
-    {
-        s[m.joint(j).unwrap()] = *v;
-    }
-    m.resolve_mimics(&mut s);
-    s
+    bench_scene::robot_state(m).unwrap()
 }
 
 /// `n` reachable tool targets of the right arm, in the torso frame: forward kinematics of
@@ -165,38 +150,16 @@ fn robot(c: &mut Criterion) {
     });
 
     // The benchmark scene of SCENE.md with the cup at GOOD and at FAR.
-    let kitchen = load_urdf(
-        &dir.join("resources/worlds/kitchen.urdf"),
-        &UrdfOptions::default(),
-    )
-    .unwrap();
-    let pr2 = Articulation::new(m.clone())
-        .with_state(state.clone())
-        .unwrap();
-    let cup = mesh_shape(
-        &dir.join("resources/objects/jeroen_cup.stl"),
-        MeshMode::Convex,
-        [1.0; 3],
-    )
-    .unwrap();
-    let w = World::new()
-        .assert_articulated("kitchen", Articulation::new(kitchen), Pose::identity())
-        .unwrap()
-        .assert_articulated("pr2", pr2, Pose::from_xyz(0.55, 0.70, 0.0))
-        .unwrap()
-        .assert_object(
-            "cup",
-            "cup",
-            Pose::from_xyz(1.36, 0.68, 0.8557),
-            &ObjectOptions {
-                mass: Some(0.1),
-                shapes: Some(vec![cup]),
-                ..Default::default()
-            },
-        )
-        .unwrap();
+    let w = bench_scene::bench_world(&dir).unwrap();
     let far = w
-        .move_object("cup", Pose::from_xyz(1.52, 0.70, 0.8557))
+        .move_object(
+            "cup",
+            Pose::from_xyz(
+                bench_scene::FAR[0],
+                bench_scene::FAR[1],
+                bench_scene::FAR[2],
+            ),
+        )
         .unwrap();
     let rp = ReachParams::default();
     c.bench_function("reachable? cup at GOOD (reachable, early exit)", |b| {

@@ -11,8 +11,12 @@
 //! - [`robot`]: URDF models, kinematic chains, IK, arms.
 //! - [`world`]: the immutable [`world::World`] value: objects, shapes, types, poses.
 //! - [`physics`]: collision scenes cached per world value, stability simulations on copies.
-//! - [`predicates`]: the paper's predicates (`contact`, `stable`) as functions of `&World`.
-//! - [`costmap`]: generative models proposing poses (`pose-on`).
+//! - [`predicates`]: the paper's predicates (contact, stable, reachable, blocking, visible,
+//!   occluding) as functions of `&World`.
+//! - [`costmap`]: generative models: constraints compiled into grid distributions, sampled
+//!   for candidate poses.
+//! - [`bench_scene`]: the benchmark scene of `../shared/bench/SCENE.md` (real data, read in
+//!   place).
 //! - [`lisp_bindings`]: the only code that touches Steel: Scheme functions over the above,
 //!   plus the embedded Scheme libraries (`lib/mk.scm`, `lib/relations.scm`, ...).
 //! - [`Session`]: evaluate Scheme source with spatula's vocabulary (what the CLI and
@@ -22,6 +26,7 @@
 //! kilograms; frames are right-handed with z up; a pose in Scheme is `((x y z) (qx qy qz qw))`.
 #![warn(missing_docs)]
 
+pub mod bench_scene;
 pub mod costmap;
 pub mod geometry;
 pub mod lisp_bindings;

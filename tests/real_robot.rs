@@ -8,40 +8,14 @@
 mod common;
 
 use common::data_dir;
+use spatula::bench_scene::{bench_camera, bench_world, bench_world_with_objects};
+
+fn robot_state_of(m: &Model) -> Vec<f64> {
+    spatula::bench_scene::robot_state(m).unwrap()
+}
 
 use spatula::geometry::Pose;
 use spatula::robot::{discover_arms, load_urdf, JointKind, Model, UrdfOptions};
-
-/// The joint state of SCENE.md § 5.
-pub fn bench_state(m: &Model) -> Vec<f64> {
-    let mut s = m.zero_state();
-    let set = [
-        ("torso_lift_joint", 0.0),
-        ("head_pan_joint", 0.160),
-        ("head_tilt_joint", 0.299),
-        ("r_shoulder_pan_joint", -1.712),
-        ("r_shoulder_lift_joint", -0.256),
-        ("r_upper_arm_roll_joint", -1.463),
-        ("r_elbow_flex_joint", -2.12),
-        ("r_forearm_roll_joint", 1.766),
-        ("r_wrist_flex_joint", -0.07),
-        ("r_wrist_roll_joint", 0.051),
-        ("l_shoulder_pan_joint", 1.712),
-        ("l_shoulder_lift_joint", -0.264),
-        ("l_upper_arm_roll_joint", 1.38),
-        ("l_elbow_flex_joint", -2.12),
-        ("l_forearm_roll_joint", 16.996),
-        ("l_wrist_flex_joint", -0.073),
-        ("l_wrist_roll_joint", 0.0),
-    ];
-    for (name, v) in set {
-        let k = m.joint(name).unwrap();
-        m.check_value(k, v).unwrap();
-        s[k] = v;
-    }
-    m.resolve_mimics(&mut s);
-    s
-}
 
 fn close(p: &Pose, xyz: [f64; 3], q: Option<[f64; 4]>, what: &str) {
     let a = p.xyz();
@@ -94,7 +68,7 @@ fn forward_kinematics_matches_the_benchmark_frames() {
     .unwrap();
     let base = Pose::from_xyz(0.55, 0.70, 0.0);
     let poses: Vec<Pose> = m
-        .link_poses(&bench_state(&m))
+        .link_poses(&robot_state_of(&m))
         .iter()
         .map(|p| base.compose(p))
         .collect();
@@ -164,8 +138,8 @@ fn spatula_pr2_has_the_kinematics_of_the_real_pr2() {
     )
     .unwrap();
     let own = spatula::robot::spatula_pr2();
-    let real_poses = real.link_poses(&bench_state(&real));
-    let own_poses = own.link_poses(&bench_state(&own));
+    let real_poses = real.link_poses(&robot_state_of(&real));
+    let own_poses = own.link_poses(&robot_state_of(&own));
     let mut compared = 0;
     for (i, l) in own.links().iter().enumerate() {
         let j = real
@@ -185,50 +159,11 @@ fn spatula_pr2_has_the_kinematics_of_the_real_pr2() {
     assert!(compared >= 40);
 }
 
-/// The benchmark scene: the real kitchen, the real PR2 in its § 5 state, the cup at GOOD.
-fn bench_world(dir: &std::path::Path) -> spatula::world::World {
-    use spatula::world::{mesh_shape, Articulation, MeshMode, ObjectOptions, World};
-    let kitchen = load_urdf(
-        &dir.join("resources/worlds/kitchen.urdf"),
-        &UrdfOptions::default(),
-    )
-    .unwrap();
-    let pr2 = load_urdf(
-        &dir.join("resources/robots/pr2.urdf"),
-        &UrdfOptions::default(),
-    )
-    .unwrap();
-    let state = bench_state(&pr2);
-    let robot = Articulation::new(pr2).with_state(state).unwrap();
-    let cup = mesh_shape(
-        &dir.join("resources/objects/jeroen_cup.stl"),
-        MeshMode::Convex,
-        [1.0; 3],
-    )
-    .unwrap();
-    World::new()
-        .assert_articulated("kitchen", Articulation::new(kitchen), Pose::identity())
-        .unwrap()
-        .assert_articulated("pr2", robot, Pose::from_xyz(0.55, 0.70, 0.0))
-        .unwrap()
-        .assert_object(
-            "cup",
-            "cup",
-            Pose::from_xyz(1.36, 0.68, 0.8557),
-            &ObjectOptions {
-                mass: Some(0.1),
-                shapes: Some(vec![cup]),
-                ..Default::default()
-            },
-        )
-        .unwrap()
-}
-
 #[test]
 fn on_the_real_scene_the_pr2_reaches_good_but_not_far() {
     use spatula::predicates::{reachable, ReachParams};
     let Some(dir) = data_dir() else { return };
-    let w = bench_world(&dir);
+    let w = bench_world(&dir).unwrap();
     let p = ReachParams::default();
     assert!(reachable(&w, "pr2", "cup", None, &p).unwrap(), "GOOD");
     let far = w
@@ -242,7 +177,7 @@ fn on_the_real_scene_a_box_in_front_of_the_cup_blocks_it() {
     use spatula::predicates::{blocking, BlockingParams};
     use spatula::world::{Geometry, ObjectOptions, Shape};
     let Some(dir) = data_dir() else { return };
-    let w = bench_world(&dir);
+    let w = bench_world(&dir).unwrap();
     let params = BlockingParams::default();
     assert!(blocking(&w, "pr2", "cup", &params).unwrap().is_empty());
     let board = Shape::at(
@@ -273,7 +208,7 @@ fn on_the_real_scene_a_box_in_front_of_the_cup_blocks_it() {
 fn a_kitchen_link_is_a_support_for_the_sampler() {
     use spatula::costmap::{PoseOnOptions, PoseOnSampler};
     let Some(dir) = data_dir() else { return };
-    let w = bench_world(&dir);
+    let w = bench_world(&dir).unwrap();
     let mut s = PoseOnSampler::new(&w, "sink_area", "cup", PoseOnOptions::default()).unwrap();
     for _ in 0..20 {
         let p = s.next_pose().unwrap();
@@ -286,67 +221,13 @@ fn a_kitchen_link_is_a_support_for_the_sampler() {
     }
 }
 
-/// The benchmark scene with the milk, cereal and bowl too (SCENE.md § 4, nominal poses).
-fn bench_world_with_objects(dir: &std::path::Path) -> spatula::world::World {
-    use spatula::world::{mesh_shape, MeshMode, ObjectOptions};
-    let mut w = bench_world(dir);
-    for (name, file, [x, y, z]) in [
-        ("milk", "milk.stl", [1.66, 0.92, 0.9435]),
-        ("cereal", "breakfast_cereal.stl", [1.58, 0.62, 0.9577]),
-        ("bowl", "bowl.stl", [1.45, 0.45, 0.8883]),
-    ] {
-        let shape = mesh_shape(
-            &dir.join("resources/objects").join(file),
-            MeshMode::Convex,
-            [1.0; 3],
-        )
-        .unwrap();
-        w = w
-            .assert_object(
-                "box",
-                name,
-                Pose::from_xyz(x, y, z),
-                &ObjectOptions {
-                    mass: Some(0.1),
-                    shapes: Some(vec![shape]),
-                    ..Default::default()
-                },
-            )
-            .unwrap();
-    }
-    w
-}
-
-/// SCENE.md § 9.2's camera: the PR2's wide_stereo_optical_frame, 320 x 200, 50° vertical.
-fn bench_camera(w: &spatula::world::World) -> spatula::render::Camera {
-    use spatula::render::{Camera, Intrinsics};
-    let o = w.object("pr2").unwrap();
-    let l = o
-        .articulation()
-        .unwrap()
-        .model()
-        .link("wide_stereo_optical_frame")
-        .unwrap();
-    Camera::new(
-        o.link_pose(l).unwrap(),
-        Intrinsics {
-            hfov: 2.0 * ((25f64).to_radians().tan() * 1.6).atan(),
-            width: 320,
-            height: 200,
-            near: 0.1,
-            far: 10.0,
-        },
-    )
-    .unwrap()
-}
-
 #[test]
 fn on_the_real_scene_the_milk_is_visible_until_the_cup_stands_in_front() {
     use spatula::predicates::{visibility_report, VisibilityParams};
     use spatula::render::Backend;
     let Some(dir) = data_dir() else { return };
-    let w = bench_world_with_objects(&dir);
-    let cam = bench_camera(&w);
+    let w = bench_world_with_objects(&dir).unwrap();
+    let cam = bench_camera(&w).unwrap();
     let p = VisibilityParams {
         backend: Backend::Cpu,
         ..VisibilityParams::default()
@@ -367,8 +248,8 @@ fn on_the_real_scene_the_milk_is_visible_until_the_cup_stands_in_front() {
 fn on_the_real_scene_gpu_and_cpu_count_the_same_pixels() {
     use spatula::render::{three_renders, Backend};
     let Some(dir) = data_dir() else { return };
-    let w = bench_world_with_objects(&dir);
-    let cam = bench_camera(&w);
+    let w = bench_world_with_objects(&dir).unwrap();
+    let cam = bench_camera(&w).unwrap();
     if spatula::render::id_image(&w, &cam, None, Backend::Gpu).is_err() {
         eprintln!(
             "skipped: no wgpu adapter ({})",
@@ -404,5 +285,85 @@ fn on_the_real_scene_gpu_and_cpu_count_the_same_pixels() {
             b.mask.len(),
             seen(&b)
         );
+    }
+}
+
+#[test]
+fn costmaps_on_the_real_kitchen_counters_are_not_empty() {
+    use spatula::costmap::{Constraint, Costmap, CostmapOptions};
+    use spatula::predicates::{reachable, ReachParams};
+    use std::sync::Arc;
+    let Some(dir) = data_dir() else { return };
+    let w = bench_world_with_objects(&dir).unwrap();
+    let on = |s: &str| Constraint::On {
+        support: s.into(),
+        shrink: true,
+    };
+    let occupancy = Constraint::Occupancy {
+        padding: 0.02,
+        ignore: vec![],
+    };
+    // (The island mesh `kitchen_island` lies 3 mm under its collision box
+    // `kitchen_island_surface`: that box is what things stand on.)
+    for support in ["sink_area", "kitchen_island_surface", "table_area_main"] {
+        let map = Costmap::build(
+            &w,
+            &[
+                Constraint::Placing("cup".into()),
+                on(support),
+                occupancy.clone(),
+            ],
+            &CostmapOptions::default(),
+        )
+        .unwrap_or_else(|e| panic!("{support}: {e}"));
+        assert!(
+            map.support_cells() > 20,
+            "{support}: {} cells",
+            map.support_cells()
+        );
+    }
+    // The benchmark's query: the counter in front of the robot, reachable, free, in view.
+    let reach = |arm: &str| Constraint::Reachable {
+        robot: "pr2".into(),
+        arm: arm.into(),
+        inner: 0.3,
+        outer: 0.95,
+        sigma: None,
+    };
+    let counter = (1.2409, 1.8285, -0.7435, 1.3235);
+    for arm in ["left", "right"] {
+        let map = Arc::new(
+            Costmap::build(
+                &w,
+                &[
+                    Constraint::Placing("cup".into()),
+                    on("sink_area"),
+                    reach(arm),
+                    occupancy.clone(),
+                    Constraint::VisibilityRange {
+                        camera: bench_camera(&w).unwrap(),
+                        max_distance: 2.5,
+                    },
+                ],
+                &CostmapOptions::default(),
+            )
+            .unwrap(),
+        );
+        let poses: Vec<Pose> = map.sampler(0).take(100).collect();
+        let mut ok = 0;
+        for p in &poses {
+            let [x, y, z] = p.xyz();
+            assert!((z - (0.853725 + 1e-4) - 0.0).abs() < 0.01, "{p}");
+            assert!(
+                x > counter.0 && x < counter.1 && y > counter.2 && y < counter.3,
+                "{p}"
+            );
+            let w2 = w.move_object("cup", *p).unwrap();
+            if reachable(&w2, "pr2", "cup", Some(arm), &ReachParams::default()).unwrap() {
+                ok += 1;
+            }
+        }
+        eprintln!("real PR2, {arm} arm: {ok} of 100 costmap samples reachable");
+        assert!(ok >= 80, "{arm}: {ok} of 100 reachable");
     }
 }

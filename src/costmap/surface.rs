@@ -28,6 +28,42 @@ pub enum YawMode {
     Random,
     /// Upright, turned to this yaw (radians about world z).
     Fixed(f64),
+    /// Upright, the object's x axis turned towards this point of the plane.
+    Facing(f64, f64),
+}
+
+impl YawMode {
+    /// The rotation of a sample at `(x, y)`: `current` is the object's orientation now,
+    /// `random` a uniform number in `[0, 1)` (used by [`YawMode::Random`] only).
+    pub fn rotation(
+        &self,
+        current: nalgebra::UnitQuaternion<f64>,
+        x: f64,
+        y: f64,
+        random: f64,
+    ) -> nalgebra::UnitQuaternion<f64> {
+        let about_z =
+            |a: f64| nalgebra::UnitQuaternion::from_axis_angle(&nalgebra::Vector3::z_axis(), a);
+        match *self {
+            YawMode::Keep => current,
+            YawMode::Random => about_z(random * std::f64::consts::TAU) * current,
+            YawMode::Fixed(a) => about_z(a),
+            YawMode::Facing(tx, ty) => about_z((ty - y).atan2(tx - x)),
+        }
+    }
+
+    /// Checks the numbers; the message names the bad one.
+    pub fn validate(&self) -> Result<(), String> {
+        match *self {
+            YawMode::Fixed(a) if !a.is_finite() => {
+                Err(format!("yaw is {a}; it must be a finite angle in radians"))
+            }
+            YawMode::Facing(x, y) if !(x.is_finite() && y.is_finite()) => Err(format!(
+                "the point to face is ({x} {y}); it must be finite, metres"
+            )),
+            _ => Ok(()),
+        }
+    }
 }
 
 /// Options of the pose-on sampler.
@@ -120,8 +156,8 @@ pub struct PoseOnSampler {
     object: String,
     support_name: String,
     base_rotation: nalgebra::UnitQuaternion<f64>,
-    /// Height of the object's lowest point above its origin at `base_rotation` (used
-    /// unless the yaw is random).
+    /// Height of the object's lowest point relative to its origin, at `base_rotation` and
+    /// any turn of it about world z (which leaves heights alone).
     fixed_base: f64,
     options: PoseOnOptions,
     rng: Pcg64,
@@ -157,21 +193,13 @@ impl PoseOnSampler {
                 options.surface_tolerance
             )));
         }
-        if let YawMode::Fixed(y) = options.yaw {
-            if !y.is_finite() {
-                return Err(PredicateError::BadParameter(format!(
-                    "yaw is {y}; it must be a finite angle in radians"
-                )));
-            }
-        }
+        options
+            .yaw
+            .validate()
+            .map_err(PredicateError::BadParameter)?;
         let surface = TopSurface::of(world, support)?;
-        let base_rotation = match options.yaw {
-            YawMode::Fixed(yaw) => {
-                nalgebra::UnitQuaternion::from_axis_angle(&nalgebra::Vector3::z_axis(), yaw)
-            }
-            _ => obj.pose().isometry().rotation,
-        };
-        let fixed_base = base_height(obj, base_rotation);
+        let base_rotation = obj.pose().isometry().rotation;
+        let fixed_base = base_height(obj, upright_part(options.yaw, base_rotation));
         Ok(PoseOnSampler {
             world: world.clone(),
             surface,
@@ -202,17 +230,12 @@ impl PoseOnSampler {
             {
                 continue;
             }
-            let (rotation, base) = match self.options.yaw {
-                YawMode::Random => {
-                    let yaw = self.rng.random::<f64>() * std::f64::consts::TAU;
-                    let r = nalgebra::UnitQuaternion::from_axis_angle(
-                        &nalgebra::Vector3::z_axis(),
-                        yaw,
-                    ) * self.base_rotation;
-                    (r, base_height(self.world.object(&self.object)?, r))
-                }
-                _ => (self.base_rotation, self.fixed_base),
+            let random = match self.options.yaw {
+                YawMode::Random => self.rng.random::<f64>(),
+                _ => 0.0,
             };
+            let rotation = self.options.yaw.rotation(self.base_rotation, x, y, random);
+            let base = self.fixed_base;
             let z = s.top + self.options.gap - base;
             self.drawn += 1;
             return Ok(Pose::from_isometry(nalgebra::Isometry3::from_parts(
@@ -227,8 +250,23 @@ impl PoseOnSampler {
     }
 }
 
+/// The rotation whose heights a yaw mode's samples share: the current orientation for
+/// `Keep` and `Random` (a turn about z keeps heights), upright otherwise.
+pub(crate) fn upright_part(
+    yaw: YawMode,
+    current: nalgebra::UnitQuaternion<f64>,
+) -> nalgebra::UnitQuaternion<f64> {
+    match yaw {
+        YawMode::Keep | YawMode::Random => current,
+        _ => nalgebra::UnitQuaternion::identity(),
+    }
+}
+
 /// Height of `object`'s lowest point relative to its origin when turned by `rotation`.
-fn base_height(object: &crate::world::Object, rotation: nalgebra::UnitQuaternion<f64>) -> f64 {
+pub(crate) fn base_height(
+    object: &crate::world::Object,
+    rotation: nalgebra::UnitQuaternion<f64>,
+) -> f64 {
     let oriented = Pose::from_isometry(nalgebra::Isometry3::from_parts(
         nalgebra::Translation3::identity(),
         rotation,

@@ -133,7 +133,7 @@ pub fn ids_png(
 }
 
 /// Rows of `width` pixels listing `(name, colour)` as a swatch and the name in an 8x8 font.
-fn legend_strip(legend: &[(String, [u8; 3])], width: u32) -> Vec<u8> {
+pub(crate) fn legend_strip(legend: &[(String, [u8; 3])], width: u32) -> Vec<u8> {
     const ROW: u32 = 10;
     let w = width as usize;
     let mut rows: Vec<Vec<(String, [u8; 3])>> = vec![Vec::new()];

@@ -5,6 +5,18 @@ use super::error::RobotError;
 use super::model::{joint_motion, JointKind, Model};
 use crate::geometry::Pose;
 
+/// How far joint `k` can move its child from its parent's origin: the length of its
+/// origin's offset plus, for a prismatic joint, its travel.
+fn segment_reach(model: &Model, k: usize) -> f64 {
+    let j = &model.joints()[k];
+    let [x, y, z] = j.origin.xyz();
+    let travel = match (j.kind, j.limits) {
+        (JointKind::Prismatic, Some(l)) => l.lower.abs().max(l.upper.abs()),
+        _ => 0.0,
+    };
+    (x * x + y * y + z * z).sqrt() + travel
+}
+
 /// One step of a chain: a joint's fixed origin, then its motion.
 #[derive(Clone, Debug)]
 struct Segment {
@@ -92,16 +104,25 @@ impl Chain {
     pub fn max_reach(&self, model: &Model) -> f64 {
         self.segments
             .iter()
-            .map(|s| {
-                let j = &model.joints()[s.joint];
-                let [x, y, z] = j.origin.xyz();
-                let travel = match (j.kind, j.limits) {
-                    (JointKind::Prismatic, Some(l)) => l.lower.abs().max(l.upper.abs()),
-                    _ => 0.0,
-                };
-                (x * x + y * y + z * z).sqrt() + travel
-            })
+            .map(|s| segment_reach(model, s.joint))
             .sum()
+    }
+
+    /// The chain's first free joint (an arm's shoulder) and an upper bound on how far the
+    /// tip can be from that joint's origin, metres (the offsets of the joints after it plus
+    /// prismatic travel). `None` for a chain without free joints.
+    pub fn shoulder_reach(&self, model: &Model) -> Option<(usize, f64)> {
+        let first = self.segments.iter().position(|s| s.variable.is_some())?;
+        let k = self.segments[first].joint;
+        let own = match (model.joints()[k].kind, model.joints()[k].limits) {
+            (JointKind::Prismatic, Some(l)) => l.lower.abs().max(l.upper.abs()),
+            _ => 0.0,
+        };
+        let rest: f64 = self.segments[first + 1..]
+            .iter()
+            .map(|s| segment_reach(model, s.joint))
+            .sum();
+        Some((k, own + rest))
     }
 
     /// Number of variables.

@@ -1,0 +1,545 @@
+//! Costmaps: the product of a set of constraints over one grid, normalised to a
+//! probability distribution, and sampled for poses.
+
+use std::sync::Arc;
+
+use nalgebra::{Isometry3, Translation3, UnitQuaternion};
+use rand::{Rng, SeedableRng};
+use rand_pcg::Pcg64;
+
+use super::constraint::{Anchor, Constraint};
+use super::generators::{self, anchor, Context, Placed};
+use super::grid::{Grid, Region, DEFAULT_RESOLUTION};
+use super::raster::Footprint;
+use super::surface::{base_height, upright_part, YawMode};
+use super::CostmapError;
+use crate::world::{Entity, Pose, World};
+
+/// Options of a costmap. Defaults in parentheses.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CostmapOptions {
+    /// Side of a cell, metres (0.025, the paper's).
+    pub resolution: f64,
+    /// Clearance between the placed object's lowest point and the support's top, metres
+    /// (0.0001, the placement gap).
+    pub gap: f64,
+    /// How far below a support's top its top surface may lie, metres (0.01).
+    pub surface_tolerance: f64,
+    /// Height of the grasp point as a fraction of the placed object's height, for the
+    /// reach ring (0.5, as the grasps use).
+    pub grasp_height: f64,
+}
+
+impl Default for CostmapOptions {
+    fn default() -> Self {
+        CostmapOptions {
+            resolution: DEFAULT_RESOLUTION,
+            gap: 1e-4,
+            surface_tolerance: 0.01,
+            grasp_height: 0.5,
+        }
+    }
+}
+
+/// See the module docs. Built by [`Costmap::build`]; immutable; sampled through
+/// [`Costmap::sample`] or a [`CostmapSampler`].
+#[derive(Clone, Debug)]
+pub struct Costmap {
+    constraints: Vec<Constraint>,
+    grid: Grid,
+    /// Indices of the cells with a value > 0, and their cumulative values.
+    cells: Vec<u32>,
+    cumulative: Vec<f64>,
+    placed: Option<String>,
+    rotation: UnitQuaternion<f64>,
+    yaw: YawMode,
+    /// z of a sample: its origin's height.
+    z: f64,
+    height: f64,
+}
+
+impl Costmap {
+    /// The costmap of `constraints` in `world`.
+    ///
+    /// The grid covers the overlap of the bounded constraints (`on`, `reachable`,
+    /// `gaussian`, `visibility-range`, `near`, `region`), or the scene when none is
+    /// bounded. Samples' height puts the placed object's lowest point on the first `on`
+    /// support's top (plus the gap); without `on` it keeps the object's height, without a
+    /// placed object it is the support's top (or 0).
+    ///
+    /// Fails on unknown objects, bad options, constraints whose areas do not overlap,
+    /// supports without a top surface, and a product that is zero everywhere (the
+    /// message names the constraints whose product vanished).
+    pub fn build(
+        world: &World,
+        constraints: &[Constraint],
+        options: &CostmapOptions,
+    ) -> Result<Costmap, CostmapError> {
+        check_options(options)?;
+        for c in constraints {
+            check(c)?;
+        }
+        let placing: Vec<&String> = constraints
+            .iter()
+            .filter_map(|c| match c {
+                Constraint::Placing(n) => Some(n),
+                _ => None,
+            })
+            .collect();
+        if placing.len() > 1 {
+            return Err(CostmapError::BadParameter(format!(
+                "a costmap places one object; got placing {}",
+                placing
+                    .iter()
+                    .map(|s| s.as_str())
+                    .collect::<Vec<_>>()
+                    .join(" and ")
+            )));
+        }
+        let turns: Vec<&Constraint> = constraints
+            .iter()
+            .filter(|c| matches!(c, Constraint::Orientation(_) | Constraint::Facing(_)))
+            .collect();
+        if turns.len() > 1 {
+            return Err(CostmapError::BadParameter(format!(
+                "a costmap takes one orientation; got {}",
+                turns
+                    .iter()
+                    .map(|c| c.describe())
+                    .collect::<Vec<_>>()
+                    .join(" and ")
+            )));
+        }
+        let yaw = match turns.first() {
+            Some(Constraint::Orientation(y)) => *y,
+            Some(Constraint::Facing(a)) => {
+                let (x, y) = anchor(world, a)?;
+                YawMode::Facing(x, y)
+            }
+            _ if placing.is_empty() => YawMode::Fixed(0.0),
+            _ => YawMode::Keep,
+        };
+        let supports: Vec<(String, Entity)> = constraints
+            .iter()
+            .filter_map(|c| match c {
+                Constraint::On { support, .. } => Some(support),
+                _ => None,
+            })
+            .map(|s| world.resolve(s).map(|e| (s.clone(), e)))
+            .collect::<Result<_, _>>()?;
+
+        let (placed, rotation, base) = match placing.first() {
+            Some(name) => {
+                let index = world.index_of(name).ok_or_else(|| world.unknown(name))?;
+                let o = world.object(name)?;
+                if let Some((s, _)) = supports.iter().find(|(_, e)| e.object() == index) {
+                    return Err(CostmapError::BadParameter(format!(
+                        "cannot place `{name}` on `{s}`, a part of itself; name another support"
+                    )));
+                }
+                let current = o.pose().isometry().rotation;
+                let upright = upright_part(yaw, current);
+                let at =
+                    Pose::from_isometry(Isometry3::from_parts(Translation3::identity(), upright));
+                let (lo, hi) = o.aabb_at(&at);
+                let footprint = match yaw {
+                    YawMode::Keep => Footprint::Rect(lo[0], hi[0], lo[1], hi[1]),
+                    YawMode::Fixed(a) => {
+                        let turned = Pose::from_isometry(Isometry3::from_parts(
+                            Translation3::identity(),
+                            UnitQuaternion::from_axis_angle(&nalgebra::Vector3::z_axis(), a),
+                        ));
+                        let (l, h) = o.aabb_at(&turned);
+                        Footprint::Rect(l[0], h[0], l[1], h[1])
+                    }
+                    _ => {
+                        let r = [lo[0], hi[0]]
+                            .iter()
+                            .flat_map(|x| [lo[1], hi[1]].map(|y| (x * x + y * y).sqrt()))
+                            .fold(0.0, f64::max);
+                        Footprint::Disc(r)
+                    }
+                };
+                (
+                    Some(Placed {
+                        name: name.to_string(),
+                        index,
+                        footprint,
+                        height: hi[2] - lo[2],
+                    }),
+                    current,
+                    base_height(o, upright),
+                )
+            }
+            None => (None, UnitQuaternion::identity(), 0.0),
+        };
+        let height = match (supports.first(), placing.first()) {
+            (Some((_, e)), _) => world.entity_aabb(*e).1[2],
+            (None, Some(name)) => world.object(name)?.aabb().0[2] - options.gap,
+            (None, None) => 0.0,
+        };
+        let ctx = Context {
+            world,
+            placed,
+            height,
+            supports: supports.iter().map(|(_, e)| *e).collect(),
+            gap: options.gap,
+            surface_tolerance: options.surface_tolerance,
+            grasp_height: options.grasp_height,
+        };
+
+        let region = region_of(constraints, &ctx)?;
+        let mut grid = Grid::new(&region, options.resolution)?;
+        let mut factors: Vec<(String, Grid)> = Vec::new();
+        for c in constraints.iter().filter(|c| c.is_factor()) {
+            factors.push((c.describe(), generators::evaluate(c, &ctx, &grid)?));
+        }
+        grid = grid.filled(1.0);
+        for (_, f) in &factors {
+            grid.multiply(f);
+        }
+        if !grid.normalize() {
+            return Err(zero_product(&factors, &grid));
+        }
+        let mut cells = Vec::with_capacity(grid.nonzero());
+        let mut cumulative = Vec::with_capacity(cells.capacity());
+        let mut total = 0.0;
+        for (k, v) in grid.values().iter().enumerate() {
+            if *v > 0.0 {
+                total += v;
+                cells.push(k as u32);
+                cumulative.push(total);
+            }
+        }
+        let z = match &ctx.placed {
+            Some(_) => height + options.gap - base,
+            None => height,
+        };
+        Ok(Costmap {
+            constraints: constraints.to_vec(),
+            grid,
+            cells,
+            cumulative,
+            placed: ctx.placed.map(|p| p.name),
+            rotation,
+            yaw,
+            z,
+            height,
+        })
+    }
+
+    /// The normalised grid (values sum to 1).
+    pub fn grid(&self) -> &Grid {
+        &self.grid
+    }
+
+    /// The constraints it was made of.
+    pub fn constraints(&self) -> &[Constraint] {
+        &self.constraints
+    }
+
+    /// The constraints as a product: `placing mug × on counter × occupancy (padding 0.020 m)`.
+    pub fn describe(&self) -> String {
+        self.constraints
+            .iter()
+            .map(|c| c.describe())
+            .collect::<Vec<_>>()
+            .join(" × ")
+    }
+
+    /// The object the samples are poses for.
+    pub fn placed(&self) -> Option<&str> {
+        self.placed.as_deref()
+    }
+
+    /// The plane height samples are placed at (a support's top), metres.
+    pub fn height(&self) -> f64 {
+        self.height
+    }
+
+    /// Number of cells with a value > 0.
+    pub fn support_cells(&self) -> usize {
+        self.cells.len()
+    }
+
+    /// Probability of the cell holding `(x, y)`; 0 outside the grid.
+    pub fn value(&self, x: f64, y: f64) -> f64 {
+        self.grid.value_at(x, y)
+    }
+
+    /// One pose: a cell drawn with its probability (binary search of the cumulative
+    /// sums), a point uniformly inside it, the height of the placing rule and the
+    /// orientation of the orientation constraint.
+    pub fn sample(&self, rng: &mut impl Rng) -> Pose {
+        let total = *self.cumulative.last().expect("a costmap has a cell > 0");
+        let u = rng.random::<f64>() * total;
+        let k = self
+            .cumulative
+            .partition_point(|&c| c <= u)
+            .min(self.cells.len() - 1);
+        let cell = self.cells[k] as usize;
+        let (i, j) = (cell % self.grid.nx(), cell / self.grid.nx());
+        let (x0, y0) = self.grid.corner(i, j);
+        let r = self.grid.resolution();
+        let x = x0 + rng.random::<f64>() * r;
+        let y = y0 + rng.random::<f64>() * r;
+        let turn = match self.yaw {
+            YawMode::Random => rng.random::<f64>(),
+            _ => 0.0,
+        };
+        let rotation = self.yaw.rotation(self.rotation, x, y, turn);
+        Pose::from_isometry(Isometry3::from_parts(
+            Translation3::new(x, y, self.z),
+            rotation,
+        ))
+    }
+
+    /// An infinite, seeded stream of samples.
+    pub fn sampler(self: &Arc<Self>, seed: u64) -> CostmapSampler {
+        CostmapSampler {
+            map: self.clone(),
+            rng: Pcg64::seed_from_u64(seed),
+            drawn: 0,
+        }
+    }
+}
+
+/// An infinite stream of a costmap's samples; the same seed gives the same poses.
+#[derive(Clone, Debug)]
+pub struct CostmapSampler {
+    map: Arc<Costmap>,
+    rng: Pcg64,
+    drawn: u64,
+}
+
+impl CostmapSampler {
+    /// The costmap sampled.
+    pub fn costmap(&self) -> &Arc<Costmap> {
+        &self.map
+    }
+
+    /// Number of poses drawn so far.
+    pub fn drawn(&self) -> u64 {
+        self.drawn
+    }
+}
+
+impl Iterator for CostmapSampler {
+    type Item = Pose;
+
+    fn next(&mut self) -> Option<Pose> {
+        self.drawn += 1;
+        Some(self.map.sample(&mut self.rng))
+    }
+}
+
+fn check_options(o: &CostmapOptions) -> Result<(), CostmapError> {
+    let bad = |name: &str, v: f64, what: &str| {
+        Err(CostmapError::BadParameter(format!(
+            "{name} is {v}; it must be {what}"
+        )))
+    };
+    if !(o.resolution.is_finite() && o.resolution > 0.0) {
+        return bad(
+            "the resolution",
+            o.resolution,
+            "a finite number of metres > 0 (default 0.025)",
+        );
+    }
+    if !(o.gap.is_finite() && o.gap >= 0.0) {
+        return bad("the gap", o.gap, "a finite number of metres >= 0");
+    }
+    if !(o.surface_tolerance.is_finite() && o.surface_tolerance >= 0.0) {
+        return bad(
+            "the surface tolerance",
+            o.surface_tolerance,
+            "a finite number of metres >= 0",
+        );
+    }
+    if !(0.0..=1.0).contains(&o.grasp_height) {
+        return bad(
+            "the grasp height",
+            o.grasp_height,
+            "a fraction of the object's height, 0 to 1",
+        );
+    }
+    Ok(())
+}
+
+/// Checks a constraint's numbers; the message names the bad one.
+pub fn check(c: &Constraint) -> Result<(), CostmapError> {
+    let bad = |what: String| {
+        Err(CostmapError::BadParameter(format!(
+            "{}: {what}",
+            c.describe()
+        )))
+    };
+    let positive = |v: f64| v.is_finite() && v > 0.0;
+    match c {
+        Constraint::Region(r) => {
+            if ![r.x.0, r.x.1, r.y.0, r.y.1].iter().all(|v| v.is_finite()) {
+                return bad("the corners must be finite, metres".into());
+            }
+            if r.is_empty() {
+                return Err(CostmapError::EmptyRegion(format!(
+                    "the region {} holds no area: give (region x0 y0 x1 y1) with x0 < x1 and y0 < y1",
+                    r.describe()
+                )));
+            }
+        }
+        Constraint::Reachable {
+            inner,
+            outer,
+            sigma,
+            ..
+        } => {
+            if !(inner.is_finite() && *inner >= 0.0 && outer.is_finite() && *outer > 0.0) {
+                return bad(format!(
+                    "inner {inner} and outer {outer} must be fractions of the reach, inner >= 0, outer > 0"
+                ));
+            }
+            if let Some(s) = sigma {
+                if !positive(*s) {
+                    return bad(format!("the Gaussian's σ is {s}; it must be > 0 metres"));
+                }
+            }
+        }
+        Constraint::Gaussian { center, sigma } => {
+            if !(positive(sigma.0) && positive(sigma.1)) {
+                return bad(format!(
+                    "σ is ({} {}); it must be > 0 metres",
+                    sigma.0, sigma.1
+                ));
+            }
+            if let Anchor::Point(x, y) = center {
+                if !(x.is_finite() && y.is_finite()) {
+                    return bad(format!("the centre ({x} {y}) must be finite, metres"));
+                }
+            }
+        }
+        Constraint::VisibilityRange { max_distance, .. } if !positive(*max_distance) => {
+            return bad(format!(
+                "the detection distance is {max_distance}; it must be > 0 metres"
+            ));
+        }
+        Constraint::Occupancy { padding, .. } if !(padding.is_finite() && *padding >= 0.0) => {
+            return bad(format!("the padding is {padding}; it must be >= 0 metres"));
+        }
+        Constraint::Spatial { distance, .. } if !positive(*distance) => {
+            return bad(format!("the distance is {distance}; it must be > 0 metres"));
+        }
+        Constraint::Orientation(y) => y.validate().map_err(CostmapError::BadParameter)?,
+        Constraint::Facing(Anchor::Point(x, y)) if !(x.is_finite() && y.is_finite()) => {
+            return bad(format!("the point ({x} {y}) must be finite, metres"));
+        }
+        _ => {}
+    }
+    Ok(())
+}
+
+/// The grid's region: the overlap of the bounded constraints, or the scene's outline.
+fn region_of(constraints: &[Constraint], ctx: &Context) -> Result<Region, CostmapError> {
+    let mut bounded: Vec<(String, Region)> = Vec::new();
+    for c in constraints {
+        if let Some(r) = generators::bounds(c, ctx)? {
+            bounded.push((c.describe(), r));
+        }
+    }
+    let Some(first) = bounded.first() else {
+        return scene_outline(ctx.world).ok_or_else(|| {
+            CostmapError::EmptyRegion(
+                "the world is empty and no constraint bounds the plane: add (region x0 y0 x1 y1)"
+                    .to_string(),
+            )
+        });
+    };
+    let region = bounded
+        .iter()
+        .skip(1)
+        .fold(first.1, |a, (_, r)| a.intersect(r));
+    if region.is_empty() {
+        return Err(CostmapError::EmptyRegion(format!(
+            "the constraints cover no common area: {}",
+            bounded
+                .iter()
+                .map(|(d, r)| format!("{d} covers {}", r.describe()))
+                .collect::<Vec<_>>()
+                .join("; ")
+        )));
+    }
+    Ok(region)
+}
+
+/// The plane outline of everything in the world.
+pub fn scene_outline(w: &World) -> Option<Region> {
+    w.objects()
+        .map(|o| {
+            let (lo, hi) = o.aabb();
+            Region::new(lo[0], lo[1], hi[0], hi[1])
+        })
+        .reduce(|a, b| a.union(&b))
+        .filter(|r| !r.is_empty())
+}
+
+/// The error for a product that is zero everywhere: one factor zero on its own, else the
+/// first pair whose product vanishes, else all of them.
+fn zero_product(factors: &[(String, Grid)], grid: &Grid) -> CostmapError {
+    let region = grid.region().describe();
+    if factors.is_empty() {
+        return CostmapError::ZeroProduct {
+            constraints: "the costmap".to_string(),
+            detail: "; it has no cells".to_string(),
+        };
+    }
+    if let Some((d, _)) = factors.iter().find(|(_, f)| f.nonzero() == 0) {
+        return CostmapError::ZeroProduct {
+            constraints: d.clone(),
+            detail: format!("; it is zero everywhere in {region}"),
+        };
+    }
+    for a in 0..factors.len() {
+        for b in a + 1..factors.len() {
+            let overlap = factors[a]
+                .1
+                .values()
+                .iter()
+                .zip(factors[b].1.values())
+                .any(|(x, y)| x * y > 0.0);
+            if !overlap {
+                return CostmapError::ZeroProduct {
+                    constraints: format!("{} × {}", factors[a].0, factors[b].0),
+                    detail: format!(
+                        "; {} covers {}; {} covers {}",
+                        factors[a].0,
+                        cover(&factors[a].1),
+                        factors[b].0,
+                        cover(&factors[b].1)
+                    ),
+                };
+            }
+        }
+    }
+    CostmapError::ZeroProduct {
+        constraints: factors
+            .iter()
+            .map(|(d, _)| d.as_str())
+            .collect::<Vec<_>>()
+            .join(" × "),
+        detail: "; every two of them overlap, but not all together".to_string(),
+    }
+}
+
+/// The rectangle of a grid's cells > 0, for messages.
+fn cover(g: &Grid) -> String {
+    let mut r: Option<Region> = None;
+    for j in 0..g.ny() {
+        for i in 0..g.nx() {
+            if g.get(i, j) > 0.0 {
+                let (x, y) = g.corner(i, j);
+                let c = Region::new(x, y, x + g.resolution(), y + g.resolution());
+                r = Some(r.map_or(c, |a| a.union(&c)));
+            }
+        }
+    }
+    r.map_or("nothing".to_string(), |r| r.describe())
+}
