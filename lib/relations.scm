@@ -13,9 +13,10 @@
 (require-builtin spatula/sampling)
 (require-builtin spatula/robot)
 (require-builtin spatula/render)
+(require-builtin spatula/costmap)
 
 (provide objecto poseo assert-poseo similar-worldo contacto stableo world-stableo
-         pose-ono link-poseo reachableo reachable-armo blockingo visibleo occludingo)
+         pose-ono costmap-poseo link-poseo reachableo reachable-armo blockingo visibleo occludingo)
 
 ;; Term -> Boolean: no logic variable anywhere inside.
 (define (ground? t)
@@ -130,8 +131,9 @@
     (if (world-stable? (need-world "world-stableo" (walked st w))) st #f)))
 
 ;; pose-ono: the paper's randomPoseOn. W, the support and the object bound. P fresh: an
-;; infinite stream of poses drawn uniformly over the support's top surface from a seeded
-;; sampler (the session's next seed). P bound: succeeds when P is on that surface.
+;; infinite stream of poses drawn from the support's `on` costmap (its top surface, shrunk
+;; so the object's footprint stays on it) by a seeded sampler (the session's next seed).
+;; P bound: succeeds when P is on that surface.
 (define (pose-ono w support obj p)
   (lambda (st)
     (let ((w (need-world "pose-ono" (walked st w)))
@@ -140,7 +142,24 @@
           (p (walked st p)))
       (if (ground? p)
           (if (pose-on? w support obj p) st #f)
-          (sample-stream st p (make-pose-sampler w support obj (next-seed!)))))))
+          (sample-stream st p (make-costmap-sampler
+                                (make-costmap w (placing obj) (on support))
+                                (next-seed!)))))))
+
+;; costmap-poseo: the costmap CM bound (from make-costmap). P fresh: an infinite stream of
+;; poses drawn from the costmap's distribution (a seeded sampler: the session's next
+;; seed). P bound: succeeds when P's (x y) lies where the costmap is > 0.
+(define (costmap-poseo cm p)
+  (lambda (st)
+    (let ((cm (walked st cm))
+          (p (walked st p)))
+      (cond
+        ((not (costmap? cm))
+         (mode-error "costmap-poseo"
+           (string-append "the costmap CM must be bound to a costmap from make-costmap, got "
+                          (describe cm))))
+        ((ground? p) (if (costmap-covers? cm p) st #f))
+        (else (sample-stream st p (make-costmap-sampler cm (next-seed!))))))))
 
 ;; State, Term, Sampler -> SearchStream: one answer per drawn pose, lazily, forever.
 (define (sample-stream st p sampler)

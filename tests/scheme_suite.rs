@@ -15,6 +15,7 @@ const FILES: &[&str] = &[
     "bad-input.scm",
     "robots.scm",
     "visibility.scm",
+    "costmap.scm",
 ];
 
 fn check(file: &str) {
@@ -57,4 +58,5 @@ scheme_tests! {
     bad_input => "bad-input.scm",
     robots => "robots.scm",
     visibility => "visibility.scm",
+    costmap => "costmap.scm",
 }

@@ -10,6 +10,7 @@
 //! | `spatula/render` | `render.rs` | cameras, visibility, occluders, pictures |
 //! | `spatula/robot` | `robot.rs` | URDF models, joint states, link poses, arms, IK, reachability, blocking |
 //! | `spatula/sampling` | `sampling.rs` | pose samplers, seeds |
+//! | `spatula/costmap` | `costmap.rs` | constraints, costmaps, their samples and pictures |
 //! | `spatula/mk` | `lib/mk.scm` | miniKanren |
 //! | `spatula/relations` | `lib/relations.scm` | goals over worlds (`stableo`, `pose-ono`, ...) |
 //! | `spatula/test` | `lib/test.scm` | the `(test name expr expected)` form |
@@ -30,6 +31,7 @@ macro_rules! scheme_fn {
 
 mod base;
 mod convert;
+mod costmap;
 mod logic;
 mod physics;
 mod print;
@@ -68,6 +70,7 @@ const PRELUDE: &str = "
 (require-builtin spatula/sampling)
 (require-builtin spatula/robot)
 (require-builtin spatula/render)
+(require-builtin spatula/costmap)
 (require \"spatula/mk\")
 (require \"spatula/relations\")
 (require \"spatula/test\")
@@ -83,5 +86,6 @@ fn builtin_modules() -> Vec<steel::steel_vm::builtin::BuiltInModule> {
         sampling::module(),
         robot::module(),
         render::module(),
+        costmap::module(),
     ]
 }

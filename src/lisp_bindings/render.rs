@@ -80,7 +80,7 @@ fn set_intrinsic(fname: &str, i: &mut Intrinsics, key: &str, v: &SteelVal) -> SR
 }
 
 /// A camera argument: a camera, or a pose of an optical frame (default intrinsics).
-fn camera_arg(fname: &str, v: &SteelVal) -> SResult<Camera> {
+pub(super) fn camera_arg(fname: &str, v: &SteelVal) -> SResult<Camera> {
     if let Some(c) = custom::<CameraValue>(v) {
         return Ok(c.0);
     }

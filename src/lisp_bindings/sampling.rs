@@ -70,22 +70,23 @@ pub fn module() -> BuiltInModule {
     );
     scheme_fn!(m, "sampler-next!", "sampler", |a| {
         const F: &str = "sampler-next!";
-        let SteelVal::Custom(c) = &a[0] else {
-            return Err(error(format!(
-                "{F}: the sampler must come from make-pose-sampler, got {}",
+        let not_a_sampler = || {
+            error(format!(
+                "{F}: the sampler must come from make-pose-sampler or make-costmap-sampler, got {}",
                 show(&a[0])
-            )));
+            ))
+        };
+        if let Some(p) = super::costmap::next_costmap_sample(&a[0]) {
+            return Ok(p);
+        }
+        let SteelVal::Custom(c) = &a[0] else {
+            return Err(not_a_sampler());
         };
         let mut guard = c.write();
         let s = guard
             .as_any_ref_mut()
             .downcast_mut::<SamplerValue>()
-            .ok_or_else(|| {
-                error(format!(
-                    "{F}: the sampler must come from make-pose-sampler, got {}",
-                    show(&a[0])
-                ))
-            })?;
+            .ok_or_else(not_a_sampler)?;
         Ok(pose_value(&s.0.next_pose().map_err(fail(F))?))
     });
     scheme_fn!(m, "pose-on?", "world support object pose . options", |a| {
