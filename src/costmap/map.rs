@@ -190,9 +190,9 @@ impl Costmap {
 
         let region = region_of(constraints, &ctx)?;
         let mut grid = Grid::new(&region, options.resolution)?;
-        let mut factors: Vec<(String, Grid)> = Vec::new();
+        let mut factors: Vec<(&Constraint, Grid)> = Vec::new();
         for c in constraints.iter().filter(|c| c.is_factor()) {
-            factors.push((c.describe(), generators::evaluate(c, &ctx, &grid)?));
+            factors.push((c, generators::evaluate(c, &ctx, &grid)?));
         }
         grid = grid.filled(1.0);
         for (_, f) in &factors {
@@ -439,10 +439,10 @@ pub fn check(c: &Constraint) -> Result<(), CostmapError> {
 
 /// The grid's region: the overlap of the bounded constraints, or the scene's outline.
 fn region_of(constraints: &[Constraint], ctx: &Context) -> Result<Region, CostmapError> {
-    let mut bounded: Vec<(String, Region)> = Vec::new();
+    let mut bounded: Vec<(&Constraint, Region)> = Vec::new();
     for c in constraints {
         if let Some(r) = generators::bounds(c, ctx)? {
-            bounded.push((c.describe(), r));
+            bounded.push((c, r));
         }
     }
     let Some(first) = bounded.first() else {
@@ -462,7 +462,7 @@ fn region_of(constraints: &[Constraint], ctx: &Context) -> Result<Region, Costma
             "the constraints cover no common area: {}",
             bounded
                 .iter()
-                .map(|(d, r)| format!("{d} covers {}", r.describe()))
+                .map(|(c, r)| format!("{} covers {}", c.describe(), r.describe()))
                 .collect::<Vec<_>>()
                 .join("; ")
         )));
@@ -472,9 +472,9 @@ fn region_of(constraints: &[Constraint], ctx: &Context) -> Result<Region, Costma
 
 /// The plane outline of everything in the world.
 pub fn scene_outline(w: &World) -> Option<Region> {
-    w.objects()
-        .map(|o| {
-            let (lo, hi) = o.aabb();
+    (0..w.objects().count())
+        .map(|i| {
+            let (lo, hi) = w.entity_aabb(Entity::Object(i));
             Region::new(lo[0], lo[1], hi[0], hi[1])
         })
         .reduce(|a, b| a.union(&b))
@@ -483,7 +483,7 @@ pub fn scene_outline(w: &World) -> Option<Region> {
 
 /// The error for a product that is zero everywhere: one factor zero on its own, else the
 /// first pair whose product vanishes, else all of them.
-fn zero_product(factors: &[(String, Grid)], grid: &Grid) -> CostmapError {
+fn zero_product(factors: &[(&Constraint, Grid)], grid: &Grid) -> CostmapError {
     let region = grid.region().describe();
     if factors.is_empty() {
         return CostmapError::ZeroProduct {
@@ -493,7 +493,7 @@ fn zero_product(factors: &[(String, Grid)], grid: &Grid) -> CostmapError {
     }
     if let Some((d, _)) = factors.iter().find(|(_, f)| f.nonzero() == 0) {
         return CostmapError::ZeroProduct {
-            constraints: d.clone(),
+            constraints: d.describe(),
             detail: format!("; it is zero everywhere in {region}"),
         };
     }
@@ -507,12 +507,16 @@ fn zero_product(factors: &[(String, Grid)], grid: &Grid) -> CostmapError {
                 .any(|(x, y)| x * y > 0.0);
             if !overlap {
                 return CostmapError::ZeroProduct {
-                    constraints: format!("{} × {}", factors[a].0, factors[b].0),
+                    constraints: format!(
+                        "{} × {}",
+                        factors[a].0.describe(),
+                        factors[b].0.describe()
+                    ),
                     detail: format!(
                         "; {} covers {}; {} covers {}",
-                        factors[a].0,
+                        factors[a].0.describe(),
                         cover(&factors[a].1),
-                        factors[b].0,
+                        factors[b].0.describe(),
                         cover(&factors[b].1)
                     ),
                 };
@@ -522,7 +526,7 @@ fn zero_product(factors: &[(String, Grid)], grid: &Grid) -> CostmapError {
     CostmapError::ZeroProduct {
         constraints: factors
             .iter()
-            .map(|(d, _)| d.as_str())
+            .map(|(c, _)| c.describe())
             .collect::<Vec<_>>()
             .join(" × "),
         detail: "; every two of them overlap, but not all together".to_string(),

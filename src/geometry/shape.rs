@@ -56,7 +56,8 @@ pub enum Geometry {
     },
     /// The convex hull of a point cloud (a mesh file read as its hull).
     ConvexHull {
-        /// Hull input points in the shape's frame (metres).
+        /// Points in the shape's frame (metres); a [`Shape`] keeps only the hull's
+        /// vertices.
         points: Arc<[[f64; 3]]>,
         /// File the points were read from, if any.
         source: Option<PathBuf>,
@@ -262,6 +263,7 @@ impl Shape {
     /// A shape at `local`, a pose in the object's frame.
     pub fn at(geometry: Geometry, local: Pose) -> Result<Self, GeometryError> {
         let (collider, correction) = geometry.build()?;
+        let geometry = hull_vertices_only(geometry, &collider);
         let collider_local = to_parry_pose(&local) * correction;
         Ok(Shape {
             geometry,
@@ -383,6 +385,35 @@ impl Shape {
     }
 }
 
+/// A convex hull keeps only the input points that are vertices of its hull, each once: a
+/// mesh read as its hull lists every vertex of every triangle, and bounds, pictures and
+/// copies need only the hull. The points kept are the original `f64` ones.
+fn hull_vertices_only(geometry: Geometry, collider: &SharedShape) -> Geometry {
+    let Geometry::ConvexHull { points, source } = geometry else {
+        return geometry;
+    };
+    let Some(hull) = collider.as_convex_polyhedron() else {
+        return Geometry::ConvexHull { points, source };
+    };
+    let key = |p: [f32; 3]| p.map(f32::to_bits);
+    let mut wanted: std::collections::HashSet<[u32; 3]> =
+        hull.points().iter().map(|v| key([v.x, v.y, v.z])).collect();
+    let kept: Vec<[f64; 3]> = points
+        .iter()
+        .filter(|p| wanted.remove(&key(p.map(|c| c as f32))))
+        .copied()
+        .collect();
+    if kept.len() == points.len() || !wanted.is_empty() {
+        // Nothing to drop, or the hull's vertices are not input points (never expected):
+        // keep the input as it was.
+        return Geometry::ConvexHull { points, source };
+    }
+    Geometry::ConvexHull {
+        points: Arc::from(kept),
+        source,
+    }
+}
+
 fn points_aabb(pose: &nalgebra::Isometry3<f64>, points: &[[f64; 3]]) -> ([f64; 3], [f64; 3]) {
     let mut lo = [f64::INFINITY; 3];
     let mut hi = [f64::NEG_INFINITY; 3];
@@ -420,6 +451,37 @@ pub fn from_parry_pose(p: &PPose) -> Pose {
 #[cfg(test)]
 mod test {
     use super::*;
+
+    #[test]
+    fn a_hull_keeps_only_its_vertices_exactly() {
+        // A cube's corners, each listed three times as in a triangle soup, plus its centre
+        // and a point on a face: only the eight corners are vertices.
+        let mut pts = Vec::new();
+        for k in 0..8 {
+            let c = [
+                (k & 1) as f64 * 0.1 + 0.012_345_678_9,
+                ((k >> 1) & 1) as f64 * 0.2,
+                ((k >> 2) & 1) as f64 * 0.3,
+            ];
+            pts.extend([c, c, c]);
+        }
+        pts.push([0.06, 0.1, 0.15]);
+        pts.push([0.06, 0.1, 0.0]);
+        let s = Shape::new(Geometry::ConvexHull {
+            points: Arc::from(pts.clone()),
+            source: None,
+        })
+        .unwrap();
+        let Geometry::ConvexHull { points, .. } = s.geometry() else {
+            panic!("still a hull");
+        };
+        assert_eq!(points.len(), 8);
+        // The kept points are the f64 input, not their f32 roundings.
+        assert!(points.iter().all(|p| pts.contains(p)));
+        let (lo, hi) = s.aabb(&Pose::identity());
+        assert_eq!(lo[0], 0.012_345_678_9);
+        assert_eq!(hi, [0.1 + 0.012_345_678_9, 0.2, 0.3]);
+    }
 
     #[test]
     fn cylinder_runs_along_z() {

@@ -5,6 +5,7 @@
 //! Wherever an object name is accepted, a link name is too.
 
 use std::collections::HashMap;
+use std::sync::OnceLock;
 
 use super::{Pose, World, WorldError};
 
@@ -25,6 +26,27 @@ impl Entity {
         }
     }
 }
+
+type Bounds = ([f64; 3], [f64; 3]);
+
+fn union(a: Option<Bounds>, b: Bounds) -> Bounds {
+    match a {
+        None => b,
+        Some((lo, hi)) => (
+            std::array::from_fn(|k| lo[k].min(b.0[k])),
+            std::array::from_fn(|k| hi[k].max(b.1[k])),
+        ),
+    }
+}
+
+/// An object's bounds, all of it and per link.
+struct ObjectBounds {
+    whole: Option<Bounds>,
+    links: Vec<Option<Bounds>>,
+}
+
+/// [`World::entity_aabb`]'s cache: one slot per object of a world value.
+struct EntityBounds(Vec<OnceLock<ObjectBounds>>);
 
 /// Bare link name -> every (object, link) that has it.
 struct LinkIndex(HashMap<String, Vec<(usize, usize)>>);
@@ -100,31 +122,38 @@ impl World {
     }
 
     /// World-frame bounds `(min, max)` of an entity's collision shapes, in `f64`; the point
-    /// bounds of its pose when it has none.
+    /// bounds of its pose when it has none. Computed once per world value and object (a
+    /// mesh's bounds take a pass over its vertices), then shared.
     pub fn entity_aabb(&self, e: Entity) -> ([f64; 3], [f64; 3]) {
-        let o = self.objects().nth(e.object()).expect("object index");
-        match e {
-            Entity::Object(_) => o.aabb(),
-            Entity::Link(_, l) => {
-                let mut lo = [f64::INFINITY; 3];
-                let mut hi = [f64::NEG_INFINITY; 3];
-                for part in o.parts().iter().filter(|p| p.link == Some(l)) {
-                    for s in part.shapes {
-                        let (a, b) = s.aabb(&part.pose);
-                        for i in 0..3 {
-                            lo[i] = lo[i].min(a[i]);
-                            hi[i] = hi[i].max(b[i]);
+        let i = e.object();
+        let cache = self
+            .cached(|w| EntityBounds((0..w.objects().count()).map(|_| OnceLock::new()).collect()));
+        let b = cache.0[i].get_or_init(|| {
+            let o = self.objects().nth(i).expect("object index");
+            let mut links: Vec<Option<Bounds>> = Vec::new();
+            let mut whole: Option<Bounds> = None;
+            for part in o.parts() {
+                for s in part.shapes {
+                    let ab = s.aabb(&part.pose);
+                    whole = Some(union(whole, ab));
+                    if let Some(l) = part.link {
+                        if links.len() <= l {
+                            links.resize(l + 1, None);
                         }
+                        links[l] = Some(union(links[l], ab));
                     }
                 }
-                if lo[0] > hi[0] {
-                    let p = self.entity_pose(e).xyz();
-                    (p, p)
-                } else {
-                    (lo, hi)
-                }
             }
-        }
+            ObjectBounds { whole, links }
+        });
+        let found = match e {
+            Entity::Object(_) => b.whole,
+            Entity::Link(_, l) => b.links.get(l).copied().flatten(),
+        };
+        found.unwrap_or_else(|| {
+            let p = self.entity_pose(e).xyz();
+            (p, p)
+        })
     }
 
     /// World pose of an entity: an object's pose or a link's pose.
