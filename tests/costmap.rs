@@ -484,7 +484,10 @@ fn bad_constraints_name_what_is_wrong() {
         ],
     ));
     assert!(
-        e.contains("far from counter") && e.contains("zero everywhere"),
+        e.contains("far from counter")
+            && e.contains(
+                "zero everywhere in x 1.10..1.70, y 0.00..1.20, the bounds of on counter"
+            ),
         "{e}"
     );
     let side = |relation| Constraint::Spatial {

@@ -188,7 +188,7 @@ impl Costmap {
             grasp_height: options.grasp_height,
         };
 
-        let region = region_of(constraints, &ctx)?;
+        let (region, bounded_by) = region_of(constraints, &ctx)?;
         let mut grid = Grid::new(&region, options.resolution)?;
         let mut factors: Vec<(&Constraint, Grid)> = Vec::new();
         for c in constraints.iter().filter(|c| c.is_factor()) {
@@ -199,7 +199,7 @@ impl Costmap {
             grid.multiply(f);
         }
         if !grid.normalize() {
-            return Err(zero_product(&factors, &grid));
+            return Err(zero_product(&factors, &grid, &bounded_by));
         }
         let mut cells = Vec::with_capacity(grid.nonzero());
         let mut cumulative = Vec::with_capacity(cells.capacity());
@@ -437,8 +437,9 @@ pub fn check(c: &Constraint) -> Result<(), CostmapError> {
     Ok(())
 }
 
-/// The grid's region: the overlap of the bounded constraints, or the scene's outline.
-fn region_of(constraints: &[Constraint], ctx: &Context) -> Result<Region, CostmapError> {
+/// The grid's region: the overlap of the bounded constraints, or the scene's outline;
+/// and what bounded it (`the overlap of on counter and reachable by left arm of pr2`).
+fn region_of(constraints: &[Constraint], ctx: &Context) -> Result<(Region, String), CostmapError> {
     let mut bounded: Vec<(&Constraint, Region)> = Vec::new();
     for c in constraints {
         if let Some(r) = generators::bounds(c, ctx)? {
@@ -446,12 +447,13 @@ fn region_of(constraints: &[Constraint], ctx: &Context) -> Result<Region, Costma
         }
     }
     let Some(first) = bounded.first() else {
-        return scene_outline(ctx.world).ok_or_else(|| {
+        let outline = scene_outline(ctx.world).ok_or_else(|| {
             CostmapError::EmptyRegion(
                 "the world is empty and no constraint bounds the plane: add (region x0 y0 x1 y1)"
                     .to_string(),
             )
-        });
+        })?;
+        return Ok((outline, "the scene's outline".to_string()));
     };
     let region = bounded
         .iter()
@@ -467,7 +469,12 @@ fn region_of(constraints: &[Constraint], ctx: &Context) -> Result<Region, Costma
                 .join("; ")
         )));
     }
-    Ok(region)
+    let names: Vec<String> = bounded.iter().map(|(c, _)| c.describe()).collect();
+    let by = match names.len() {
+        1 => format!("the bounds of {}", names[0]),
+        _ => format!("the overlap of {}", names.join(" and ")),
+    };
+    Ok((region, by))
 }
 
 /// The plane outline of everything in the world.
@@ -483,7 +490,7 @@ pub fn scene_outline(w: &World) -> Option<Region> {
 
 /// The error for a product that is zero everywhere: one factor zero on its own, else the
 /// first pair whose product vanishes, else all of them.
-fn zero_product(factors: &[(&Constraint, Grid)], grid: &Grid) -> CostmapError {
+fn zero_product(factors: &[(&Constraint, Grid)], grid: &Grid, bounded_by: &str) -> CostmapError {
     let region = grid.region().describe();
     if factors.is_empty() {
         return CostmapError::ZeroProduct {
@@ -494,7 +501,7 @@ fn zero_product(factors: &[(&Constraint, Grid)], grid: &Grid) -> CostmapError {
     if let Some((d, _)) = factors.iter().find(|(_, f)| f.nonzero() == 0) {
         return CostmapError::ZeroProduct {
             constraints: d.describe(),
-            detail: format!("; it is zero everywhere in {region}"),
+            detail: format!("; it is zero everywhere in {region}, {bounded_by}"),
         };
     }
     for a in 0..factors.len() {
