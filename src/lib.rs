@@ -28,6 +28,7 @@
 
 pub mod bench_scene;
 pub mod costmap;
+pub mod designators;
 pub mod geometry;
 pub mod lisp_bindings;
 pub mod physics;

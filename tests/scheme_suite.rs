@@ -16,6 +16,7 @@ const FILES: &[&str] = &[
     "robots.scm",
     "visibility.scm",
     "costmap.scm",
+    "designators.scm",
 ];
 
 fn check(file: &str) {
@@ -59,4 +60,5 @@ scheme_tests! {
     robots => "robots.scm",
     visibility => "visibility.scm",
     costmap => "costmap.scm",
+    designators => "designators.scm",
 }

@@ -93,7 +93,7 @@ pub enum Constraint {
     Reachable {
         /// The robot.
         robot: String,
-        /// Its arm.
+        /// Its arm, or `any` (the union of every arm's ring).
         arm: String,
         /// Inner radius as a fraction of the arm's reach (default 0.3).
         inner: f64,
@@ -160,7 +160,11 @@ impl Constraint {
                 }
             }
             Constraint::Reachable { robot, arm, .. } => {
-                format!("reachable by {arm} arm of {robot}")
+                if arm == super::generators::ANY_ARM {
+                    format!("reachable by an arm of {robot}")
+                } else {
+                    format!("reachable by {arm} arm of {robot}")
+                }
             }
             Constraint::Gaussian { center, sigma } => {
                 if (sigma.0 - sigma.1).abs() < 1e-12 {

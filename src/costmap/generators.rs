@@ -50,8 +50,12 @@ pub(crate) fn bounds(c: &Constraint, ctx: &Context) -> Result<Option<Region>, Co
         Constraint::Reachable {
             robot, arm, outer, ..
         } => {
-            let ring = reach_ring(ctx, robot, arm, 0.0, *outer)?;
-            Some(Region::new(ring.x, ring.y, ring.x, ring.y).grown(ring.outer.max(0.0)))
+            let mut region: Option<Region> = None;
+            for ring in reach_rings(ctx, robot, arm, 0.0, *outer)? {
+                let r = Region::new(ring.x, ring.y, ring.x, ring.y).grown(ring.outer.max(0.0));
+                region = Some(region.map_or(r, |a| a.union(&r)));
+            }
+            region
         }
         Constraint::Gaussian { center, sigma } => {
             let (x, y) = anchor(w, center)?;
@@ -96,14 +100,17 @@ pub(crate) fn evaluate(c: &Constraint, ctx: &Context, grid: &Grid) -> Result<Gri
             outer,
             sigma,
         } => {
-            let ring = reach_ring(ctx, robot, arm, *inner, *outer)?;
+            let rings = reach_rings(ctx, robot, arm, *inner, *outer)?;
             let (bx, by) = {
                 let [x, y, _] = w.pose(robot)?.xyz();
                 (x, y)
             };
             out.fill_with(|x, y| {
-                let d = ((x - ring.x).powi(2) + (y - ring.y).powi(2)).sqrt();
-                if d < ring.inner || d > ring.outer {
+                let inside = rings.iter().any(|ring| {
+                    let d = ((x - ring.x).powi(2) + (y - ring.y).powi(2)).sqrt();
+                    d >= ring.inner && d <= ring.outer
+                });
+                if !inside {
                     return 0.0;
                 }
                 sigma.map_or(1.0, |s| {
@@ -328,6 +335,32 @@ pub(crate) struct Ring {
     pub inner: f64,
     pub outer: f64,
 }
+
+/// The rings of one arm, or of every arm when `arm` is [`ANY_ARM`].
+fn reach_rings(
+    ctx: &Context,
+    robot: &str,
+    arm: &str,
+    inner: f64,
+    outer: f64,
+) -> Result<Vec<Ring>, CostmapError> {
+    if arm != ANY_ARM {
+        return Ok(vec![reach_ring(ctx, robot, arm, inner, outer)?]);
+    }
+    let (_, _, a) = predicates::robot(ctx.world, robot)?;
+    if a.arms().is_empty() {
+        return Err(CostmapError::BadParameter(format!(
+            "`{robot}` has no arms to reach with"
+        )));
+    }
+    a.arms()
+        .iter()
+        .map(|arm| reach_ring(ctx, robot, &arm.name, inner, outer))
+        .collect()
+}
+
+/// The arm name that stands for "any arm": the union of every arm's ring.
+pub const ANY_ARM: &str = "any";
 
 fn reach_ring(
     ctx: &Context,

@@ -37,7 +37,7 @@ mod surface;
 
 pub use constraint::{Anchor, Constraint, Frame, Relation};
 pub use error::CostmapError;
-pub use generators::default_robot;
+pub use generators::{default_robot, ANY_ARM};
 pub use grid::{Grid, Region, DEFAULT_RESOLUTION, MAX_CELLS};
 pub use map::{check as check_constraint, scene_outline, Costmap, CostmapOptions, CostmapSampler};
 pub use picture::{costmap_png, PictureOptions};

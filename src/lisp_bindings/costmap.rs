@@ -82,6 +82,13 @@ pub fn next_costmap_sample(v: &SteelVal) -> Option<SteelVal> {
     s.0.next().map(|p| pose_value(&p))
 }
 
+/// A costmap value for Scheme, with its own sample stream seeded from the session.
+pub(super) fn costmap_value(map: Arc<Costmap>, world: World) -> SResult<SteelVal> {
+    let seed = current_state().lock().next_seed();
+    let stream = map.sampler(seed);
+    CostmapValue { map, world, stream }.into_steelval()
+}
+
 fn constraint(c: Constraint) -> SResult<SteelVal> {
     ConstraintValue(c).into_steelval()
 }
@@ -339,14 +346,7 @@ pub fn module() -> BuiltInModule {
         let w = world(F, &a[0])?;
         let (constraints, opts) = costmap_args(F, &a[1..])?;
         let map = Arc::new(Costmap::build(&w, &constraints, &opts).map_err(fail(F))?);
-        let seed = current_state().lock().next_seed();
-        let stream = map.sampler(seed);
-        CostmapValue {
-            map,
-            world: w,
-            stream,
-        }
-        .into_steelval()
+        costmap_value(map, w)
     });
     scheme_fn!(m, "costmap?", "value", |a| {
         Ok(SteelVal::BoolV(custom::<CostmapValue>(&a[0]).is_some()))

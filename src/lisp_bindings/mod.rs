@@ -11,8 +11,10 @@
 //! | `spatula/robot` | `robot.rs` | URDF models, joint states, link poses, arms, IK, reachability, blocking |
 //! | `spatula/sampling` | `sampling.rs` | pose samplers, seeds |
 //! | `spatula/costmap` | `costmap.rs` | constraints, costmaps, their samples and pictures |
+//! | `spatula/designator-core` | `designators.rs` | designator values, location plans, solution chains |
 //! | `spatula/mk` | `lib/mk.scm` | miniKanren |
 //! | `spatula/relations` | `lib/relations.scm` | goals over worlds (`stableo`, `pose-ono`, ...) |
+//! | `spatula/designators` | `lib/designators.scm` | `a`/`an`, `reference`, `next-solution`, resolution as queries |
 //! | `spatula/test` | `lib/test.scm` | the `(test name expr expected)` form |
 
 /// Defines a native Scheme function: `scheme_fn!(module, "name", "arg1 arg2", |a| body)`.
@@ -32,6 +34,7 @@ macro_rules! scheme_fn {
 mod base;
 mod convert;
 mod costmap;
+mod designators;
 mod logic;
 mod physics;
 mod print;
@@ -55,6 +58,11 @@ pub const SCHEME_LIBRARIES: &[(&str, &str, &str)] = &[
         include_str!("../../lib/relations.scm"),
     ),
     (
+        "spatula/designators",
+        "lib/designators.scm",
+        include_str!("../../lib/designators.scm"),
+    ),
+    (
         "spatula/test",
         "lib/test.scm",
         include_str!("../../lib/test.scm"),
@@ -71,6 +79,8 @@ const PRELUDE: &str = "
 (require-builtin spatula/robot)
 (require-builtin spatula/render)
 (require-builtin spatula/costmap)
+(require-builtin spatula/designator-core)
+(require \"spatula/designators\")
 (require \"spatula/mk\")
 (require \"spatula/relations\")
 (require \"spatula/test\")
@@ -87,5 +97,6 @@ fn builtin_modules() -> Vec<steel::steel_vm::builtin::BuiltInModule> {
         robot::module(),
         render::module(),
         costmap::module(),
+        designators::module(),
     ]
 }

@@ -153,6 +153,15 @@ pub fn module() -> BuiltInModule {
     scheme_fn!(m, "camera?", "value", |a| {
         Ok(SteelVal::BoolV(custom::<CameraValue>(&a[0]).is_some()))
     });
+    scheme_fn!(m, "camera-looking-at", "camera world object", |a| {
+        const F: &str = "camera-looking-at";
+        let c = camera_arg(F, &a[0])?;
+        let w = world(F, &a[1])?;
+        let e = entity_arg(F, &w, &a[2])?;
+        let (lo, hi) = w.entity_aabb(e);
+        let centre = [0, 1, 2].map(|k| (lo[k] + hi[k]) / 2.0);
+        camera_value(c.looking_at(centre))
+    });
     scheme_fn!(m, "camera-pose", "camera", |a| {
         Ok(pose_value(&camera_arg("camera-pose", &a[0])?.pose))
     });

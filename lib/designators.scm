@@ -1,0 +1,419 @@
+;; spatula/designators: designators written as the paper writes them, resolved lazily
+;; through the relational layer.
+;;
+;; (a location ((on counter) (for cup-1) (visible mondamin) (in-reach cup-1)))
+;;
+;; A location designator compiles (in Rust, spatula/designator-core) into a costmap, the
+;; generator of its candidates, and validators; resolving it runs the miniKanren query
+;; `designator->query` shows: candidates drawn from the costmap, the object moved there in
+;; a copy of the world, each validator a relation over that copy. Candidates turned down
+;; are counted by the first validator that failed, so a search that gives up says why.
+;;
+;; Failures (a location not found, an object not found) are signalled as conditions that
+;; the plan language (lib/plans.scm) catches; with no handler they are errors.
+
+(require "spatula/mk")
+(require "spatula/relations")
+(require-builtin spatula/base)
+(require-builtin spatula/world)
+(require-builtin spatula/physics)
+(require-builtin spatula/robot)
+(require-builtin spatula/render)
+(require-builtin spatula/costmap)
+(require-builtin spatula/designator-core)
+
+(provide a an %description reference next-solution designator-solutions designator->query
+         designator-parameters set-designator-parameter! robot-camera
+         make-failure failure? failure-kind failure-designator failure-message
+         failure->string signal-failure %push-failure-handler! %pop-failure-handler!
+         %failure-handlers)
+
+;; ---------------------------------------------------------------------------
+;; Writing designators. The description is data, as if quasi-quoted: `,x` puts a value
+;; in, and nested (an object (...)) forms become designators.
+
+(define-syntax a
+  (syntax-rules ()
+    ((_ kind description) (make-designator 'kind (%description description)))))
+
+(define-syntax an
+  (syntax-rules ()
+    ((_ kind description) (make-designator 'kind (%description description)))))
+
+;; The description as data, with `,e` evaluated (Steel's quasiquote does not reach into a
+;; macro's pattern variables, so the walk is done here).
+(define-syntax %description
+  (syntax-rules (unquote)
+    ((_ (unquote e)) e)
+    ((_ (x . y)) (cons (%description x) (%description y)))
+    ((_ x) 'x)))
+
+;; ---------------------------------------------------------------------------
+;; Parameters of resolution.
+
+(define *max-samples* (box 500))
+(define *min-distance* (box 0.05))
+
+;; -> ((max-samples . 500) (min-distance . 0.05))
+(define (designator-parameters)
+  (list (cons 'max-samples (unbox *max-samples*))
+        (cons 'min-distance (unbox *min-distance*))))
+
+(define (set-designator-parameter! key value)
+  (cond
+    ((equal? key 'max-samples)
+     (if (and (integer? value) (> value 0))
+         (begin (set-box! *max-samples* value) (if #f #f))
+         (raise-error (string-append "set-designator-parameter!: max-samples must be a positive integer, got "
+                                     (value->string value)))))
+    ((equal? key 'min-distance)
+     (if (and (number? value) (>= value 0))
+         (begin (set-box! *min-distance* value) (if #f #f))
+         (raise-error (string-append "set-designator-parameter!: min-distance must be a number >= 0 (metres), got "
+                                     (value->string value)))))
+    (else
+     (raise-error (string-append "set-designator-parameter!: unknown parameter "
+                                 (value->string key) "; known: max-samples, min-distance")))))
+
+;; ---------------------------------------------------------------------------
+;; Failures: a kind (location-not-found, object-not-found, ...), the designator that
+;; failed (or #f) and a message. Handlers are escape procedures pushed by the plan
+;; language; without one a failure is an error.
+
+(struct failure (kind designator message))
+
+(define (make-failure kind designator message) (failure kind designator message))
+
+(define (failure->string f)
+  (string-append (symbol->string (failure-kind f)) ": " (failure-message f)
+                 (if (failure-designator f)
+                     (string-append "\n  designator: " (designator-description (failure-designator f)))
+                     "")))
+
+(define %failure-handlers (box '()))
+(define (%push-failure-handler! h) (set-box! %failure-handlers (cons h (unbox %failure-handlers))))
+(define (%pop-failure-handler!)
+  (let ((hs (unbox %failure-handlers)))
+    (if (pair? hs) (set-box! %failure-handlers (cdr hs)) #f)))
+
+;; Signals a failure to the innermost handler; never returns.
+(define (signal-failure kind designator message)
+  (let ((f (failure kind designator message))
+        (hs (unbox %failure-handlers)))
+    (if (pair? hs)
+        ((car hs) f)
+        (raise-error (failure->string f)))))
+
+;; ---------------------------------------------------------------------------
+;; The robot's camera in a world: its optical frame, with the session's intrinsics.
+
+(define (robot-camera w robot)
+  (camera-at-link w robot (robot-camera-link w robot)))
+
+;; ---------------------------------------------------------------------------
+;; Resolution.
+
+;; Designator [World] -> its solution: a pose (location), a name (object), the resolved
+;; parameters (action). Cached: referencing it again gives the same solution. The first
+;; resolution of a chain fixes its world (the current world by default).
+(define (reference d . rest)
+  (let ((w (if (pair? rest) (car rest) #f)))
+    (when (not (designator? d))
+      (raise-error (string-append "reference: expected a designator, e.g. (a location ((on counter))), got "
+                                  (value->string d))))
+    (let ((s (resolve! d w)))
+      (if (eq? s %no-solution)
+          (signal-failure (failure-kind-of d) d (designator-failure d))
+          s))))
+
+(define %no-solution (list 'no-solution))
+
+(define (failure-kind-of d)
+  (let ((k (designator-kind d)))
+    (cond ((equal? k 'location) 'location-not-found)
+          ((equal? k 'object) 'object-not-found)
+          (else 'designator-not-resolved))))
+
+;; The chain's world: fixed by the first resolution.
+(define (chain-world! d w)
+  (let ((have (%designator-world d)))
+    (if have
+        have
+        (let ((w (if w w (current-world))))
+          (%designator-set-world! d w)
+          w))))
+
+;; Solution of d, searching as far as needed; %no-solution when the chain gives out.
+(define (resolve! d w)
+  (let ((i (designator-index d))
+        (w (chain-world! d w)))
+    (let loop ()
+      (let ((have (%designator-solutions d)))
+        (cond
+          ((< i (length have)) (list-ref have i))
+          ((search-one! d w) (loop))
+          (else %no-solution))))))
+
+;; Finds the chain's next solution and records it; #f (with the failure recorded) if none.
+(define (search-one! d w)
+  (let ((k (designator-kind d)))
+    (cond
+      ((equal? k 'location) (search-location! d w))
+      ((equal? k 'object) (search-object! d w))
+      (else (search-action! d w)))))
+
+;; Designator -> (Designator | #f): the designator for the next solution, at least
+;; min-distance from every earlier one (locations) or another object (objects).
+(define (next-solution d)
+  (when (not (designator? d))
+    (raise-error (string-append "next-solution: expected a designator, got " (value->string d))))
+  (let ((n (%designator-next d)))
+    (if (eq? (resolve! n #f) %no-solution) #f n)))
+
+;; The first n solutions of d's chain from d on (fewer if it gives out).
+(define (designator-solutions d n)
+  (let loop ((d d) (k 0) (acc '()))
+    (if (or (not d) (>= k n))
+        (reverse acc)
+        (let ((s (resolve! d #f)))
+          (if (eq? s %no-solution)
+              (reverse acc)
+              (loop (%designator-next d) (+ k 1) (cons s acc)))))))
+
+;; ---------------------------------------------------------------------------
+;; Locations.
+
+(define (plan-costmap plan) (list-ref plan 0))
+(define (plan-placed plan) (list-ref plan 1))
+(define (plan-robot plan) (list-ref plan 2))
+(define (plan-camera plan) (list-ref plan 3))
+(define (plan-validators plan) (list-ref plan 4))
+
+(define (location-plan d w)
+  (%location-plan d w (map (lambda (n) (reference n w)) (%designator-nested d))))
+
+(define (search-location! d w)
+  (let* ((plan (location-plan d w)))
+    (%designator-start-search! d)
+    (if (not (plan-costmap plan))
+        (begin (%designator-fail! d (cadr plan)) #f)
+        (search-candidates! d w plan))))
+
+(define (search-candidates! d w plan)
+    (let ((answer (run 1 (p) (location-goal d w plan p))))
+      (if (null? answer)
+          (begin
+            (%designator-fail! d
+              (string-append "no pose in " (number->string (designator-tried d)) " samples: "
+                             (%designator-summary d)))
+            #f)
+          (begin (%designator-add-solution! d (car answer)) #t))))
+
+;; The query of a location designator, as a goal over the fresh pose p.
+(define (location-goal d w plan p)
+  (let ((placed (plan-placed plan)))
+    (if placed
+        (fresh (w2)
+          (candidateo d p)
+          (assert-poseo w placed p w2)
+          (conj-list (validator-goals d plan w2)))
+        (fresh ()
+          (candidateo d p)
+          (conj-list (validator-goals d plan w))))))
+
+(define (conj-list gs)
+  (if (null? gs)
+      succeed
+      (let ((g (car gs)) (rest (conj-list (cdr gs))))
+        (fresh () g rest))))
+
+;; The candidate stream: poses from the chain's costmap sampler, at most max-samples per
+;; search, none within min-distance of an earlier solution.
+(define (candidateo d p)
+  (lambda (st) (candidate-stream st p d)))
+
+(define (candidate-stream st p d)
+  (if (>= (designator-tried d) (unbox *max-samples*))
+      #f
+      (let ((pose (%designator-draw! d)))
+        (cond
+          ((not pose) #f)
+          ((near-earlier? d pose)
+           (%designator-reject! d "near an earlier solution")
+           (lambda () (let ((r (candidate-stream st p d))) r)))
+          (else
+           (let ((st2 ((== p pose) st)))
+             (if st2
+                 (cons st2 (lambda () (let ((r (candidate-stream st p d))) r)))
+                 (lambda () (let ((r (candidate-stream st p d))) r)))))))))
+
+(define (near-earlier? d pose)
+  (let ((m (unbox *min-distance*)))
+    (and (> m 0)
+         (let loop ((ss (%designator-solutions d)))
+           (cond ((null? ss) #f)
+                 ((< (pose-distance (car ss) pose) m) #t)
+                 (else (loop (cdr ss))))))))
+
+;; A goal that counts its failures under `reason`.
+(define (tallied d reason g)
+  (lambda (st)
+    (let ((r (g st)))
+      (if (not r)
+          (begin (%designator-reject! d reason) #f)
+          r))))
+
+(define (validator-goals d plan w2)
+  (map (lambda (v) (tallied d (car v) (validator-goal (cdr v) plan w2)))
+       (plan-validators plan)))
+
+(define (check-goal ok?) (if ok? succeed fail))
+
+;; One validator as a relation over the world w2 (a logic variable bound by assert-poseo).
+(define (validator-goal spec plan w2)
+  (let ((kind (car spec))
+        (o (if (pair? (cdr spec)) (cadr spec) #f))
+        (placed (plan-placed plan))
+        (robot (plan-robot plan))
+        (cam (plan-camera plan)))
+    (cond
+      ((equal? kind 'stable) (stableo w2 o))
+      ((equal? kind 'reachable) (reachableo w2 robot o))
+      ((equal? kind 'visible)
+       (project (w2) (visibleo w2 (camera-at-link w2 robot cam) o)))
+      ((equal? kind 'seen)
+       (project (w2) (visibleo w2 (camera-looking-at (camera-at-link w2 robot cam) w2 o) o)))
+      ((equal? kind 'not-occluding)
+       (project (w2) (check-goal (not (member placed (occluders w2 (camera-at-link w2 robot cam) o))))))
+      ((equal? kind 'not-blocking)
+       (project (w2) (check-goal (not (member placed (blocking w2 robot o))))))
+      ((equal? kind 'collision-free)
+       (project (w2) (check-goal (all-in? (contacts w2 placed) (cdr spec)))))
+      (else (raise-error (string-append "designator: unknown validator " (value->string spec)))))))
+
+(define (all-in? xs allowed)
+  (cond ((null? xs) #t)
+        ((member (car xs) allowed) (all-in? (cdr xs) allowed))
+        (else #f)))
+
+;; The query a designator is resolved by, as data (what the paper calls translating a
+;; designator into a Prolog query).
+(define (designator->query d . rest)
+  (let* ((w (if (pair? rest) (car rest) (or (%designator-world d) (current-world))))
+         (k (designator-kind d)))
+    (cond
+      ((equal? k 'location) (location-query d w))
+      ((equal? k 'object) (object-query d w))
+      (else `(perform ,d)))))
+
+(define (location-query d w)
+  (let ((plan (location-plan d w)))
+    (if (plan-costmap plan)
+        (location-query-of plan)
+        `(fail ,(cadr plan)))))
+
+(define (location-query-of plan)
+  (let* ((placed (plan-placed plan))
+         (robot (plan-robot plan))
+         (cam (plan-camera plan))
+         (world (if placed 'w2 'w))
+         (checks
+          (map (lambda (v)
+                 (let* ((spec (cdr v)) (kind (car spec)) (o (if (pair? (cdr spec)) (cadr spec) #f)))
+                   (cond
+                     ((equal? kind 'stable) `(stableo ,world ',o))
+                     ((equal? kind 'reachable) `(reachableo ,world ',robot ',o))
+                     ((equal? kind 'visible) `(visibleo ,world (camera-at-link ,world ',robot ',cam) ',o))
+                     ((equal? kind 'seen)
+                      `(visibleo ,world (camera-looking-at (camera-at-link ,world ',robot ',cam) ,world ',o) ',o))
+                     ((equal? kind 'not-occluding)
+                      `(not (occludingo ,world (camera-at-link ,world ',robot ',cam) ',o ',placed)))
+                     ((equal? kind 'not-blocking) `(not (member ',placed (blocking ,world ',robot ',o))))
+                     ((equal? kind 'collision-free) `(only-touches ,world ',placed ',(cdr spec)))
+                     (else spec))))
+               (plan-validators plan))))
+    (if placed
+        `(run 1 (p) (fresh (w2) (costmap-poseo ,(plan-costmap plan) p) (assert-poseo w ',placed p w2) ,@checks))
+        `(run 1 (p) (costmap-poseo ,(plan-costmap plan) p) ,@checks))))
+
+;; ---------------------------------------------------------------------------
+;; Objects: every object of the world that has all the properties, in world order.
+
+(define (object-goals d w o)
+  (map (lambda (prop)
+         (let ((key (car prop)) (v (cadr prop)))
+           (cond
+             ((equal? key 'name) (== o v))
+             ((equal? key 'type) (project (o) (check-goal (equal? (object-type w o) v))))
+             ((equal? key 'on) (on-topo w o (if (designator? v) (reference v w) v)))
+             ((equal? key 'reachable-by) (reachableo w v o))
+             ((equal? key 'visible-from) (visibleo w (robot-camera w v) o))
+             (else (raise-error (string-append "designator: unknown object property "
+                                               (value->string key)))))))
+       (sort-properties (designator-properties d))))
+
+;; Cheap properties first: name, type, on, then the predicates.
+(define (sort-properties props)
+  (define (rank p)
+    (let ((k (car p)))
+      (cond ((equal? k 'name) 0) ((equal? k 'type) 1) ((equal? k 'on) 2) (else 3))))
+  (let loop ((r 0) (acc '()))
+    (if (> r 3)
+        acc
+        (loop (+ r 1) (append acc (filter (lambda (p) (= (rank p) r)) props))))))
+
+;; o touches s and stands on it: its lowest point no more than 2 cm under s's top.
+(define (on-topo w o s)
+  (fresh ()
+    (contacto w o s)
+    (project (o)
+      (check-goal (>= (caddr (car (object-bounds w o)))
+                      (- (caddr (cadr (object-bounds w s))) 0.02))))))
+
+(define (search-object! d w)
+  (let ((cands (or (%designator-candidates d)
+                   (let ((n (designator-get d 'name)))
+                     (when (and n (not (object? w n)))
+                       (signal-failure 'object-not-found d
+                         (string-append "no object `" (symbol->string n) "` in the world; known: "
+                                        (value->string (object-names w)))))
+                     (let ((c (run* (o) (objecto w o) (conj-list (object-goals d w o)))))
+                       (%designator-set-candidates! d c)
+                       c))))
+        (have (length (%designator-solutions d))))
+    (if (< have (length cands))
+        (begin (%designator-add-solution! d (list-ref cands have)) #t)
+        (begin
+          (%designator-fail! d
+            (if (null? cands)
+                "no object in the world has all these properties"
+                (string-append "only " (number->string (length cands)) " object(s) match: "
+                               (value->string cands))))
+          #f))))
+
+(define (object-query d w)
+  `(run* (o) (objecto w o)
+     ,@(map (lambda (prop)
+              (let ((key (car prop)) (v (cadr prop)))
+                (cond
+                  ((equal? key 'name) `(== o ',v))
+                  ((equal? key 'type) `(typeo w o ',v))
+                  ((equal? key 'on) `(on-topo w o ,(if (designator? v) v `',v)))
+                  ((equal? key 'reachable-by) `(reachableo w ',v o))
+                  ((equal? key 'visible-from) `(visibleo w (robot-camera w ',v) o))
+                  (else prop))))
+            (sort-properties (designator-properties d)))))
+
+;; ---------------------------------------------------------------------------
+;; Actions: their parameters, with object and location designators resolved.
+
+(define (search-action! d w)
+  (if (> (designator-index d) 0)
+      (begin (%designator-fail! d "an action designator has one solution: its parameters") #f)
+      (begin
+        (%designator-add-solution! d
+          (map (lambda (prop)
+                 (let ((v (cadr prop)))
+                   (list (car prop) (if (designator? v) (reference v w) v))))
+               (designator-properties d)))
+        #t)))

@@ -1,0 +1,71 @@
+//! The solutions a designator and its `next-solution` successors share: found so far, in
+//! order, with the generator they came from and why candidates were turned down.
+
+use std::sync::{Mutex, MutexGuard};
+
+use super::description::Value;
+use crate::costmap::CostmapSampler;
+use crate::world::World;
+
+/// A designator's chain of solutions (shared by `Arc` between the designators of one chain).
+#[derive(Debug, Default)]
+pub struct Chain {
+    state: Mutex<ChainState>,
+}
+
+/// What a chain knows.
+#[derive(Debug, Default)]
+pub struct ChainState {
+    /// The world the chain is resolved in (the first resolution's).
+    pub world: Option<World>,
+    /// The candidate stream of a location: the costmap's sampler, continued across
+    /// `next-solution`.
+    pub sampler: Option<CostmapSampler>,
+    /// The candidates of an object designator, in world order, once listed.
+    pub candidates: Option<Vec<Value>>,
+    /// Solutions found, in order: solution `i` is designator `i`'s reference.
+    pub solutions: Vec<Value>,
+    /// Candidates drawn by the current (or last) search.
+    pub tried: u64,
+    /// Why candidates of that search were turned down: reason and count, in first-seen order.
+    pub rejected: Vec<(String, u64)>,
+    /// The last search gave up; this says why.
+    pub failure: Option<String>,
+}
+
+impl Chain {
+    /// Its state, locked (a panic elsewhere never poisons it for good).
+    pub fn lock(&self) -> MutexGuard<'_, ChainState> {
+        self.state.lock().unwrap_or_else(|p| p.into_inner())
+    }
+}
+
+impl ChainState {
+    /// Counts one candidate turned down for `reason`.
+    pub fn reject(&mut self, reason: &str) {
+        match self.rejected.iter_mut().find(|(r, _)| r == reason) {
+            Some((_, n)) => *n += 1,
+            None => self.rejected.push((reason.to_string(), 1)),
+        }
+    }
+
+    /// Starts counting a new search.
+    pub fn start_search(&mut self) {
+        self.tried = 0;
+        self.rejected.clear();
+        self.failure = None;
+    }
+
+    /// "312 unstable, 140 hid mondamin, 48 unreachable": the reasons, most frequent first.
+    pub fn summary(&self) -> String {
+        let mut r = self.rejected.clone();
+        r.sort_by_key(|(_, n)| std::cmp::Reverse(*n));
+        if r.is_empty() {
+            return "none turned down".to_string();
+        }
+        r.iter()
+            .map(|(why, n)| format!("{n} {why}"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    }
+}

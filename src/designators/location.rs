@@ -1,0 +1,463 @@
+//! A location designator compiled against a world: the costmap constraints that generate
+//! its candidates and the validators (the paper's predicates) that check each candidate in
+//! a copy of the world with the object moved there.
+
+use super::description::{Designator, Kind, Value};
+use super::DesignatorError;
+use crate::costmap::{default_robot, Anchor, Constraint, Frame, Relation, YawMode, ANY_ARM};
+use crate::predicates;
+use crate::world::World;
+
+/// One check of a candidate, made in the world with the placed object at the candidate.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Validator {
+    /// The object stays put (`stable`).
+    Stable(String),
+    /// The object is visible from the robot's camera.
+    Visible(String),
+    /// An arm of the robot can grasp the object (`reachable`).
+    Reachable(String),
+    /// The placed object is not among the object's occluders.
+    NotOccluding(String),
+    /// The placed object blocks no grasp of the object (`blocking`).
+    NotBlocking(String),
+    /// The placed object touches nothing but these (a robot base on its floor).
+    CollisionFree(Vec<String>),
+    /// The robot's camera, turned towards the object, sees it.
+    Seen(String),
+}
+
+impl Validator {
+    /// Why a candidate failing this check was turned down: `unstable`, `hid mondamin`, ...
+    pub fn reason(&self) -> String {
+        match self {
+            Validator::Stable(_) => "unstable".to_string(),
+            Validator::Visible(o) => format!("hid {o}"),
+            Validator::Reachable(o) => format!("left {o} out of reach"),
+            Validator::NotOccluding(o) => format!("occluded {o}"),
+            Validator::NotBlocking(o) => format!("blocked a grasp of {o}"),
+            Validator::CollisionFree(_) => "in collision".to_string(),
+            Validator::Seen(o) => format!("could not see {o}"),
+        }
+    }
+}
+
+/// What a location designator compiles into.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LocationPlan {
+    /// The generator: the constraints of its costmap.
+    pub constraints: Vec<Constraint>,
+    /// The object moved to each candidate (the robot, for `(to reach)` and `(to see)`).
+    pub placed: Option<String>,
+    /// The robot the plan is for.
+    pub robot: Option<String>,
+    /// The robot's camera link, for visibility checks.
+    pub camera_link: Option<String>,
+    /// The checks, cheapest first (a candidate is turned down for the first that fails).
+    pub validators: Vec<Validator>,
+}
+
+/// Optical frames tried, in order, for a robot's camera.
+const CAMERA_LINKS: &[&str] = &[
+    "head_mount_kinect_rgb_optical_frame",
+    "wide_stereo_optical_frame",
+    "narrow_stereo_optical_frame",
+];
+
+/// The link a robot sees through: a known optical frame, else the first link whose name
+/// ends in `optical_frame`.
+pub fn camera_link(w: &World, robot: &str) -> Result<String, DesignatorError> {
+    let (_, _, a) = predicates::robot(w, robot)?;
+    let links = a.model().links();
+    for name in CAMERA_LINKS {
+        if links.iter().any(|l| l.name == *name) {
+            return Ok(name.to_string());
+        }
+    }
+    links
+        .iter()
+        .find(|l| l.name.ends_with("optical_frame"))
+        .map(|l| l.name.clone())
+        .ok_or_else(|| {
+            DesignatorError::Unresolvable(format!(
+                "`{robot}` has no camera: no link named like `*_optical_frame`"
+            ))
+        })
+}
+
+/// Takes the nested designators' names, in the order [`nested`] lists them.
+struct Names<'a> {
+    names: std::slice::Iter<'a, String>,
+}
+
+impl Names<'_> {
+    fn thing(&mut self, key: &str, v: &Value) -> Result<String, DesignatorError> {
+        match v {
+            Value::Symbol(s) => Ok(s.clone()),
+            Value::Designator(_) => self.names.next().cloned().ok_or_else(|| {
+                DesignatorError::Malformed(format!(
+                    "`{key}`: its object designator was not resolved"
+                ))
+            }),
+            other => Err(DesignatorError::Malformed(format!(
+                "`{key}` needs an object, got {other}"
+            ))),
+        }
+    }
+}
+
+/// The object designators nested in `d`'s properties, in order: these are resolved first
+/// and their names passed to [`plan`].
+pub fn nested(d: &Designator) -> Vec<&Designator> {
+    d.properties()
+        .iter()
+        .filter_map(|p| p.value.designator())
+        .filter(|n| n.kind() == Kind::Object)
+        .map(|n| n.as_ref())
+        .collect()
+}
+
+/// Compiles a location designator in `w`; `names` are its nested object designators'
+/// references, in the order of [`nested`].
+pub fn plan(d: &Designator, w: &World, names: &[String]) -> Result<LocationPlan, DesignatorError> {
+    if d.kind() != Kind::Location {
+        return Err(DesignatorError::Malformed(format!(
+            "{} is not a location designator",
+            d.description()
+        )));
+    }
+    let mut names = Names {
+        names: names.iter(),
+    };
+    // Every object named must exist: one lookup here gives the clearest error.
+    let mut things: Vec<(String, String)> = Vec::new();
+    for p in d.properties() {
+        if matches!(p.key.as_str(), "to" | "robot" | "name") {
+            // Checked where they are used.
+            continue;
+        }
+        if p.key == "on" && p.value.symbol() == Some("plane") {
+            continue;
+        }
+        let n = names.thing(&p.key, &p.value)?;
+        w.resolve(&n)?;
+        things.push((p.key.clone(), n));
+    }
+    let get = |key: &str| {
+        things
+            .iter()
+            .find(|(k, _)| k == key)
+            .map(|(_, n)| n.clone())
+    };
+    let every = |key: &str| -> Vec<String> {
+        things
+            .iter()
+            .filter(|(k, _)| k == key)
+            .map(|(_, n)| n.clone())
+            .collect()
+    };
+    let robot = match d.get("robot").and_then(|v| v.symbol()) {
+        Some(r) => {
+            predicates::robot(w, r)?;
+            Some(r.to_string())
+        }
+        None => default_robot(w),
+    };
+    let need_robot = |why: &str| {
+        robot.clone().ok_or_else(|| {
+            DesignatorError::Unresolvable(format!(
+                "{why} needs a robot, and the world has none with arms; add (robot name)"
+            ))
+        })
+    };
+    let mut constraints = Vec::new();
+    let mut validators = Vec::new();
+    let mut camera = None;
+    let purpose = d.get("to").and_then(|v| v.symbol()).map(str::to_string);
+    let placed;
+    if let Some(purpose) = purpose {
+        // Where the robot should stand: around the object, facing it, its base clear.
+        let r = need_robot(&format!("(to {purpose})"))?;
+        let obj = get("obj").ok_or_else(|| {
+            DesignatorError::Malformed(format!("(to {purpose}) needs the object: add (obj name)"))
+        })?;
+        for key in ["on", "name", "for"] {
+            if d.get(key).is_some() {
+                return Err(DesignatorError::Malformed(format!(
+                    "(to {purpose}) is where the robot stands; `{key}` is for placing objects"
+                )));
+            }
+        }
+        let (near, far) = match purpose.as_str() {
+            "reach" => (standing_reach(w, &r)?, 0.25),
+            _ => (2.5, 0.5),
+        };
+        constraints.push(Constraint::Placing(r.clone()));
+        constraints.push(Constraint::Spatial {
+            relation: Relation::Near,
+            reference: obj.clone(),
+            frame: Frame::World,
+            distance: near,
+        });
+        constraints.push(Constraint::Spatial {
+            relation: Relation::FarFrom,
+            reference: obj.clone(),
+            frame: Frame::World,
+            distance: far,
+        });
+        constraints.push(Constraint::Facing(Anchor::Object(obj.clone())));
+        let touching = predicates::contacts(w, &r, &Default::default())?;
+        validators.push(Validator::CollisionFree(touching));
+        if purpose == "reach" {
+            validators.push(Validator::Reachable(obj));
+        } else {
+            camera = Some(camera_link(w, &r)?);
+            validators.push(Validator::Seen(obj));
+        }
+        placed = Some(r);
+    } else {
+        if get("obj").is_some() {
+            return Err(DesignatorError::Malformed(
+                "`obj` goes with (to reach) or (to see); to place an object, say (for name)"
+                    .to_string(),
+            ));
+        }
+        let plane_name = d.get("name").and_then(|v| v.symbol()).map(str::to_string);
+        if let Some(n) = &plane_name {
+            w.resolve(n)?;
+        }
+        let support = match (d.get("on").and_then(|v| v.symbol()), get("on"), plane_name) {
+            (Some("plane"), _, Some(n)) => n,
+            (Some("plane"), _, None) => {
+                return Err(DesignatorError::Malformed(
+                    "(on plane) needs the plane's name: add (name counter)".to_string(),
+                ))
+            }
+            (_, Some(s), None) => s,
+            (_, Some(s), Some(n)) if s == n => s,
+            (_, Some(s), Some(n)) => {
+                return Err(DesignatorError::Malformed(format!(
+                    "(on {s}) and (name {n}) name two supports; give one"
+                )))
+            }
+            (_, None, Some(n)) => n,
+            (_, None, None) => {
+                return Err(DesignatorError::Malformed(
+                    "a location to place something needs a support, (on counter) or (on plane) (name counter), or a purpose, (to reach) or (to see)"
+                        .to_string(),
+                ))
+            }
+        };
+        placed = get("for");
+        if let Some(o) = &placed {
+            constraints.push(Constraint::Placing(o.clone()));
+            constraints.push(Constraint::Orientation(YawMode::Keep));
+        }
+        constraints.push(Constraint::On {
+            support,
+            shrink: placed.is_some(),
+        });
+        if placed.is_some() {
+            constraints.push(Constraint::Occupancy {
+                padding: 0.01,
+                ignore: vec![],
+            });
+        }
+        for x in every("in-reach") {
+            let r = need_robot("in-reach")?;
+            if placed.as_ref() == Some(&x) {
+                constraints.push(Constraint::Reachable {
+                    robot: r,
+                    arm: ANY_ARM.to_string(),
+                    inner: 0.3,
+                    outer: 0.95,
+                    sigma: None,
+                });
+            }
+            validators.push(Validator::Reachable(x));
+        }
+        for x in every("visible") {
+            let r = need_robot("visible")?;
+            camera = Some(camera_link(w, &r)?);
+            validators.push(Validator::Visible(x));
+        }
+        for (key, make) in [
+            (
+                "not-occluding",
+                Validator::NotOccluding as fn(String) -> Validator,
+            ),
+            ("not-blocking", Validator::NotBlocking),
+        ] {
+            for x in every(key) {
+                if placed.is_none() {
+                    return Err(DesignatorError::Malformed(format!(
+                        "({key} {x}) is about the object placed: add (for name)"
+                    )));
+                }
+                let r = need_robot(key)?;
+                if key == "not-occluding" {
+                    camera = Some(camera_link(w, &r)?);
+                }
+                validators.push(make(x));
+            }
+        }
+        if let Some(o) = &placed {
+            validators.push(Validator::Stable(o.clone()));
+        }
+    }
+    for (key, relation) in [
+        ("left-of", Relation::LeftOf),
+        ("right-of", Relation::RightOf),
+        ("behind", Relation::Behind),
+        ("in-front-of", Relation::InFrontOf),
+        ("near", Relation::Near),
+        ("far-from", Relation::FarFrom),
+    ] {
+        for x in every(key) {
+            constraints.push(Constraint::Spatial {
+                relation,
+                reference: x,
+                frame: Frame::Robot(robot.clone()),
+                distance: relation.default_distance(),
+            });
+        }
+    }
+    Ok(LocationPlan {
+        constraints,
+        placed,
+        robot,
+        camera_link: camera,
+        validators,
+    })
+}
+
+/// How far from an object's outline the robot's base may stand to grasp it: the farthest
+/// shoulder's offset from the base plus 0.9 of that arm's reach.
+fn standing_reach(w: &World, robot: &str) -> Result<f64, DesignatorError> {
+    let (_, _, a) = predicates::robot(w, robot)?;
+    let model = a.model();
+    let mut best: f64 = 0.0;
+    for arm in a.arms() {
+        let chain = arm.chain(model);
+        if let Some((k, reach)) = chain.shoulder_reach(model) {
+            let j = &model.joints()[k];
+            let [x, y, _] = a.link_poses()[j.parent].compose(&j.origin).xyz();
+            best = best.max(x.hypot(y) + 0.9 * reach);
+        }
+    }
+    if best <= 0.0 {
+        return Err(DesignatorError::Unresolvable(format!(
+            "`{robot}` has no arm to reach with"
+        )));
+    }
+    Ok(best)
+}
+
+#[cfg(test)]
+mod test {
+    use super::*;
+    use crate::world::kitchen_world;
+    use std::sync::Arc;
+
+    fn sym(s: &str) -> Vec<Value> {
+        vec![Value::Symbol(s.to_string())]
+    }
+
+    fn location(props: &[(&str, &str)]) -> Designator {
+        Designator::new(
+            Kind::Location,
+            props.iter().map(|(k, v)| (k.to_string(), sym(v))).collect(),
+        )
+        .unwrap()
+    }
+
+    #[test]
+    fn the_papers_query_compiles_into_a_costmap_and_checks() {
+        let d = location(&[
+            ("on", "counter"),
+            ("for", "cup-1"),
+            ("visible", "mondamin"),
+            ("in-reach", "cup-1"),
+        ]);
+        let p = plan(&d, &kitchen_world(), &[]).unwrap();
+        assert_eq!(p.placed.as_deref(), Some("cup-1"));
+        assert_eq!(p.robot.as_deref(), Some("pr2"));
+        assert_eq!(p.camera_link.as_deref(), Some("wide_stereo_optical_frame"));
+        assert_eq!(
+            p.validators,
+            vec![
+                Validator::Reachable("cup-1".into()),
+                Validator::Visible("mondamin".into()),
+                Validator::Stable("cup-1".into()),
+            ]
+        );
+        // The reach ring of any arm joins the generator because the placed object is the
+        // one that must stay reachable.
+        assert!(p.constraints.iter().any(|c| matches!(
+            c,
+            Constraint::Reachable { arm, .. } if arm == ANY_ARM
+        )));
+        assert!(p.constraints.iter().any(
+            |c| matches!(c, Constraint::On { support, shrink: true } if support == "counter")
+        ));
+    }
+
+    #[test]
+    fn reaching_another_object_is_only_checked() {
+        let d = location(&[
+            ("on", "counter"),
+            ("for", "cup-1"),
+            ("in-reach", "spatula-1"),
+        ]);
+        let p = plan(&d, &kitchen_world(), &[]).unwrap();
+        assert!(!p
+            .constraints
+            .iter()
+            .any(|c| matches!(c, Constraint::Reachable { .. })));
+        assert_eq!(p.validators[0], Validator::Reachable("spatula-1".into()));
+    }
+
+    #[test]
+    fn standing_places_the_robot_facing_the_object() {
+        let d = location(&[("to", "reach"), ("obj", "cup-1")]);
+        let p = plan(&d, &kitchen_world(), &[]).unwrap();
+        assert_eq!(p.placed.as_deref(), Some("pr2"));
+        assert!(p
+            .constraints
+            .contains(&Constraint::Facing(Anchor::Object("cup-1".into()))));
+        assert_eq!(
+            p.validators,
+            vec![
+                Validator::CollisionFree(vec!["floor".into()]),
+                Validator::Reachable("cup-1".into())
+            ]
+        );
+    }
+
+    #[test]
+    fn contradictions_in_the_description_are_named() {
+        let w = kitchen_world();
+        let msg = |props: &[(&str, &str)]| plan(&location(props), &w, &[]).unwrap_err().to_string();
+        assert!(msg(&[("on", "counter"), ("name", "table")]).contains("two supports"));
+        assert!(msg(&[("on", "plane")]).contains("needs the plane's name"));
+        assert!(msg(&[("to", "see")]).contains("add (obj name)"));
+        assert!(msg(&[("on", "counter"), ("for", "cup-9")]).contains("cup-9"));
+        assert!(msg(&[("to", "reach"), ("obj", "cup-1"), ("for", "cup-1")])
+            .contains("where the robot stands"));
+    }
+
+    #[test]
+    fn keys_are_checked_against_the_kind() {
+        let e = Designator::new(Kind::Object, vec![("for".into(), sym("cup-1"))]).unwrap_err();
+        assert!(
+            e.to_string()
+                .contains("an object designator has no key `for`; known: type, name"),
+            "{e}"
+        );
+        let d = location(&[("on", "counter"), ("for", "cup-1")]);
+        assert_eq!(d.description(), "(a location ((on counter) (for cup-1)))");
+        assert_eq!(d.next().index(), 1);
+        assert!(Arc::ptr_eq(d.chain(), d.next().chain()));
+        assert!(!Arc::ptr_eq(d.chain(), d.fresh().chain()));
+    }
+}

@@ -1,0 +1,43 @@
+//! Designators (the paper's section IV, CRAM's): symbolic descriptions of locations,
+//! objects and actions whose parameters spatula infers.
+//!
+//! | module | owns |
+//! |---|---|
+//! | [`description`] | `Designator`, `Kind`, `Value`: what a designator says, checked key by key |
+//! | [`location`] | a location designator compiled into costmap constraints and validators |
+//! | [`chain`] | the solutions a designator shares with its `next-solution` successors |
+//!
+//! Resolution itself runs in the relational layer (`lib/designators.scm`): a location's
+//! candidates come from its costmap as a miniKanren stream and its validators are the
+//! relations `stableo`, `visibleo`, `reachableo`, ... over a copy of the world with the
+//! object moved to the candidate, as the paper translates a designator into a query.
+
+pub mod chain;
+pub mod description;
+pub mod location;
+
+pub use chain::{Chain, ChainState};
+pub use description::{Designator, Expect, Kind, Property, Value};
+pub use location::{camera_link, nested, plan, LocationPlan, Validator};
+
+use thiserror::Error;
+
+use crate::predicates::PredicateError;
+use crate::world::WorldError;
+
+/// Why a designator could not be made or resolved.
+#[derive(Debug, Error, Clone, PartialEq)]
+pub enum DesignatorError {
+    /// An unknown key, a missing value, a value of the wrong kind.
+    #[error("malformed designator: {0}")]
+    Malformed(String),
+    /// An unknown object, or another world error.
+    #[error(transparent)]
+    World(#[from] WorldError),
+    /// A predicate underneath failed.
+    #[error(transparent)]
+    Predicate(#[from] PredicateError),
+    /// The world lacks what the designator needs (a robot, a camera).
+    #[error("{0}")]
+    Unresolvable(String),
+}

@@ -1,0 +1,438 @@
+//! Scheme module `spatula/designator-core`: designator values, their descriptions, the plans
+//! location designators compile into, and the chain state resolution keeps. The search
+//! itself is Scheme (`lib/designators.scm`), over the relations.
+
+use std::sync::Arc;
+
+use steel::rvals::{Custom, CustomType, IntoSteelVal, SteelVal};
+use steel::steel_vm::builtin::BuiltInModule;
+
+use super::convert::{
+    custom, error, fail, list, make_list, name, pose, pose_value, show, string, symbol, world,
+    SResult,
+};
+use super::costmap::costmap_value;
+use crate::costmap::{Costmap, CostmapError, CostmapOptions};
+use crate::designators::{self, Designator, Kind, Validator, Value};
+use crate::world::World;
+
+/// A designator in Scheme.
+#[derive(Clone, Debug)]
+pub struct DesignatorValue(pub Arc<Designator>);
+
+impl Custom for DesignatorValue {
+    fn fmt(&self) -> Option<Result<String, std::fmt::Error>> {
+        let d = &self.0;
+        let state = d.chain().lock();
+        let what = match state.solutions.get(d.index()) {
+            Some(v) => format!(" = {}", short(v)),
+            None if state.failure.is_some() && state.solutions.len() == d.index() => {
+                " (no solution)".to_string()
+            }
+            None => String::new(),
+        };
+        let nth = if d.index() > 0 {
+            format!(" solution {}", d.index() + 1)
+        } else {
+            String::new()
+        };
+        Some(Ok(format!("#<designator {}{nth}{what}>", d.description())))
+    }
+
+    fn equality_hint(&self, other: &dyn CustomType) -> bool {
+        other
+            .as_any_ref()
+            .downcast_ref::<DesignatorValue>()
+            .is_some_and(|o| {
+                Arc::ptr_eq(o.0.chain(), self.0.chain()) && o.0.index() == self.0.index()
+            })
+    }
+}
+
+/// A solution as it prints inside `#<designator ...>`: poses rounded to the millimetre.
+fn short(v: &Value) -> String {
+    match v {
+        Value::Pose(p) => {
+            let [x, y, z] = p.xyz();
+            format!("({x:.3} {y:.3} {z:.3}) yaw {:.2}", p.yaw())
+        }
+        other => other.to_string(),
+    }
+}
+
+fn designator_arg(fname: &str, v: &SteelVal) -> SResult<Arc<Designator>> {
+    custom::<DesignatorValue>(v).map(|d| d.0).ok_or_else(|| {
+        error(format!(
+            "{fname}: expected a designator, e.g. (a location ((on counter))), got {}",
+            show(v)
+        ))
+    })
+}
+
+fn designator_value(d: Designator) -> SResult<SteelVal> {
+    DesignatorValue(Arc::new(d)).into_steelval()
+}
+
+/// A property value from Scheme: nested `(an object (...))` lists become designators.
+fn value_of(fname: &str, v: &SteelVal) -> SResult<Value> {
+    Ok(match v {
+        SteelVal::SymbolV(s) => Value::Symbol(s.to_string()),
+        SteelVal::NumV(x) => Value::Number(*x),
+        SteelVal::IntV(i) => Value::Number(*i as f64),
+        SteelVal::StringV(s) => Value::Text(s.to_string()),
+        SteelVal::Custom(_) => match custom::<DesignatorValue>(v) {
+            Some(d) => Value::Designator(d.0),
+            None => {
+                return Err(error(format!(
+                "{fname}: a designator's values are names, numbers, poses and designators; got {}",
+                show(v)
+            )))
+            }
+        },
+        SteelVal::ListV(l) => {
+            let items: Vec<SteelVal> = l.iter().cloned().collect();
+            let head = items.first().and_then(|h| match h {
+                SteelVal::SymbolV(s) => Some(s.to_string()),
+                _ => None,
+            });
+            if matches!(head.as_deref(), Some("a" | "an")) {
+                if items.len() != 3 {
+                    return Err(error(format!(
+                        "{fname}: a nested designator is (an object ((key value) ...)), got {}",
+                        show(v)
+                    )));
+                }
+                let kind = name(fname, "the designator's kind", &items[1])?;
+                Value::Designator(Arc::new(parse(fname, &kind, &items[2])?))
+            } else if let Ok(p) = pose(fname, "", v) {
+                Value::Pose(p)
+            } else {
+                Value::List(
+                    items
+                        .iter()
+                        .map(|x| value_of(fname, x))
+                        .collect::<SResult<_>>()?,
+                )
+            }
+        }
+        other => {
+            return Err(error(format!(
+                "{fname}: a designator's values are names, numbers, poses and designators; got {}",
+                show(other)
+            )))
+        }
+    })
+}
+
+/// A designator from its kind and description `((key value) ...)`.
+fn parse(fname: &str, kind: &str, description: &SteelVal) -> SResult<Designator> {
+    let kind = Kind::parse(kind).map_err(fail(fname))?;
+    let shape = || {
+        error(format!(
+            "{fname}: {} {} designator's description is a list of (key value) properties, e.g. ((on counter) (for cup-1)); got {}",
+            kind.article(),
+            kind.name(),
+            show(description)
+        ))
+    };
+    let SteelVal::ListV(props) = description else {
+        return Err(shape());
+    };
+    let mut out = Vec::new();
+    for p in props.iter() {
+        let SteelVal::ListV(kv) = p else {
+            return Err(shape());
+        };
+        let mut items = kv.iter();
+        let key = match items.next() {
+            Some(SteelVal::SymbolV(s)) => s.to_string(),
+            _ => {
+                return Err(error(format!(
+                    "{fname}: each property is (key value) with a symbol key; got {}",
+                    show(p)
+                )))
+            }
+        };
+        let values = items
+            .map(|x| value_of(fname, x))
+            .collect::<SResult<Vec<_>>>()?;
+        out.push((key, values));
+    }
+    Designator::new(kind, out).map_err(fail(fname))
+}
+
+/// A chain solution or property value back in Scheme.
+fn to_scheme(v: &Value) -> SResult<SteelVal> {
+    Ok(match v {
+        Value::Symbol(s) => symbol(s),
+        Value::Number(x) => SteelVal::NumV(*x),
+        Value::Text(s) => s.as_str().into_steelval()?,
+        Value::Pose(p) => pose_value(p),
+        Value::Designator(d) => DesignatorValue(d.clone()).into_steelval()?,
+        Value::List(items) => make_list(items.iter().map(to_scheme).collect::<SResult<_>>()?),
+    })
+}
+
+/// A Scheme value stored as a solution.
+fn solution_of(fname: &str, v: &SteelVal) -> SResult<Value> {
+    value_of(fname, v)
+}
+
+/// `("unstable" stable cup-1)`: why a candidate failing it is turned down, and the check.
+fn validator_value(v: &Validator) -> SResult<SteelVal> {
+    let spec = validator_spec(v);
+    Ok(super::convert::cons(
+        v.reason().as_str().into_steelval()?,
+        spec,
+    ))
+}
+
+fn validator_spec(v: &Validator) -> SteelVal {
+    let one = |k: &str, o: &str| make_list(vec![symbol(k), symbol(o)]);
+    match v {
+        Validator::Stable(o) => one("stable", o),
+        Validator::Visible(o) => one("visible", o),
+        Validator::Reachable(o) => one("reachable", o),
+        Validator::NotOccluding(o) => one("not-occluding", o),
+        Validator::NotBlocking(o) => one("not-blocking", o),
+        Validator::Seen(o) => one("seen", o),
+        Validator::CollisionFree(except) => {
+            let mut items = vec![symbol("collision-free")];
+            items.extend(except.iter().map(|e| symbol(e)));
+            make_list(items)
+        }
+    }
+}
+
+fn opt_symbol(s: &Option<String>) -> SteelVal {
+    s.as_deref().map_or(SteelVal::BoolV(false), symbol)
+}
+
+/// The `spatula/designator-core` module.
+pub fn module() -> BuiltInModule {
+    let mut m = BuiltInModule::new("spatula/designator-core");
+    scheme_fn!(m, "make-designator", "kind description", |a| {
+        const F: &str = "make-designator";
+        let kind = name(F, "the kind (location, object or action)", &a[0])?;
+        designator_value(parse(F, &kind, &a[1])?)
+    });
+    scheme_fn!(m, "designator?", "value", |a| {
+        Ok(SteelVal::BoolV(custom::<DesignatorValue>(&a[0]).is_some()))
+    });
+    scheme_fn!(m, "designator-kind", "designator", |a| {
+        Ok(symbol(
+            designator_arg("designator-kind", &a[0])?.kind().name(),
+        ))
+    });
+    scheme_fn!(m, "designator-properties", "designator", |a| {
+        let d = designator_arg("designator-properties", &a[0])?;
+        let items = d
+            .properties()
+            .iter()
+            .map(|p| Ok(make_list(vec![symbol(&p.key), to_scheme(&p.value)?])))
+            .collect::<SResult<Vec<_>>>()?;
+        Ok(make_list(items))
+    });
+    scheme_fn!(m, "designator-get", "designator key", |a| {
+        let d = designator_arg("designator-get", &a[0])?;
+        let key = name("designator-get", "the key", &a[1])?;
+        match d.get(&key) {
+            Some(v) => to_scheme(v),
+            None => Ok(SteelVal::BoolV(false)),
+        }
+    });
+    scheme_fn!(m, "designator-description", "designator", |a| {
+        let d = designator_arg("designator-description", &a[0])?;
+        d.description().into_steelval()
+    });
+    scheme_fn!(m, "designator-index", "designator", |a| {
+        Ok(SteelVal::IntV(
+            designator_arg("designator-index", &a[0])?.index() as isize,
+        ))
+    });
+    scheme_fn!(m, "designator-fresh", "designator", |a| {
+        designator_value(designator_arg("designator-fresh", &a[0])?.fresh())
+    });
+    scheme_fn!(m, "designator-tried", "designator", |a| {
+        let d = designator_arg("designator-tried", &a[0])?;
+        let n = d.chain().lock().tried;
+        Ok(SteelVal::IntV(n as isize))
+    });
+    scheme_fn!(m, "designator-rejections", "designator", |a| {
+        let d = designator_arg("designator-rejections", &a[0])?;
+        let state = d.chain().lock();
+        let items = state
+            .rejected
+            .iter()
+            .map(|(why, n)| {
+                Ok(make_list(vec![
+                    why.as_str().into_steelval()?,
+                    SteelVal::IntV(*n as isize),
+                ]))
+            })
+            .collect::<SResult<Vec<_>>>()?;
+        Ok(make_list(items))
+    });
+    scheme_fn!(m, "designator-failure", "designator", |a| {
+        let d = designator_arg("designator-failure", &a[0])?;
+        let state = d.chain().lock();
+        match &state.failure {
+            Some(f) if state.solutions.len() <= d.index() => f.as_str().into_steelval(),
+            _ => Ok(SteelVal::BoolV(false)),
+        }
+    });
+    scheme_fn!(m, "robot-camera-link", "world robot", |a| {
+        const F: &str = "robot-camera-link";
+        let w = world(F, &a[0])?;
+        let r = name(F, "the robot", &a[1])?;
+        Ok(symbol(&designators::camera_link(&w, &r).map_err(fail(F))?))
+    });
+    // The chain's internals, for lib/designators.scm.
+    scheme_fn!(m, "%designator-next", "designator", |a| {
+        designator_value(designator_arg("%designator-next", &a[0])?.next())
+    });
+    scheme_fn!(m, "%designator-nested", "designator", |a| {
+        let d = designator_arg("%designator-nested", &a[0])?;
+        let items = designators::nested(&d)
+            .into_iter()
+            .map(|n| DesignatorValue(Arc::new(n.clone())).into_steelval())
+            .collect::<SResult<Vec<_>>>()?;
+        Ok(make_list(items))
+    });
+    scheme_fn!(m, "%designator-world", "designator", |a| {
+        let d = designator_arg("%designator-world", &a[0])?;
+        let w = d.chain().lock().world.clone();
+        match w {
+            Some(w) => super::world::world_value(w),
+            None => Ok(SteelVal::BoolV(false)),
+        }
+    });
+    scheme_fn!(m, "%designator-set-world!", "designator world", |a| {
+        let d = designator_arg("%designator-set-world!", &a[0])?;
+        let w = world("%designator-set-world!", &a[1])?;
+        d.chain().lock().world = Some(w);
+        Ok(SteelVal::Void)
+    });
+    scheme_fn!(m, "%location-plan", "designator world names", |a| {
+        const F: &str = "reference";
+        let d = designator_arg(F, &a[0])?;
+        let w: World = world(F, &a[1])?;
+        let names = list(F, "the nested names", &a[2])?
+            .iter()
+            .map(|n| name(F, "a nested designator's object", n))
+            .collect::<SResult<Vec<_>>>()?;
+        let plan = designators::plan(&d, &w, &names)
+            .map_err(|e| error(format!("{F}: {}: {e}", d.description())))?;
+        let map = match Costmap::build(&w, &plan.constraints, &CostmapOptions::default()) {
+            Ok(m) => Arc::new(m),
+            // No place satisfies the constraints: the designator has no solution, which a
+            // plan may recover from; anything else is a mistake in the designator.
+            Err(
+                e @ (CostmapError::ZeroProduct { .. }
+                | CostmapError::EmptyRegion(_)
+                | CostmapError::NoSurface(_)),
+            ) => {
+                return Ok(make_list(vec![
+                    SteelVal::BoolV(false),
+                    e.to_string().into_steelval()?,
+                ]))
+            }
+            Err(e) => return Err(error(format!("{F}: {}: {e}", d.description()))),
+        };
+        {
+            let mut state = d.chain().lock();
+            if state.sampler.is_none() {
+                let seed = super::state::current_state().lock().next_seed();
+                state.sampler = Some(map.sampler(seed));
+            }
+        }
+        let validators = plan
+            .validators
+            .iter()
+            .map(validator_value)
+            .collect::<SResult<Vec<_>>>()?;
+        Ok(make_list(vec![
+            costmap_value(map, w)?,
+            opt_symbol(&plan.placed),
+            opt_symbol(&plan.robot),
+            opt_symbol(&plan.camera_link),
+            make_list(validators),
+        ]))
+    });
+    scheme_fn!(m, "%designator-draw!", "designator", |a| {
+        let d = designator_arg("%designator-draw!", &a[0])?;
+        let mut state = d.chain().lock();
+        let next = state.sampler.as_mut().and_then(|s| s.next());
+        match next {
+            Some(p) => {
+                state.tried += 1;
+                Ok(pose_value(&p))
+            }
+            None => Ok(SteelVal::BoolV(false)),
+        }
+    });
+    scheme_fn!(m, "%designator-reject!", "designator reason", |a| {
+        let d = designator_arg("%designator-reject!", &a[0])?;
+        let why = string("%designator-reject!", "the reason", &a[1])?;
+        d.chain().lock().reject(&why);
+        Ok(SteelVal::Void)
+    });
+    scheme_fn!(m, "%designator-start-search!", "designator", |a| {
+        designator_arg("%designator-start-search!", &a[0])?
+            .chain()
+            .lock()
+            .start_search();
+        Ok(SteelVal::Void)
+    });
+    scheme_fn!(m, "%designator-fail!", "designator message", |a| {
+        let d = designator_arg("%designator-fail!", &a[0])?;
+        let why = string("%designator-fail!", "the message", &a[1])?;
+        d.chain().lock().failure = Some(why);
+        Ok(SteelVal::Void)
+    });
+    scheme_fn!(m, "%designator-summary", "designator", |a| {
+        let d = designator_arg("%designator-summary", &a[0])?;
+        let s = d.chain().lock().summary();
+        s.into_steelval()
+    });
+    scheme_fn!(m, "%designator-solutions", "designator", |a| {
+        let d = designator_arg("%designator-solutions", &a[0])?;
+        let state = d.chain().lock();
+        let items = state
+            .solutions
+            .iter()
+            .map(to_scheme)
+            .collect::<SResult<_>>()?;
+        Ok(make_list(items))
+    });
+    scheme_fn!(m, "%designator-add-solution!", "designator value", |a| {
+        let d = designator_arg("%designator-add-solution!", &a[0])?;
+        let v = solution_of("%designator-add-solution!", &a[1])?;
+        d.chain().lock().solutions.push(v);
+        Ok(SteelVal::Void)
+    });
+    scheme_fn!(m, "%designator-candidates", "designator", |a| {
+        let d = designator_arg("%designator-candidates", &a[0])?;
+        let state = d.chain().lock();
+        match &state.candidates {
+            Some(c) => Ok(make_list(c.iter().map(to_scheme).collect::<SResult<_>>()?)),
+            None => Ok(SteelVal::BoolV(false)),
+        }
+    });
+    scheme_fn!(
+        m,
+        "%designator-set-candidates!",
+        "designator candidates",
+        |a| {
+            const F: &str = "%designator-set-candidates!";
+            let d = designator_arg(F, &a[0])?;
+            let c = list(F, "the candidates", &a[1])?
+                .iter()
+                .map(|v| solution_of(F, v))
+                .collect::<SResult<Vec<_>>>()?;
+            d.chain().lock().candidates = Some(c);
+            Ok(SteelVal::Void)
+        }
+    );
+    m
+}
