@@ -21,7 +21,10 @@ fn fig7(c: &mut Criterion) {
     let n: Vec<String> = (0..20)
         .map(|_| format!("{:?}", s.eval("(tried)").unwrap()))
         .collect();
-    println!("samples drawn to the first solution, 20 runs: {}", n.join(" "));
+    println!(
+        "samples drawn to the first solution, 20 runs: {}",
+        n.join(" ")
+    );
     c.bench_function("designator: Fig. 7 query, first solution", |b| {
         b.iter(|| s.call("first", &[]).unwrap())
     });

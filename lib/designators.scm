@@ -25,8 +25,8 @@
 (provide a an %description reference next-solution designator-solutions designator->query
          designator-parameters set-designator-parameter! robot-camera
          make-failure failure? failure-kind failure-designator failure-message
-         failure->string signal-failure %push-failure-handler! %pop-failure-handler!
-         %failure-handlers)
+         failure-step failure->string signal-failure signal %current-step %push-failure-handler! %pop-failure-handler!
+         %failure-handlers stands-on?)
 
 ;; ---------------------------------------------------------------------------
 ;; Writing designators. The description is data, as if quasi-quoted: `,x` puts a value
@@ -80,14 +80,20 @@
 ;; failed (or #f) and a message. Handlers are escape procedures pushed by the plan
 ;; language; without one a failure is an error.
 
-(struct failure (kind designator message))
+;; The plan step being performed (set by the plan language), kept with each failure.
+(define %current-step (box #f))
 
-(define (make-failure kind designator message) (failure kind designator message))
+(struct failure (kind designator message step))
+
+(define (make-failure kind designator message) (failure kind designator message (unbox %current-step)))
 
 (define (failure->string f)
   (string-append (symbol->string (failure-kind f)) ": " (failure-message f)
                  (if (failure-designator f)
                      (string-append "\n  designator: " (designator-description (failure-designator f)))
+                     "")
+                 (if (failure-step f)
+                     (string-append "\n  plan step: " (failure-step f))
                      "")))
 
 (define %failure-handlers (box '()))
@@ -98,8 +104,11 @@
 
 ;; Signals a failure to the innermost handler; never returns.
 (define (signal-failure kind designator message)
-  (let ((f (failure kind designator message))
-        (hs (unbox %failure-handlers)))
+  (signal (make-failure kind designator message)))
+
+;; Passes a failure on to the innermost handler (or raises it as an error).
+(define (signal f)
+  (let ((hs (unbox %failure-handlers)))
     (if (pair? hs)
         ((car hs) f)
         (raise-error (failure->string f)))))
@@ -362,13 +371,17 @@
         acc
         (loop (+ r 1) (append acc (filter (lambda (p) (= (rank p) r)) props))))))
 
-;; o touches s and stands on it: its lowest point no more than 2 cm under s's top.
+;; o touches s and stands on it: its lowest point within 1 cm of s's top and above s's
+;; own lowest point (an object beside a thin tray does not stand on it).
 (define (on-topo w o s)
   (fresh ()
     (contacto w o s)
-    (project (o)
-      (check-goal (>= (caddr (car (object-bounds w o)))
-                      (- (caddr (cadr (object-bounds w s))) 0.02))))))
+    (project (o) (check-goal (stands-on? w o s)))))
+
+(define (stands-on? w o s)
+  (let ((ob (object-bounds w o)) (sb (object-bounds w s)))
+    (and (>= (caddr (car ob)) (- (caddr (cadr sb)) 0.01))
+         (> (caddr (car ob)) (+ (caddr (car sb)) 0.001)))))
 
 (define (search-object! d w)
   (let ((cands (or (%designator-candidates d)

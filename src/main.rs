@@ -27,6 +27,9 @@ enum Command {
     Run {
         /// The file to run, e.g. plans/mug-on-plate.scm.
         file: PathBuf,
+        /// Write a picture of the robot's view after every plan step into this folder.
+        #[arg(long, value_name = "DIR")]
+        render: Option<PathBuf>,
     },
     /// Run Scheme unit tests written with (test name expr expected).
     Test {
@@ -45,7 +48,7 @@ fn main() -> ExitCode {
     let args = Args::parse();
     let result = match args.command.unwrap_or(Command::Repl) {
         Command::Repl => cli::repl::main(args.seed),
-        Command::Run { file } => cli::run::main(&file, args.seed),
+        Command::Run { file, render } => cli::run::main(&file, args.seed, render.as_deref()),
         Command::Test { path } => cli::test::main(&path, args.seed),
     };
     match result {

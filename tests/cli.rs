@@ -181,3 +181,74 @@ fn forcing_the_gpu_without_an_adapter_says_what_to_install() {
     );
     assert!(stderr.contains("mesa-vulkan-drivers"), "{stderr}");
 }
+
+fn run_plan(args: &[&str]) -> (bool, String, String) {
+    let out = spatula().args(args).output().unwrap();
+    (
+        out.status.success(),
+        String::from_utf8_lossy(&out.stdout).to_string(),
+        String::from_utf8_lossy(&out.stderr).to_string(),
+    )
+}
+
+#[test]
+fn the_pancake_plan_runs_to_completion_and_traces_its_decisions() {
+    let dir = std::env::temp_dir().join(format!("spatula-pancake-{}", std::process::id()));
+    let (ok, out, err) = run_plan(&[
+        "run",
+        "--render",
+        dir.to_str().unwrap(),
+        "plans/pancake.scm",
+    ]);
+    assert!(ok, "{out}\n{err}");
+    assert!(out.contains("the pancake mix is mondamin"), "{out}");
+    assert!(out.contains("poured mondamin onto pancake-maker"), "{out}");
+    assert!(out.contains("flipped pancake-1 with spatula-1"), "{out}");
+    assert!(out.contains("served: (plate-1)"), "{out}");
+    assert!(
+        out.contains("the mix stands on (counter), stable? #t"),
+        "{out}"
+    );
+    // Every location decision says what it chose and how many samples it took.
+    assert!(
+        out.contains("(a location ((on counter) (for mondamin)"),
+        "{out}"
+    );
+    assert!(out.contains("samples"), "{out}");
+    // One picture per step.
+    let steps = out.lines().filter(|l| l.starts_with("step ")).count();
+    let pictures = std::fs::read_dir(&dir).unwrap().count();
+    assert!(
+        steps >= 10 && pictures == steps,
+        "{steps} steps, {pictures} pictures"
+    );
+}
+
+#[test]
+fn the_set_table_plan_carries_the_mugs_on_the_tray() {
+    let (ok, out, err) = run_plan(&["run", "plans/set-table.scm"]);
+    assert!(ok, "{out}\n{err}");
+    assert!(out.contains("carrying (mug-1 mug-2)"), "{out}");
+    assert!(out.contains("on the tray: (table mug-1 mug-2)"), "{out}");
+    assert!(out.contains("every object stable? #t"), "{out}");
+    assert!(out.contains("(not-occluding mug-1)"), "{out}");
+}
+
+#[test]
+fn an_unhandled_plan_failure_fails_the_run_and_shows_the_step() {
+    let plan = temp_file(
+        "failing-plan.scm",
+        "(top-level (perform (an action ((type picking-up) (object bowl-1)))))\n",
+    );
+    let (ok, out, err) = run_plan(&["run", plan.to_str().unwrap()]);
+    assert!(!ok, "{out}\n{err}");
+    assert!(
+        err.contains("object-not-reachable: bowl-1 is out of reach"),
+        "{err}"
+    );
+    assert!(
+        err.contains("designator: (an action ((type picking-up) (object bowl-1)))"),
+        "{err}"
+    );
+    assert!(err.contains("plan step: step 1:"), "{err}");
+}

@@ -17,6 +17,7 @@ const FILES: &[&str] = &[
     "visibility.scm",
     "costmap.scm",
     "designators.scm",
+    "plans.scm",
 ];
 
 fn check(file: &str) {
@@ -61,4 +62,5 @@ scheme_tests! {
     visibility => "visibility.scm",
     costmap => "costmap.scm",
     designators => "designators.scm",
+    plans => "plans.scm",
 }

@@ -3,14 +3,25 @@
 use std::path::Path;
 use std::process::ExitCode;
 
-use anyhow::Result;
+use anyhow::{Context, Result};
 use spatula::Session;
 
-/// Evaluates `file`; on error prints the located report and exits with status 1.
-pub fn main(file: &Path, seed: u64) -> Result<ExitCode> {
+/// Evaluates `file`; on error prints the located report and exits with status 1. With
+/// `render`, plans write a picture of the robot's view after each step into that folder.
+pub fn main(file: &Path, seed: u64, render: Option<&Path>) -> Result<ExitCode> {
     let mut session = Session::with_seed(seed).map_err(|e| anyhow::anyhow!("{e}"))?;
     let interrupter = session.interrupter();
     let _ = ctrlc::set_handler(move || interrupter.interrupt());
+    if let Some(dir) = render {
+        std::fs::create_dir_all(dir)
+            .with_context(|| format!("cannot make the picture folder {}", dir.display()))?;
+        let dir = dir
+            .to_str()
+            .context("the picture folder's name must be UTF-8")?;
+        session
+            .eval(&format!("(set-render-dir! {dir:?})"))
+            .map_err(|e| anyhow::anyhow!("{e}"))?;
+    }
     match session.eval_file(file) {
         Ok(_) => Ok(ExitCode::SUCCESS),
         Err(e) => {

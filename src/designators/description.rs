@@ -87,6 +87,7 @@ impl Kind {
                 ("arm", Name),
                 ("tool", Thing),
                 ("robot", Name),
+                ("angle", Number),
             ],
         }
     }
@@ -107,6 +108,8 @@ pub enum Expect {
     Place,
     /// A pose `((x y z) (qx qy qz qw))`.
     PoseValue,
+    /// A number.
+    Number,
 }
 
 impl Expect {
@@ -120,6 +123,7 @@ impl Expect {
             Expect::Purpose => "reach or see",
             Expect::Place => "a location designator, a pose or an object's name",
             Expect::PoseValue => "a pose ((x y z) (qx qy qz qw))",
+            Expect::Number => "a number",
         }
     }
 }
@@ -193,6 +197,7 @@ impl Value {
             (Expect::Place, Value::Symbol(_) | Value::Pose(_)) => true,
             (Expect::Place, Value::Designator(d)) => d.kind() != Kind::Action,
             (Expect::PoseValue, Value::Pose(_)) => true,
+            (Expect::Number, Value::Number(_)) => true,
             _ => false,
         }
     }

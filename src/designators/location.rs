@@ -206,6 +206,11 @@ pub fn plan(d: &Designator, w: &World, names: &[String]) -> Result<LocationPlan,
             distance: far,
         });
         constraints.push(Constraint::Facing(Anchor::Object(obj.clone())));
+        // Prefer places near where the robot is: the shorter drive.
+        constraints.push(Constraint::Gaussian {
+            center: Anchor::Object(r.clone()),
+            sigma: (1.0, 1.0),
+        });
         let touching = predicates::contacts(w, &r, &Default::default())?;
         validators.push(Validator::CollisionFree(touching));
         if purpose == "reach" {

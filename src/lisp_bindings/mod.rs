@@ -15,6 +15,7 @@
 //! | `spatula/mk` | `lib/mk.scm` | miniKanren |
 //! | `spatula/relations` | `lib/relations.scm` | goals over worlds (`stableo`, `pose-ono`, ...) |
 //! | `spatula/designators` | `lib/designators.scm` | `a`/`an`, `reference`, `next-solution`, resolution as queries |
+//! | `spatula/plans` | `lib/plans.scm` | the plan language, failures, projection (`perform`) |
 //! | `spatula/test` | `lib/test.scm` | the `(test name expr expected)` form |
 
 /// Defines a native Scheme function: `scheme_fn!(module, "name", "arg1 arg2", |a| body)`.
@@ -63,6 +64,11 @@ pub const SCHEME_LIBRARIES: &[(&str, &str, &str)] = &[
         include_str!("../../lib/designators.scm"),
     ),
     (
+        "spatula/plans",
+        "lib/plans.scm",
+        include_str!("../../lib/plans.scm"),
+    ),
+    (
         "spatula/test",
         "lib/test.scm",
         include_str!("../../lib/test.scm"),
@@ -81,6 +87,7 @@ const PRELUDE: &str = "
 (require-builtin spatula/costmap)
 (require-builtin spatula/designator-core)
 (require \"spatula/designators\")
+(require \"spatula/plans\")
 (require \"spatula/mk\")
 (require \"spatula/relations\")
 (require \"spatula/test\")

@@ -232,6 +232,20 @@ pub fn module() -> BuiltInModule {
     scheme_fn!(m, "pose-yaw", "pose", |a| {
         Ok(SteelVal::NumV(pose("pose-yaw", "the pose", &a[0])?.yaw()))
     });
+    scheme_fn!(m, "pose-compose", "pose-a pose-b", |a| {
+        const F: &str = "pose-compose";
+        let p = pose(F, "the first pose", &a[0])?;
+        let q = pose(F, "the second pose", &a[1])?;
+        Ok(pose_value(&p.compose(&q)))
+    });
+    scheme_fn!(m, "pose-relative", "from to", |a| {
+        const F: &str = "pose-relative";
+        let p = pose(F, "the reference pose", &a[0])?;
+        let q = pose(F, "the pose", &a[1])?;
+        Ok(pose_value(&Pose::from_isometry(
+            p.isometry().inverse() * q.isometry(),
+        )))
+    });
     scheme_fn!(m, "object-types", "world", |a| {
         Ok(symbols(&world("object-types", &a[0])?.catalog().names()))
     });

@@ -1,0 +1,476 @@
+;; spatula/plans: CRAM's plan language over designators, run in projection.
+;;
+;; (top-level
+;;   (with-retry-counters ((tries 3))
+;;     (with-failure-handling
+;;         ((location-not-found (f) (do-retry tries (retry))))
+;;       (perform (an action ((type putting-down) (object mondamin) (location loc)))))))
+;;
+;; Failures are conditions (kind, designator, message, plan step) signalled to the
+;; innermost handler through escape continuations (Steel's nested `with-handler` re-raise
+;; panics the host). A handler clause that neither retries nor returns passes the failure
+;; on. `top-level` projects the plan on the current world and restores it afterwards; it
+;; returns (final-world trace value), or raises an error showing an unhandled failure, its
+;; designator and the plan step.
+;;
+;; Projection: `perform` changes the belief world the way the real action would, and fails
+;; the way it would (not visible, not reachable, no location, nothing held).
+
+(require "spatula/mk")
+(require "spatula/relations")
+(require "spatula/designators")
+(require-builtin spatula/base)
+(require-builtin spatula/world)
+(require-builtin spatula/physics)
+(require-builtin spatula/robot)
+(require-builtin spatula/render)
+(require-builtin spatula/costmap)
+(require-builtin spatula/designator-core)
+
+(provide top-level seq par try-in-order with-failure-handling retry return
+         with-retry-counters do-retry fail-with perform plan-trace held-objects
+         set-trace-output! set-render-dir! %top-level %with-failure-handling %try-in-order %attempt)
+
+;; ---------------------------------------------------------------------------
+;; Failure handling.
+
+;; Thunk -> (#t . value) | (#f . failure)
+(define (%attempt thunk)
+  (call/cc
+    (lambda (k)
+      (%push-failure-handler! (lambda (f) (%pop-failure-handler!) (k (cons #f f))))
+      (let ((v (thunk)))
+        (%pop-failure-handler!)
+        (cons #t v)))))
+
+(define %handler-exits (box '()))
+
+(define (%pop-exit!)
+  (let ((s (unbox %handler-exits)))
+    (when (pair? s) (set-box! %handler-exits (cdr s)))))
+
+;; Inside a failure handler: run the protected body again.
+(define (retry)
+  (let ((s (unbox %handler-exits)))
+    (if (pair? s)
+        (let ((k (car s))) (%pop-exit!) (k 'retry))
+        (raise-error "retry: only inside a with-failure-handling handler"))))
+
+;; Inside a failure handler: make with-failure-handling return v.
+(define (return v)
+  (let ((s (unbox %handler-exits)))
+    (if (pair? s)
+        (let ((k (car s))) (%pop-exit!) (k (cons 'return v)))
+        (raise-error "return: only inside a with-failure-handling handler"))))
+
+(define (%run-handler h f)
+  (call/cc
+    (lambda (k)
+      (set-box! %handler-exits (cons k (unbox %handler-exits)))
+      (h f)
+      (%pop-exit!)
+      'passed-on)))
+
+(define (%find-clause clauses kind)
+  (cond ((null? clauses) #f)
+        ((or (equal? (car (car clauses)) kind) (equal? (car (car clauses)) 'failure))
+         (cdr (car clauses)))
+        (else (%find-clause (cdr clauses) kind))))
+
+(define (%with-failure-handling clauses body)
+  (let loop ()
+    (let ((outcome (%attempt body)))
+      (if (car outcome)
+          (cdr outcome)
+          (let* ((f (cdr outcome))
+                 (h (%find-clause clauses (failure-kind f))))
+            (if (not h)
+                (signal f)
+                (let ((decision (%run-handler h f)))
+                  (cond
+                    ((equal? decision 'retry) (loop))
+                    ((and (pair? decision) (equal? (car decision) 'return)) (cdr decision))
+                    (else (signal f))))))))))
+
+;; (with-failure-handling ((kind (f) handler ...) ...) body ...); kind `failure` matches
+;; every failure.
+(define-syntax with-failure-handling
+  (syntax-rules ()
+    ((_ ((kind (var) handler ...) ...) body ...)
+     (%with-failure-handling
+       (list (cons 'kind (lambda (var) handler ...)) ...)
+       (lambda () body ...)))))
+
+(define-syntax with-retry-counters
+  (syntax-rules ()
+    ((_ ((name n) ...) body ...)
+     (let ((name (box n)) ...) body ...))))
+
+;; Runs body (usually (retry)) while the counter has tries left, counting one down.
+(define-syntax do-retry
+  (syntax-rules ()
+    ((_ name body ...)
+     (when (> (unbox name) 0)
+       (set-box! name (- (unbox name) 1))
+       body ...))))
+
+(define (fail-with kind designator message) (signal-failure kind designator message))
+
+(define-syntax seq
+  (syntax-rules () ((_ body ...) (begin body ...))))
+
+;; Projection runs parallel branches one after another, in order.
+(define-syntax par
+  (syntax-rules () ((_ body ...) (begin body ...))))
+
+(define (%try-in-order thunks)
+  (let loop ((ts thunks) (last #f))
+    (if (null? ts)
+        (if last (signal last) (fail-with 'plan-failure #f "try-in-order: no branch"))
+        (let ((outcome (%attempt (car ts))))
+          (if (car outcome) (cdr outcome) (loop (cdr ts) (cdr outcome)))))))
+
+(define-syntax try-in-order
+  (syntax-rules () ((_ body ...) (%try-in-order (list (lambda () body) ...)))))
+
+;; ---------------------------------------------------------------------------
+;; The trace.
+
+(define %trace (box '()))
+(define %step (box 0))
+(define %trace-output (box #t))
+
+(define (set-trace-output! on) (set-box! %trace-output on))
+
+(define (trace! . parts)
+  (let ((line (apply string-append (map (lambda (p) (if (string? p) p (value->string p))) parts))))
+    (set-box! %trace (cons line (unbox %trace)))
+    (when (unbox %trace-output) (displayln line))))
+
+;; The lines traced by the running (or last) top-level plan.
+(define (plan-trace) (reverse (unbox %trace)))
+
+(define (%top-level thunk)
+  (let ((start (current-world)))
+    (set-box! %trace '())
+    (set-box! %step 0)
+    (set-box! %held '())
+    (set-box! %gaze #f)
+    (let* ((outcome (%attempt thunk))
+           (final (current-world)))
+      (set-current-world! start)
+      (set-box! %current-step #f)
+      (if (car outcome)
+          (list final (plan-trace) (cdr outcome))
+          (raise-error (string-append "unhandled failure: " (failure->string (cdr outcome))))))))
+
+(define-syntax top-level
+  (syntax-rules () ((_ body ...) (%top-level (lambda () body ...)))))
+
+;; ---------------------------------------------------------------------------
+;; Projection.
+
+;; Held objects: (object arm offset on) with the offset from the robot's base, so carried
+;; objects move with the robot. What stands on a held object (a tray's mugs) is carried
+;; with it.
+(define %held (box '()))
+(define (held-objects) (map car (unbox %held)))
+;; Where the head looks: an object, or #f for straight ahead.
+(define %gaze (box #f))
+
+(define (robot-of w action)
+  (let ((r (designator-get action 'robot)))
+    (or r (let ((rs (filter (lambda (o) (robot? w o)) (object-names w))))
+            (if (null? rs)
+                (fail-with 'plan-failure action "no robot in the world")
+                (car (filter (lambda (o) (pair? (robot-arms w o))) rs)))))))
+
+;; What the robot sees now: its camera, turned to the gaze target if it looked at one.
+(define (robot-view w robot)
+  (let ((c (robot-camera w robot)) (g (unbox %gaze)))
+    (if (and g (object? w g)) (camera-looking-at c w g) c)))
+
+(define (param action key)
+  (let ((v (designator-get action key)))
+    (if (designator? v) (reference v (current-world)) v)))
+
+(define (need-param action key)
+  (or (param action key)
+      (signal-failure 'plan-failure action
+        (string-append "the action needs (" (symbol->string key) " ...)"))))
+
+(define (describe-pose p)
+  (let ((xyz (car p)))
+    (string-append "(" (fixed3 (car xyz)) " " (fixed3 (cadr xyz)) " " (fixed3 (caddr xyz)) ")")))
+
+;; x with three decimals: -0.362, 1.000.
+(define (fixed3 x)
+  (let* ((m (inexact->exact (round (* (abs x) 1000))))
+         (whole (quotient m 1000))
+         (frac (remainder m 1000))
+         (digits (number->string frac))
+         (pad (cond ((< frac 10) "00") ((< frac 100) "0") (else ""))))
+    (string-append (if (and (< x 0) (> m 0)) "-" "") (number->string whole) "." pad digits)))
+
+(define (describe-search d)
+  (let ((r (designator-rejections d)))
+    (string-append (number->string (designator-tried d)) " samples"
+                   (if (null? r)
+                       ""
+                       (string-append ", turned down: " (join-strings
+                         (map (lambda (x) (string-append (number->string (cadr x)) " " (car x))) r)
+                         ", "))))))
+
+(define (join-strings xs sep)
+  (cond ((null? xs) "")
+        ((null? (cdr xs)) (car xs))
+        (else (string-append (car xs) sep (join-strings (cdr xs) sep)))))
+
+;; Resolves a location parameter, tracing the decision.
+(define (location-of action key)
+  (let ((v (designator-get action key)))
+    (cond
+      ((designator? v)
+       (let ((p (reference v (current-world))))
+         (trace! "    " (designator-description v))
+         (trace! "      -> " (describe-pose p) " after " (describe-search v))
+         p))
+      ((pose? v) v)
+      ((symbol? v) (pose (current-world) v))
+      (else (signal-failure 'location-not-found action
+              (string-append "the action needs (" (symbol->string key) " <location>)"))))))
+
+;; Moves the robot's base; what it holds moves with it.
+(define (move-robot w robot p)
+  (let* ((w2 (assert-pose w robot p)))
+    (carry w2 robot)))
+
+(define (carry w robot)
+  (let loop ((w w) (hs (unbox %held)))
+    (if (null? hs)
+        w
+        (let* ((h (car hs)) (o (car h)) (offset (caddr h)))
+          (loop (assert-pose w o (pose-compose (pose w robot) offset)) (cdr hs))))))
+
+;; Holds o (in the arm's gripper, or standing on `on`, a held object).
+(define (hold! w robot o arm on)
+  (let ((offset (pose-relative (pose w robot) (pose w o))))
+    (set-box! %held (cons (list o arm offset on) (unbox %held)))))
+
+;; The held objects standing on o.
+(define (held-load o)
+  (map car (filter (lambda (h) (equal? (cadddr h) o)) (unbox %held))))
+
+(define (release! o)
+  (set-box! %held (filter (lambda (h) (not (equal? (car h) o))) (unbox %held))))
+
+(define (holding? o) (member o (held-objects)))
+
+(define (without w names)
+  (if (null? names) w (without (retract-object w (car names)) (cdr names))))
+
+(define (lift p dz)
+  (let ((xyz (car p)))
+    (list (list (car xyz) (cadr xyz) (+ (caddr xyz) dz)) (cadr p))))
+
+;; The objects standing on o (a tray's load), which are carried with it.
+(define (load-of w o)
+  (filter (lambda (x) (and (not (equal? x o)) (not (robot? w x)) (stands-on? w x o)))
+          (contacts w o)))
+
+(define (perform action)
+  (when (not (and (designator? action) (equal? (designator-kind action) 'action)))
+    (raise-error (string-append "perform: expected an action designator, e.g. (an action ((type picking-up) (object cup-1))), got "
+                                (value->string action))))
+  (set-box! %step (+ (unbox %step) 1))
+  (set-box! %current-step
+    (string-append "step " (number->string (unbox %step)) ": " (designator-description action)))
+  (trace! "step " (unbox %step) ": " (designator-get action 'type))
+  (let ((v (perform-action action)))
+    (picture! action)
+    v))
+
+;; With `spatula run --render DIR`: the robot's view after each step, DIR/step-NN.png.
+(define %render-dir (box #f))
+(define (set-render-dir! dir) (set-box! %render-dir dir))
+
+(define (picture! action)
+  (let ((dir (unbox %render-dir)))
+    (when dir
+      (let* ((w (current-world))
+             (robot (robot-of w action))
+             (n (unbox %step))
+             (file (string-append dir "/step-" (if (< n 10) "0" "") (number->string n) ".png")))
+        (render-png w (robot-view w robot) file)
+        (trace! "    picture: " file)))))
+
+(define (perform-action action)
+  (let ((type (designator-get action 'type)))
+    (cond
+      ((equal? type 'navigating) (navigate action))
+      ((equal? type 'looking-at) (look-at action))
+      ((equal? type 'picking-up) (pick-up action))
+      ((or (equal? type 'putting-down) (equal? type 'placing)) (put-down action))
+      ((equal? type 'pouring) (pour action))
+      ((equal? type 'flipping) (flip action))
+      ((equal? type 'turning) (turn action))
+      (else (raise-error (string-append "perform: unknown action type " (value->string type)
+                                        "; known: navigating, looking-at, picking-up, putting-down, placing, pouring, flipping, turning"))))))
+
+(define (navigate action)
+  (let* ((w (current-world))
+         (robot (robot-of w action))
+         (p (location-of action 'location))
+         (w2 (move-robot w robot p)))
+    (when (pair? (filter (lambda (x) (not (equal? x 'floor))) (contacts w2 robot)))
+      (signal-failure 'navigation-failure action
+        (string-append "the robot would collide with " (value->string (contacts w2 robot)))))
+    (set-current-world! w2)
+    (trace! "    " robot " at " (describe-pose p))
+    p))
+
+(define (look-at action)
+  (let* ((w (current-world))
+         (target (need-param action 'target)))
+    (when (not (object? w target))
+      (signal-failure 'object-not-found action
+        (string-append "no object `" (value->string target) "` to look at")))
+    (set-box! %gaze target)
+    (trace! "    looking at " target)
+    target))
+
+(define (pick-up action)
+  (let* ((w (current-world))
+         (robot (robot-of w action))
+         (o (need-param action 'object))
+         (d (designator-get action 'object)))
+    (when (not (object? w o))
+      (signal-failure 'object-not-found (if (designator? d) d action)
+        (string-append "no object `" (value->string o) "` in the world")))
+    (when (holding? o)
+      (signal-failure 'manipulation-failure action (string-append "already holding " (value->string o))))
+    ;; What stands on it (a tray's load) does not hide it from the robot.
+    (when (not (visible? (without w (load-of w o)) (robot-view w robot) o))
+      (signal-failure 'object-not-visible (if (designator? d) d action)
+        (string-append (value->string o) " is not visible from " (value->string robot) "'s camera"
+                       (if (unbox %gaze) "" " (look at it first)"))))
+    (let* ((wanted (designator-get action 'arm))
+           (busy (map cadr (unbox %held)))
+           (arms (filter (lambda (a) (not (member a busy))) (reachable-arms w robot o)))
+           (arm (cond ((null? arms) #f)
+                      ((not wanted) (car arms))
+                      ((member wanted arms) wanted)
+                      (else #f))))
+      (when (not arm)
+        (signal-failure 'object-not-reachable (if (designator? d) d action)
+          (string-append (value->string o) " is out of reach of "
+                         (if wanted (string-append "the " (value->string wanted) " arm") "every free arm")
+                         " of " (value->string robot)
+                         (if (null? busy) "" (string-append " (holding " (value->string (held-objects)) ")")))))
+      ;; Into the carry pose: beside the robot on the arm's side, out of its view, above counter height,
+      ;; its load keeping its place on it.
+      (let* ((load (load-of w o))
+             (before (pose w o))
+             (side (if (equal? arm 'right) -0.5 0.5))
+             (carried (pose-compose (pose w robot)
+                        (list (list 0.2 side (+ 1.0 (- (caddr (car before)) (caddr (car (object-bounds w o))))))
+                              (cadr (pose-relative (pose w robot) before)))))
+             (lifted (assert-pose w o carried))
+             (lifted (let loop ((w lifted) (xs load))
+                       (if (null? xs)
+                           w
+                           (loop (assert-pose w (car xs)
+                                   (pose-compose carried (pose-relative before (pose w (car xs)))))
+                                 (cdr xs))))))
+        (hold! lifted robot o arm #f)
+        (for-each (lambda (x) (hold! lifted robot x arm o)) load)
+        (set-current-world! lifted)
+        (trace! "    " o " in the " arm " gripper" (if (null? load) "" (string-append ", carrying " (value->string load))))
+        arm))))
+
+(define (put-down action)
+  (let* ((w (current-world))
+         (o (need-param action 'object)))
+    (when (not (holding? o))
+      (signal-failure 'manipulation-failure action
+        (string-append "not holding " (value->string o) "; pick it up first")))
+    (let* ((load (held-load o))
+           (before (pose w o))
+           (p (location-of action 'location))
+           (w2 (assert-pose w o p))
+           ;; The load keeps its place on the object.
+           (w2 (let loop ((w w2) (xs load))
+                 (if (null? xs)
+                     w
+                     (loop (assert-pose w (car xs)
+                             (pose-compose p (pose-relative before (pose w (car xs)))))
+                           (cdr xs))))))
+      (when (not (stable? w2 o))
+        (signal-failure 'manipulation-failure action
+          (string-append (value->string o) " would not stay at " (describe-pose p))))
+      (release! o)
+      (for-each release! load)
+      (set-current-world! w2)
+      (trace! "    " o " down at " (describe-pose p))
+      p)))
+
+(define (pour action)
+  (let* ((w (current-world))
+         (robot (robot-of w action))
+         (o (need-param action 'object))
+         (target (need-param action 'target)))
+    (when (not (holding? o))
+      (signal-failure 'manipulation-failure action
+        (string-append "not holding " (value->string o) " to pour from")))
+    (when (not (reachable? w robot target))
+      (signal-failure 'object-not-reachable action
+        (string-append "cannot pour onto " (value->string target) ": out of reach")))
+    (let* ((top (cadr (object-bounds w target)))
+           (lo (car (object-bounds w target)))
+           (x (/ (+ (car lo) (car top)) 2))
+           (y (/ (+ (cadr lo) (cadr top)) 2))
+           (name (fresh-name w 'pancake))
+           (w2 (assert-object w 'box name (make-pose x y (caddr top)) 'mass 0.05
+                 'shapes (list (shape-at (cylinder-shape 0.05 0.01) (make-pose 0 0 0.005))))))
+      (set-current-world! w2)
+      (trace! "    poured " o " onto " target ": " name " at " (describe-pose (pose w2 name)))
+      name)))
+
+(define (fresh-name w base)
+  (let loop ((k 1))
+    (let ((n (string->symbol (string-append (symbol->string base) "-" (number->string k)))))
+      (if (object? w n) (loop (+ k 1)) n))))
+
+(define (flip action)
+  (let* ((w (current-world))
+         (robot (robot-of w action))
+         (o (need-param action 'object))
+         (tool (param action 'tool)))
+    (when (not (object? w o))
+      (signal-failure 'object-not-found action (string-append "no object `" (value->string o) "` to flip")))
+    (when (and tool (not (holding? tool)))
+      (signal-failure 'manipulation-failure action
+        (string-append "flipping needs " (value->string tool) " in a gripper")))
+    (when (not (reachable? w robot o))
+      (signal-failure 'object-not-reachable action
+        (string-append (value->string o) " is out of reach to flip")))
+    (let* ((p (pose w o))
+           ;; Half a turn about its x axis.
+           (flipped (pose-compose p '((0 0 0) (1 0 0 0))))
+           (turned (assert-pose w o (list (car p) (cadr flipped))))
+           ;; It lands where it lay: its lowest point back at the height it had.
+           (dz (- (caddr (car (object-bounds w o))) (caddr (car (object-bounds turned o)))))
+           (w2 (assert-pose turned o (lift (pose turned o) dz))))
+      (set-current-world! w2)
+      (trace! "    flipped " o (if tool (string-append " with " (value->string tool)) ""))
+      o)))
+
+(define (turn action)
+  (let* ((w (current-world))
+         (o (need-param action 'object))
+         (angle (or (param action 'angle) 1.5707963267948966))
+         (p (pose w o))
+         (w2 (assert-pose w o (pose-compose p (make-pose 0 0 0 angle)))))
+    (set-current-world! w2)
+    (trace! "    turned " o)
+    o))

@@ -1,0 +1,62 @@
+;; The paper's story, projected on the default kitchen: find the pancake mix, go where it
+;; can be reached, pick it up, pour onto the pancake maker, put the mix down on the counter
+;; where it stands, keeps the spatula visible and reachable and blocks no grasp of it,
+;; flip the pancake with the spatula, serve it on the plate.
+;;
+;; Run: spatula run plans/pancake.scm
+
+(define mix (an object ((type bottle) (on counter))))
+(define maker (an object ((type pancake-maker))))
+(define plate (an object ((type plate))))
+(define spatula (an object ((type spatula))))
+
+;; Where the mix goes back: the paper's putting-down location.
+(define (put-back-location obj)
+  (a location ((on counter) (for ,obj)
+               (visible ,spatula) (in-reach ,spatula) (not-blocking ,spatula) (not-occluding ,spatula))))
+
+(define (go-to-reach obj)
+  (perform (an action ((type navigating) (location (a location ((to reach) (obj ,obj))))))))
+
+(define (fetch obj)
+  (go-to-reach obj)
+  (perform (an action ((type looking-at) (target ,obj))))
+  (perform (an action ((type picking-up) (object ,obj)))))
+
+;; Puts obj down at loc; if it would not stay there, tries the location's next solution.
+(define (put-down obj loc)
+  (let ((here (box loc)))
+    (with-retry-counters ((tries 3))
+      (with-failure-handling
+          ((manipulation-failure (f)
+             (displayln "    " (failure-message f) "; trying the next solution")
+             (do-retry tries
+               (set-box! here (next-solution (unbox here)))
+               (when (unbox here) (retry)))))
+        (perform (an action ((type putting-down) (object ,obj) (location ,(unbox here)))))))))
+
+(define result
+  (top-level
+    (let ((m (reference mix)))
+      (displayln "the pancake mix is " m)
+      (fetch m)
+      (go-to-reach (reference maker))
+      (define pancake (perform (an action ((type pouring) (object ,m) (target ,(reference maker))))))
+      (go-to-reach (reference spatula))
+      (put-down m (put-back-location m))
+      (perform (an action ((type looking-at) (target ,(reference spatula)))))
+      (perform (an action ((type picking-up) (object ,(reference spatula)))))
+      (go-to-reach pancake)
+      (perform (an action ((type flipping) (object ,pancake) (tool ,(reference spatula)))))
+      (perform (an action ((type looking-at) (target ,pancake))))
+      (perform (an action ((type picking-up) (object ,pancake))))
+      (go-to-reach (reference plate))
+      (put-down pancake (a location ((on ,(reference plate)) (for ,pancake))))
+      pancake)))
+
+(define final (car result))
+(displayln "")
+(displayln "served: " (contacts final 'pancake-1))
+(displayln "the mix stands on " (contacts final 'mondamin) ", stable? " (stable? final 'mondamin))
+(displayln (length (cadr result)) " trace lines; the belief state is unchanged: "
+           (similar-world? (current-world) (kitchen-world)))

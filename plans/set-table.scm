@@ -1,0 +1,52 @@
+;; Setting the table, projected on the default kitchen: two mugs go on a tray, placed so
+;; that neither hides the other from the robot (the paper's example: the robot must be
+;; able to see both when it comes back for them), the tray is carried to the table with
+;; its load, the plate is set beside it and the cup beside the plate.
+;;
+;; Run: spatula run plans/set-table.scm
+
+;; The belief state: the kitchen's counter cleared of the bowl and the spatula, a tray and
+;; two mugs on it.
+(set-current-world!
+  (let* ((w (retract-object (retract-object (current-world) 'bowl-1) 'spatula-1))
+         (w (assert-object w 'tray 'tray-1 (make-pose 1.40 0.95 0.90)))
+         (w (assert-object w 'mug 'mug-1 (make-pose 1.25 0.45 0.90)))
+         (w (assert-object w 'mug 'mug-2 (make-pose 1.30 0.70 0.90))))
+    w))
+
+(define (go-to-reach obj)
+  (perform (an action ((type navigating) (location (a location ((to reach) (obj ,obj))))))))
+
+(define (move obj loc)
+  (go-to-reach obj)
+  (perform (an action ((type looking-at) (target ,obj))))
+  (perform (an action ((type picking-up) (object ,obj))))
+  (perform (an action ((type putting-down) (object ,obj) (location ,loc)))))
+
+(define result
+  (top-level
+    ;; Both mugs on the tray; the second may not hide the first.
+    (move 'mug-1 (a location ((on tray-1) (for mug-1))))
+    (move 'mug-2 (a location ((on tray-1) (for mug-2) (not-occluding mug-1))))
+    ;; The tray, mugs and all, to the table.
+    (go-to-reach 'tray-1)
+    (perform (an action ((type looking-at) (target tray-1))))
+    (perform (an action ((type picking-up) (object tray-1))))
+    ;; The table is small: the plate comes off it while the tray goes down, then is set
+    ;; again beside the tray.
+    (go-to-reach 'plate-1)
+    (perform (an action ((type looking-at) (target plate-1))))
+    (perform (an action ((type picking-up) (object plate-1))))
+    (perform (an action ((type putting-down) (object tray-1)
+                         (location (a location ((on table) (for tray-1)))))))
+    (perform (an action ((type putting-down) (object plate-1)
+                         (location (a location ((on table) (for plate-1) (not-occluding mug-1)))))))
+    ;; The cup beside the plate.
+    (move 'cup-1 (a location ((on table) (for cup-1) (near plate-1))))
+    'done))
+
+(define final (car result))
+(displayln "")
+(displayln "on the table: " (contacts final 'table))
+(displayln "on the tray: " (contacts final 'tray-1))
+(displayln "every object stable? " (world-stable? final))

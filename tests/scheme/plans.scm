@@ -1,0 +1,162 @@
+;; The plan language and projection: failure handling, retries, actions changing the belief
+;; world the way the real ones would and failing the way they would.
+
+(set-trace-output! #f)
+(define k (kitchen-world))
+(define (fails-with kind thunk)
+  (let ((o (%attempt thunk)))
+    (and (not (car o)) (failure-kind (cdr o)))))
+
+;; ---------------------------------------------------------------------------
+;; Failures and their handling
+
+(test "a failure is caught by its kind"
+  (with-failure-handling ((object-not-found (f) (return (failure-message f))))
+    (fail-with 'object-not-found #f "no mug"))
+  "no mug")
+(test "a handler for another kind passes it on"
+  (fails-with 'object-not-found
+    (lambda ()
+      (with-failure-handling ((object-not-reachable (f) (return 'wrong)))
+        (fail-with 'object-not-found #f "no mug"))))
+  'object-not-found)
+(test "a handler that neither retries nor returns passes it on"
+  (fails-with 'location-not-found
+    (lambda ()
+      (with-failure-handling ((location-not-found (f) 'shrug))
+        (fail-with 'location-not-found #f "nowhere"))))
+  'location-not-found)
+(test "the innermost handler gets it first"
+  (with-failure-handling ((failure (f) (return 'outer)))
+    (with-failure-handling ((failure (f) (return 'inner)))
+      (fail-with 'manipulation-failure #f "dropped")))
+  'inner)
+(test "an inner handler that passes it on reaches the outer one"
+  (with-failure-handling ((manipulation-failure (f) (return 'outer)))
+    (with-failure-handling ((manipulation-failure (f) 'pass))
+      (fail-with 'manipulation-failure #f "dropped")))
+  'outer)
+(test "retry runs the body again, as often as the counter allows"
+  (let ((runs (box 0)))
+    (with-retry-counters ((tries 2))
+      (with-failure-handling ((navigation-failure (f) (do-retry tries (retry)) (return (unbox runs))))
+        (set-box! runs (+ 1 (unbox runs)))
+        (fail-with 'navigation-failure #f "blocked"))))
+  3)
+(test "a body that recovers on a retry returns its value"
+  (let ((runs (box 0)))
+    (with-failure-handling ((failure (f) (retry)))
+      (set-box! runs (+ 1 (unbox runs)))
+      (if (< (unbox runs) 3) (fail-with 'manipulation-failure #f "slipped") (unbox runs))))
+  3)
+(test "try-in-order takes the first branch that does not fail"
+  (try-in-order (fail-with 'object-not-found #f "a") 'second 'third)
+  'second)
+(test "when all fail, the last failure is signalled"
+  (fails-with 'object-not-reachable
+    (lambda () (try-in-order (fail-with 'object-not-found #f "a") (fail-with 'object-not-reachable #f "b"))))
+  'object-not-reachable)
+(test "seq and par run their steps in order"
+  (let ((b (box '()))) (seq (set-box! b (cons 1 (unbox b))) (par (set-box! b (cons 2 (unbox b))))) (unbox b))
+  '(2 1))
+(test-error "retry outside a handler is an error" (retry) "only inside a with-failure-handling")
+(test "failures carry their designator"
+  (let ((d (an object ((type pizza)))))
+    (with-failure-handling ((object-not-found (f) (return (equal? (failure-designator f) d))))
+      (reference d k)))
+  #t)
+(test-error "an unhandled failure ends top-level with the failure, its designator and step"
+  (top-level (perform (an action ((type picking-up) (object bowl-1)))))
+  "object-not-reachable: bowl-1 is out of reach")
+(test-error "the message names the plan step"
+  (top-level (perform (an action ((type picking-up) (object bowl-1)))))
+  "plan step: step 1: (an action ((type picking-up) (object bowl-1)))")
+
+;; ---------------------------------------------------------------------------
+;; Projection
+
+(define (project-steps thunk)
+  (top-level (thunk) (current-world)))
+
+(define pick (top-level
+               (perform (an action ((type looking-at) (target cup-1))))
+               (perform (an action ((type picking-up) (object cup-1))))
+               (held-objects)))
+(test "top-level returns the final world, the trace and the plan's value"
+  (list (world? (car pick)) (list? (cadr pick)) (caddr pick)) '(#t #t (cup-1)))
+(test "top-level leaves the belief state as it was" (similar-world? (current-world) k) #t)
+(test "picking up lifts the cup off the counter" (contacts (car pick) 'cup-1) '())
+(test "the trace says what was done" (cadr (cadr pick)) "    looking at cup-1")
+(test "a held object moves with the robot"
+  (let ((r (top-level
+             (perform (an action ((type picking-up) (object cup-1))))
+             (let ((before (pose (current-world) 'cup-1)))
+               (perform (an action ((type navigating) (location ((0.45 0.6 0.0) (0 0 0 1))))))
+               (- (car (car (pose (current-world) 'cup-1))) (car (car before)))))))
+    (< (abs (- (caddr r) -0.1)) 1e-9))
+  #t)
+(test-error "an object out of reach cannot be picked up"
+  (top-level (perform (an action ((type picking-up) (object bowl-1))))) "object-not-reachable")
+(test-error "putting down what is not held"
+  (top-level (perform (an action ((type putting-down) (object cup-1) (location ((1.3 0.3 0.9) (0 0 0 1)))))))
+  "manipulation-failure: not holding cup-1")
+(test-error "an unknown action type" (perform (an action ((type juggling) (object cup-1))))
+  "unknown action type juggling; known: navigating")
+(test-error "perform takes action designators" (perform (an object ((type cup)))) "expected an action designator")
+
+(define place-loc (a location ((on counter) (for cup-1) (in-reach cup-1))))
+(define placed
+  (top-level
+    (perform (an action ((type picking-up) (object cup-1))))
+    (perform (an action ((type putting-down) (object cup-1) (location ,place-loc))))))
+(define wp (car placed))
+(test "the cup is put down at the designator's solution"
+  (equal? (pose wp 'cup-1) (reference place-loc)) #t)
+(test "it stands there" (and (stable? wp 'cup-1) (contacts wp 'cup-1)) '(counter))
+(test "the robot holds nothing after" (held-objects) '())
+
+;; A plan whose first location turns out blocked recovers with the next solution: a box is
+;; put where the first solution is, after it was chosen.
+(define blocked-loc (a location ((on counter) (for cup-1) (in-reach cup-1))))
+(define first-choice (reference blocked-loc k))
+(define recovered
+  (let ((here (box blocked-loc)))
+    (top-level
+      (set-current-world!
+        (assert-object (current-world) 'box 'crate first-choice 'mass 1.0
+          'shapes (list (shape-at (box-shape 0.1 0.1 0.1) (make-pose 0 0 0.05)))))
+      (perform (an action ((type picking-up) (object cup-1))))
+      (with-retry-counters ((tries 3))
+        (with-failure-handling
+            ((manipulation-failure (f)
+               (do-retry tries
+                 (set-box! here (next-solution (unbox here)))
+                 (retry))))
+          (perform (an action ((type putting-down) (object cup-1) (location ,(unbox here)))))))
+      (unbox here))))
+(define wr (car recovered))
+(test "the first choice was blocked, so the second solution was used"
+  (designator-index (caddr recovered)) 1)
+(test "the cup is there, standing"
+  (and (equal? (pose wr 'cup-1) (reference (caddr recovered))) (stable? wr 'cup-1)) #t)
+(test "the trace shows both attempts"
+  (length (filter (lambda (l) (and (> (string-length l) 13)
+                                   (equal? (substring l (- (string-length l) 12) (string-length l)) "putting-down")))
+                  (cadr recovered)))
+  2)
+
+(define poured
+  (top-level
+    (perform (an action ((type picking-up) (object mondamin))))
+    (perform (an action ((type navigating) (location (a location ((to reach) (obj pancake-maker)))))))
+    (perform (an action ((type pouring) (object mondamin) (target pancake-maker))))))
+(test "pouring makes a pancake on the maker" (contacts (car poured) 'pancake-1) '(pancake-maker))
+(define flipped
+  (top-level
+    (set-current-world! (car poured))
+    (perform (an action ((type flipping) (object pancake-1))))))
+(test "a flipped pancake lies where it lay, upside down"
+  (let ((before (pose (car poured) 'pancake-1)) (after (pose (car flipped) 'pancake-1)))
+    (list (< (abs (- (caddr (car before)) (caddr (car after)))) 0.011)
+          (contacts (car flipped) 'pancake-1)))
+  '(#t (pancake-maker)))
