@@ -15,6 +15,8 @@
 //!   occluding) as functions of `&World`.
 //! - [`costmap`]: generative models: constraints compiled into grid distributions, sampled
 //!   for candidate poses.
+//! - [`designators`]: location, object and action designators; locations compile into
+//!   costmaps and validators, resolved in `lib/designators.scm`; plans in `lib/plans.scm`.
 //! - [`bench_scene`]: the benchmark scene of `../shared/bench/SCENE.md` (real data, read in
 //!   place).
 //! - [`lisp_bindings`]: the only code that touches Steel: Scheme functions over the above,
