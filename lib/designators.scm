@@ -123,8 +123,8 @@
 ;; Resolution.
 
 ;; Designator [World] -> its solution: a pose (location), a name (object), the resolved
-;; parameters (action). Cached: referencing it again gives the same solution. The first
-;; resolution of a chain fixes its world (the current world by default).
+;; parameters (action). Cached: referencing it again gives the same solution. A search
+;; for a solution not found yet runs in the world given, else the current world.
 (define (reference d . rest)
   (let ((w (if (pair? rest) (car rest) #f)))
     (when (not (designator? d))
@@ -143,19 +143,10 @@
           ((equal? k 'object) 'object-not-found)
           (else 'designator-not-resolved))))
 
-;; The chain's world: fixed by the first resolution.
-(define (chain-world! d w)
-  (let ((have (%designator-world d)))
-    (if have
-        have
-        (let ((w (if w w (current-world))))
-          (%designator-set-world! d w)
-          w))))
-
 ;; Solution of d, searching as far as needed; %no-solution when the chain gives out.
 (define (resolve! d w)
   (let ((i (designator-index d))
-        (w (chain-world! d w)))
+        (w (if w w (current-world))))
     (let loop ()
       (let ((have (%designator-solutions d)))
         (cond
@@ -171,13 +162,14 @@
       ((equal? k 'object) (search-object! d w))
       (else (search-action! d w)))))
 
-;; Designator -> (Designator | #f): the designator for the next solution, at least
-;; min-distance from every earlier one (locations) or another object (objects).
-(define (next-solution d)
+;; Designator [World] -> (Designator | #f): the designator for the next solution, at
+;; least min-distance from every earlier one (locations) or another object (objects),
+;; searched in the world given (else the current world).
+(define (next-solution d . rest)
   (when (not (designator? d))
     (raise-error (string-append "next-solution: expected a designator, got " (value->string d))))
   (let ((n (%designator-next d)))
-    (if (eq? (resolve! n #f) %no-solution) #f n)))
+    (if (eq? (resolve! n (if (pair? rest) (car rest) #f)) %no-solution) #f n)))
 
 ;; The first n solutions of d's chain from d on (fewer if it gives out).
 (define (designator-solutions d n)
@@ -291,7 +283,7 @@
       ((equal? kind 'visible)
        (project (w2) (visibleo w2 (camera-at-link w2 robot cam) o)))
       ((equal? kind 'seen)
-       (project (w2) (visibleo w2 (camera-looking-at (camera-at-link w2 robot cam) w2 o) o)))
+       (project (w2) (let ((w3 (look-at w2 robot o cam))) (visibleo w3 (camera-at-link w3 robot cam) o))))
       ((equal? kind 'not-occluding)
        (project (w2) (check-goal (not (member placed (occluders w2 (camera-at-link w2 robot cam) o))))))
       ((equal? kind 'not-blocking)
@@ -334,7 +326,7 @@
                      ((equal? kind 'reachable) `(reachableo ,world ',robot ',o))
                      ((equal? kind 'visible) `(visibleo ,world (camera-at-link ,world ',robot ',cam) ',o))
                      ((equal? kind 'seen)
-                      `(visibleo ,world (camera-looking-at (camera-at-link ,world ',robot ',cam) ,world ',o) ',o))
+                      `(visibleo (look-at ,world ',robot ',o) (camera-at-link (look-at ,world ',robot ',o) ',robot ',cam) ',o))
                      ((equal? kind 'not-occluding)
                       `(not (occludingo ,world (camera-at-link ,world ',robot ',cam) ',o ',placed)))
                      ((equal? kind 'not-blocking) `(not (member ',placed (blocking ,world ',robot ',o))))
@@ -383,19 +375,24 @@
     (and (>= (caddr (car ob)) (- (caddr (cadr sb)) 0.01))
          (> (caddr (car ob)) (+ (caddr (car sb)) 0.001)))))
 
+;; The matches are listed once per world; solutions already given are not given again.
 (define (search-object! d w)
-  (let ((cands (or (%designator-candidates d)
-                   (let ((n (designator-get d 'name)))
-                     (when (and n (not (object? w n)))
-                       (signal-failure 'object-not-found d
-                         (string-append "no object `" (symbol->string n) "` in the world; known: "
-                                        (value->string (object-names w)))))
-                     (let ((c (run* (o) (objecto w o) (conj-list (object-goals d w o)))))
-                       (%designator-set-candidates! d c)
-                       c))))
-        (have (length (%designator-solutions d))))
-    (if (< have (length cands))
-        (begin (%designator-add-solution! d (list-ref cands have)) #t)
+  (let* ((known (%designator-world d))
+         (cands (if (and known (%designator-candidates d) (similar-world? known w))
+                    (%designator-candidates d)
+                    (let ((n (designator-get d 'name)))
+                      (when (and n (not (object? w n)))
+                        (signal-failure 'object-not-found d
+                          (string-append "no object `" (symbol->string n) "` in the world; known: "
+                                         (value->string (object-names w)))))
+                      (let ((c (run* (o) (objecto w o) (conj-list (object-goals d w o)))))
+                        (%designator-set-candidates! d c)
+                        (%designator-set-world! d w)
+                        c))))
+         (given (%designator-solutions d))
+         (fresh-ones (filter (lambda (c) (not (member c given))) cands)))
+    (if (pair? fresh-ones)
+        (begin (%designator-add-solution! d (car fresh-ones)) #t)
         (begin
           (%designator-fail! d
             (if (null? cands)

@@ -155,7 +155,6 @@
     (set-box! %trace '())
     (set-box! %step 0)
     (set-box! %held '())
-    (set-box! %gaze #f)
     (let* ((outcome (%attempt thunk))
            (final (current-world)))
       (set-current-world! start)
@@ -175,20 +174,17 @@
 ;; with it.
 (define %held (box '()))
 (define (held-objects) (map car (unbox %held)))
-;; Where the head looks: an object, or #f for straight ahead.
-(define %gaze (box #f))
 
 (define (robot-of w action)
   (let ((r (designator-get action 'robot)))
-    (or r (let ((rs (filter (lambda (o) (robot? w o)) (object-names w))))
+    (or r (let ((rs (filter (lambda (o) (and (robot? w o) (pair? (robot-arms w o))))
+                            (object-names w))))
             (if (null? rs)
-                (fail-with 'plan-failure action "no robot in the world")
-                (car (filter (lambda (o) (pair? (robot-arms w o))) rs)))))))
+                (fail-with 'plan-failure action "no robot with arms in the world; add one with assert-urdf")
+                (car rs))))))
 
-;; What the robot sees now: its camera, turned to the gaze target if it looked at one.
-(define (robot-view w robot)
-  (let ((c (robot-camera w robot)) (g (unbox %gaze)))
-    (if (and g (object? w g)) (camera-looking-at c w g) c)))
+;; What the robot sees now: its camera where its head points.
+(define (robot-view w robot) (robot-camera w robot))
 
 (define (param action key)
   (let ((v (designator-get action key)))
@@ -301,14 +297,14 @@
              (robot (robot-of w action))
              (n (unbox %step))
              (file (string-append dir "/step-" (if (< n 10) "0" "") (number->string n) ".png")))
-        (render-png w (robot-view w robot) file)
+        (render-png w (camera-at-link w robot (robot-camera-link w robot) 'width 320 'height 240) file)
         (trace! "    picture: " file)))))
 
 (define (perform-action action)
   (let ((type (designator-get action 'type)))
     (cond
       ((equal? type 'navigating) (navigate action))
-      ((equal? type 'looking-at) (look-at action))
+      ((equal? type 'looking-at) (look-at-action action))
       ((equal? type 'picking-up) (pick-up action))
       ((or (equal? type 'putting-down) (equal? type 'placing)) (put-down action))
       ((equal? type 'pouring) (pour action))
@@ -329,13 +325,16 @@
     (trace! "    " robot " at " (describe-pose p))
     p))
 
-(define (look-at action)
+;; Turns the head (the joints between the robot's root and its camera, arms excepted) so
+;; the camera points at the target.
+(define (look-at-action action)
   (let* ((w (current-world))
+         (robot (robot-of w action))
          (target (need-param action 'target)))
     (when (not (object? w target))
       (signal-failure 'object-not-found action
         (string-append "no object `" (value->string target) "` to look at")))
-    (set-box! %gaze target)
+    (set-current-world! (look-at w robot target))
     (trace! "    looking at " target)
     target))
 
@@ -353,7 +352,7 @@
     (when (not (visible? (without w (load-of w o)) (robot-view w robot) o))
       (signal-failure 'object-not-visible (if (designator? d) d action)
         (string-append (value->string o) " is not visible from " (value->string robot) "'s camera"
-                       (if (unbox %gaze) "" " (look at it first)"))))
+                       "; look at it first")))
     (let* ((wanted (designator-get action 'arm))
            (busy (map cadr (unbox %held)))
            (arms (filter (lambda (a) (not (member a busy))) (reachable-arms w robot o)))

@@ -16,10 +16,10 @@ pub struct Chain {
 /// What a chain knows.
 #[derive(Debug, Default)]
 pub struct ChainState {
-    /// The world the chain is resolved in (the first resolution's).
+    /// The world the candidates were made in: the last search's.
     pub world: Option<World>,
     /// The candidate stream of a location: the costmap's sampler, continued across
-    /// `next-solution`.
+    /// `next-solution` while the world stays the same.
     pub sampler: Option<CostmapSampler>,
     /// The candidates of an object designator, in world order, once listed.
     pub candidates: Option<Vec<Value>>,

@@ -340,10 +340,17 @@ pub fn module() -> BuiltInModule {
             Err(e) => return Err(error(format!("{F}: {}: {e}", d.description()))),
         };
         {
+            // The candidate stream continues across next-solution while the world stays
+            // the same; in a changed world it starts over from that world's costmap.
             let mut state = d.chain().lock();
-            if state.sampler.is_none() {
+            let same = state
+                .world
+                .as_ref()
+                .is_some_and(|old| old.similar(&w, 1e-6));
+            if state.sampler.is_none() || !same {
                 let seed = super::state::current_state().lock().next_seed();
                 state.sampler = Some(map.sampler(seed));
+                state.world = Some(w.clone());
             }
         }
         let validators = plan

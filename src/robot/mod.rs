@@ -4,6 +4,7 @@
 //! A [`Model`] is immutable and shared; where it stands and how its joints are set is part
 //! of a world value (see `world::Articulation`).
 
+mod aim;
 mod arm;
 mod builtin;
 mod error;
@@ -13,6 +14,7 @@ mod kinematics;
 mod model;
 mod urdf;
 
+pub use aim::{aim, aiming_joints};
 pub use arm::{discover_arms, Arm};
 pub use builtin::{spatula_pr2, PARK, SPATULA_PR2_URDF};
 pub use error::{close_names, RobotError};

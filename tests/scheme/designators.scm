@@ -71,9 +71,20 @@
   (>= (xy-distance p1 p2) (cdr (assq 'min-distance (designator-parameters)))) #t)
 (test "the first designator keeps its solution" (equal? (reference fig7) p1) #t)
 
+;; A crate where the second solution is, then the third searched in that world.
+(define crated (assert-object k 'box 'crate p2 'static #t
+                 'shapes (list (shape-at (box-shape 0.3 0.3 0.1) (make-pose 0 0 0.05)))))
+(define fig7-3 (next-solution fig7-2 crated))
+(define p-crated (reference fig7-3))
+(test "a new search in a changed world samples that world's costmap"
+  (< (designator-tried fig7-3) 500) #t)
+(test "a next solution searched in a changed world is checked there: clear of the crate"
+  (contacts (assert-pose crated 'cup-1 p-crated) 'cup-1) '(counter))
+
 (define five (designator-solutions fig7 5))
 (test "five solutions" (length five) 5)
 (test "they start with the first two" (and (equal? (car five) p1) (equal? (cadr five) p2)) #t)
+(test "the crated solution is the third" (equal? (caddr five) p-crated) #t)
 (test "each satisfies every constraint"
   (all? (lambda (p)
           (let ((w (assert-pose k 'cup-1 p)))
@@ -137,7 +148,8 @@
 (define look (reference (a location ((to see) (obj bowl-1))) k))
 (define wl (assert-pose k 'pr2 look))
 (test "standing there, the robot sees the bowl when it looks"
-  (visible? wl (camera-looking-at (camera-at-link wl 'pr2 'wide_stereo_optical_frame) wl 'bowl-1) 'bowl-1)
+  (let ((w3 (look-at wl 'pr2 'bowl-1)))
+    (visible? w3 (camera-at-link w3 'pr2 'wide_stereo_optical_frame) 'bowl-1))
   #t)
 (test-error "(to reach) needs its object" (reference (a location ((to reach))) k) "add (obj name)")
 
