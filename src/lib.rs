@@ -17,6 +17,7 @@
 //!   for candidate poses.
 //! - [`designators`]: location, object and action designators; locations compile into
 //!   costmaps and validators, resolved in `lib/designators.scm`; plans in `lib/plans.scm`.
+//! - [`bench`]: what `spatula bench` measures, and numpy's generator for its candidates.
 //! - [`bench_scene`]: the benchmark scene of `../shared/bench/SCENE.md` (real data, read in
 //!   place).
 //! - [`lisp_bindings`]: the only code that touches Steel: Scheme functions over the above,
@@ -28,6 +29,7 @@
 //! kilograms; frames are right-handed with z up; a pose in Scheme is `((x y z) (qx qy qz qw))`.
 #![warn(missing_docs)]
 
+pub mod bench;
 pub mod bench_scene;
 pub mod costmap;
 pub mod designators;
