@@ -1,4 +1,4 @@
-//! The `spatula` command: `repl`, `run FILE`, `test [PATH]`. A thin layer over
+//! The `spatula` command: `repl`, `run FILE`, `test [PATH]`, `bench`. A thin layer over
 //! [`spatula::Session`].
 
 use std::path::PathBuf;
@@ -31,6 +31,16 @@ enum Command {
         #[arg(long, value_name = "DIR")]
         render: Option<PathBuf>,
     },
+    /// Measure the paper's query on the benchmark scene (../shared/bench/SCENE.md) and the
+    /// default kitchen; prints a table and JSON.
+    Bench {
+        /// Fewer repetitions and seeds: under a minute.
+        #[arg(long)]
+        quick: bool,
+        /// Write the JSON to this file instead of printing it.
+        #[arg(long, value_name = "FILE")]
+        json: Option<PathBuf>,
+    },
     /// Run Scheme unit tests written with (test name expr expected).
     Test {
         /// A .scm file or a folder searched for .scm files.
@@ -50,6 +60,7 @@ fn main() -> ExitCode {
         Command::Repl => cli::repl::main(args.seed),
         Command::Run { file, render } => cli::run::main(&file, args.seed, render.as_deref()),
         Command::Test { path } => cli::test::main(&path, args.seed),
+        Command::Bench { quick, json } => cli::bench::main(quick, json.as_deref()),
     };
     match result {
         Ok(code) => code,

@@ -367,3 +367,31 @@ fn costmaps_on_the_real_kitchen_counters_are_not_empty() {
         assert!(ok >= 80, "{arm}: {ok} of 100 reachable");
     }
 }
+
+#[test]
+fn the_benchmark_query_gives_scene_md_verdicts_at_its_fixed_poses() {
+    use spatula::bench::query::{Candidates, Query, Verdict, BAD};
+    use spatula::bench_scene::{FAR, GOOD, OCCLUDING};
+    let Some(dir) = data_dir() else {
+        eprintln!("skipped: no real data");
+        return;
+    };
+    let q = Query::on_bench_scene(&dir).unwrap();
+    // The base state: everything settled, the cup resting on the counter at GOOD.
+    let cp = spatula::physics::ContactParams::default();
+    assert_eq!(
+        spatula::predicates::contacts(&q.world, "cup", &cp).unwrap(),
+        ["sink_area"]
+    );
+    let verdict = |p: [f64; 3]| q.check(p[0], p[1]).unwrap().verdict;
+    assert_eq!(verdict(GOOD), Verdict::Solution);
+    assert_eq!(verdict(BAD), Verdict::Unstable);
+    assert_eq!(verdict(OCCLUDING), Verdict::Hidden);
+    assert_eq!(verdict(FAR), Verdict::Unreachable);
+    // § 11: the first candidate of seed 0 is already a solution.
+    let (x, y) = Candidates::new(0).next().unwrap();
+    assert_eq!(q.check(x, y).unwrap().verdict, Verdict::Solution);
+    let run = q.run(0, 3, 100).unwrap();
+    assert_eq!(run.solutions().len(), 3);
+    assert_eq!(run.solutions()[0], (x, y));
+}

@@ -132,6 +132,8 @@ mod test {
     }
 
     #[test]
+    // The URDF's limits are these decimals, not π/6.
+    #[allow(clippy::approx_constant)]
     fn the_ik_starts_are_numpys() {
         // SCENE.md § 9.3: right arm, start 1, with the URDF's limits (the file's table
         // rounds them to 4 decimals).

@@ -1,5 +1,6 @@
 //! The command-line front ends. Each turns a [`spatula::Session`] into a tool.
 
+pub mod bench;
 pub mod repl;
 pub mod run;
 pub mod test;

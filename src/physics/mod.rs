@@ -7,4 +7,6 @@ mod collision;
 mod stability;
 
 pub use collision::{CollisionScene, ContactParams, ContactPoint};
-pub use stability::{simulate, ObjectMotion, SimulationReport, StabilityParams, StopWhen};
+pub use stability::{
+    settled, simulate, Judge, ObjectMotion, SimulationReport, StabilityParams, StopWhen,
+};

@@ -45,6 +45,21 @@ pub struct StabilityParams {
     pub neighbourhood: f64,
     /// What counts as contact when the island is grown.
     pub contact: ContactParams,
+    /// Which motion is held to the thresholds (default [`Judge::Largest`]).
+    pub judge: Judge,
+}
+
+/// Which motion of an object is compared with the thresholds.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Judge {
+    /// The largest distance and angle seen at any time: an object that tips and rocks
+    /// back has moved. Lets a check stop as soon as a threshold is crossed.
+    #[default]
+    Largest,
+    /// Where it is at the end of the horizon against where it started (the paper's, and
+    /// SCENE.md § 9.1's): a wobble that settles back is not a move. Runs the whole horizon
+    /// unless every body falls asleep first.
+    Final,
 }
 
 impl Default for StabilityParams {
@@ -58,6 +73,7 @@ impl Default for StabilityParams {
             placement_gap: 1e-4,
             neighbourhood: 0.05,
             contact: ContactParams::default(),
+            judge: Judge::Largest,
         }
     }
 }
@@ -116,14 +132,17 @@ impl StabilityParams {
 pub struct ObjectMotion {
     /// Index of the object in world order.
     pub object: usize,
-    /// Largest distance its origin was seen from where it started, metres.
+    /// Largest distance its origin was seen from where it started, metres (with
+    /// [`Judge::Final`]: the distance at the end).
     pub translation: f64,
-    /// Largest angle it was seen turned by, radians.
+    /// Largest angle it was seen turned by, radians (with [`Judge::Final`]: at the end).
     pub rotation: f64,
-    /// Whether it crossed a threshold.
+    /// Whether it crossed a threshold (with [`Judge::Final`]: is past one at the end).
     pub moved: bool,
-    /// When it first crossed a threshold, seconds into the simulation.
+    /// When it (last) crossed a threshold, seconds into the simulation.
     pub moved_at: Option<f64>,
+    /// Its pose when the simulation stopped.
+    pub end: crate::world::Pose,
 }
 
 /// How a simulation ended and what moved.
@@ -158,6 +177,30 @@ pub enum StopWhen {
     AnyWatchedMoved,
     /// Only when every body sleeps or has moved ("which ones are stable?").
     AllDecided,
+}
+
+/// `world` after its free objects have come to rest: every dynamic object simulated for
+/// `duration` seconds (or until all sleep) and moved to where it ended. SCENE.md § 4's
+/// "base state".
+pub fn settled(world: &World, duration: f64, params: &StabilityParams) -> World {
+    let all: Vec<usize> = (0..world.len()).collect();
+    let p = StabilityParams {
+        duration,
+        judge: Judge::Final,
+        ..*params
+    };
+    let report = simulate(world, &all, &p, StopWhen::AllDecided);
+    let mut w = world.clone();
+    for m in &report.motions {
+        let name = world.objects().nth(m.object).map(|o| o.name().to_string());
+        if let Some(n) = name {
+            // The object exists and the pose came from the simulation: finite and valid.
+            if let Ok(next) = w.move_object(&n, m.end) {
+                w = next;
+            }
+        }
+    }
+    w
 }
 
 /// Simulates the contact island of `watch` (object indices) on a copy of `world`.
@@ -285,6 +328,7 @@ pub fn simulate(
             object: i,
             translation: 0.0,
             rotation: 0.0,
+            end: *objects[i].pose(),
             moved: false,
             moved_at: None,
         })
@@ -303,13 +347,31 @@ pub fn simulate(
             let body = &phys.bodies[h];
             let p = crate::world::from_parry_pose(body.position());
             let m = &mut motions[k];
-            m.translation = m.translation.max(p.distance(&start[k]));
-            m.rotation = m.rotation.max(p.angle_to(&start[k]));
-            if !m.moved
-                && (m.translation > params.max_translation || m.rotation > params.max_rotation)
-            {
-                m.moved = true;
-                m.moved_at = Some(t);
+            m.end = p;
+            let (d, a) = (p.distance(&start[k]), p.angle_to(&start[k]));
+            let beyond = |d: f64, a: f64| d > params.max_translation || a > params.max_rotation;
+            match params.judge {
+                Judge::Largest => {
+                    m.translation = m.translation.max(d);
+                    m.rotation = m.rotation.max(a);
+                    if !m.moved && beyond(m.translation, m.rotation) {
+                        m.moved = true;
+                        m.moved_at = Some(t);
+                    }
+                }
+                Judge::Final => {
+                    // The motion so far is where it is now; `moved` may change back.
+                    m.translation = d;
+                    m.rotation = a;
+                    let now = beyond(d, a);
+                    if now && !m.moved {
+                        m.moved_at = Some(t);
+                    }
+                    if !now {
+                        m.moved_at = None;
+                    }
+                    m.moved = now;
+                }
             }
             if m.moved && is_watched[i] {
                 watched_moved = true;
@@ -318,9 +380,11 @@ pub fn simulate(
             all_moved &= m.moved;
         }
         // A moving body can still knock over a resting one, so "settled" means asleep.
+        // Judged by the final pose, a body past a threshold may still come back.
+        let decided = params.judge == Judge::Largest;
         let done = match stop {
-            StopWhen::AnyWatchedMoved => watched_moved || all_asleep,
-            StopWhen::AllDecided => all_asleep || all_moved,
+            StopWhen::AnyWatchedMoved => (decided && watched_moved) || all_asleep,
+            StopWhen::AllDecided => all_asleep || (decided && all_moved),
         };
         if done {
             break;

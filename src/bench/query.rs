@@ -1,0 +1,230 @@
+//! SCENE.md's query, "put the cup down": candidates drawn as § 7 draws them, each checked
+//! left to right (§ 8) by `stable`, `visible` and `reachable` on the world with the cup
+//! moved there, stopping at the first that fails.
+
+use std::time::{Duration, Instant};
+
+use anyhow::Result;
+
+use super::NumpyRng;
+use crate::physics::{Judge, StabilityParams};
+use crate::predicates::{self, ReachParams, VisibilityParams};
+use crate::render::Camera;
+use crate::world::{Pose, World};
+
+/// The region candidates are drawn from (§ 7): a rectangle of the counter, clipped by a
+/// disc around the robot.
+pub const REGION: ([f64; 2], [f64; 2]) = ([1.2475, 0.30], [1.8225, 1.10]);
+/// The disc: centre and radius.
+pub const DISC: ([f64; 2], f64) = ([0.55, 0.70], 1.05);
+/// The cup's z at every candidate: its bottom 2 mm above the counter.
+pub const CANDIDATE_Z: f64 = 0.8557;
+/// SCENE.md § 10's pose with the cup's centre 2 cm beyond the counter's front edge.
+pub const BAD: [f64; 3] = [1.22, 0.55, 0.8557];
+
+/// The candidates of one seed, in order (§ 7's rule with numpy's generator).
+pub struct Candidates {
+    rng: NumpyRng,
+}
+
+impl Candidates {
+    /// The candidates of `seed`.
+    pub fn new(seed: u64) -> Candidates {
+        Candidates {
+            rng: NumpyRng::new(seed),
+        }
+    }
+}
+
+impl Iterator for Candidates {
+    type Item = (f64, f64);
+
+    fn next(&mut self) -> Option<(f64, f64)> {
+        loop {
+            let x = self.rng.uniform(REGION.0[0], REGION.1[0]);
+            let y = self.rng.uniform(REGION.0[1], REGION.1[1]);
+            let ([cx, cy], r) = DISC;
+            if (x - cx).powi(2) + (y - cy).powi(2) <= r * r {
+                return Some((x, y));
+            }
+        }
+    }
+}
+
+/// The scene and the predicates' parameters the query runs with.
+#[derive(Clone, Debug)]
+pub struct Query {
+    /// The base state: the cup anywhere (it is moved to each candidate).
+    pub world: World,
+    /// The robot's camera (§ 9.2).
+    pub camera: Camera,
+    /// § 9.1: 0.5 s, moved = 1 cm or 0.03 rad between the start and the end.
+    pub stability: StabilityParams,
+    /// § 9.2: the three renders, visible at 0.9.
+    pub visibility: VisibilityParams,
+    /// § 9.3.
+    pub reach: ReachParams,
+}
+
+/// Which conjunct turned a candidate down, or none.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Verdict {
+    /// It passed all three.
+    Solution,
+    /// `stable(cup)` failed.
+    Unstable,
+    /// `visible(camera, milk)` failed.
+    Hidden,
+    /// `reachable(robot, cup)` failed.
+    Unreachable,
+}
+
+/// What one candidate cost and how it ended.
+#[derive(Clone, Debug)]
+pub struct Checked {
+    /// Where.
+    pub at: (f64, f64),
+    /// The first conjunct that failed.
+    pub verdict: Verdict,
+    /// Time in each predicate that ran: stable, visible, reachable.
+    pub time: [Duration; 3],
+}
+
+/// The first solutions of one seed.
+#[derive(Clone, Debug)]
+pub struct Run {
+    /// Candidates checked, in order.
+    pub checked: Vec<Checked>,
+    /// Wall time of the whole run.
+    pub total: Duration,
+}
+
+impl Run {
+    /// The solutions found.
+    pub fn solutions(&self) -> Vec<(f64, f64)> {
+        self.checked
+            .iter()
+            .filter(|c| c.verdict == Verdict::Solution)
+            .map(|c| c.at)
+            .collect()
+    }
+
+    /// How many candidates each conjunct rejected: stable, visible, reachable.
+    pub fn rejected(&self) -> [usize; 3] {
+        let count = |v| self.checked.iter().filter(|c| c.verdict == v).count();
+        [
+            count(Verdict::Unstable),
+            count(Verdict::Hidden),
+            count(Verdict::Unreachable),
+        ]
+    }
+
+    /// Time spent in each predicate: stable, visible, reachable.
+    pub fn predicate_time(&self) -> [Duration; 3] {
+        let mut t = [Duration::ZERO; 3];
+        for c in &self.checked {
+            for (a, b) in t.iter_mut().zip(c.time) {
+                *a += b;
+            }
+        }
+        t
+    }
+}
+
+impl Query {
+    /// The query on the benchmark scene of `dir` (`../shared/data/pycram`), in its base
+    /// state: the objects settled for 2 s (§ 4).
+    pub fn on_bench_scene(dir: &std::path::Path) -> Result<Query> {
+        let stability = StabilityParams {
+            max_rotation: 0.03,
+            judge: Judge::Final,
+            ..StabilityParams::default()
+        };
+        let nominal = crate::bench_scene::bench_world_with_objects(dir)?;
+        let world = crate::physics::settled(&nominal, 2.0, &stability);
+        let camera = crate::bench_scene::bench_camera(&world)?;
+        Ok(Query {
+            world,
+            camera,
+            stability,
+            visibility: VisibilityParams::default(),
+            reach: ReachParams::default(),
+        })
+    }
+
+    /// The world with the cup at `(x, y)` on the counter.
+    pub fn place(&self, x: f64, y: f64) -> Result<World> {
+        Ok(self
+            .world
+            .move_object("cup", Pose::from_xyz(x, y, CANDIDATE_Z))?)
+    }
+
+    /// Checks one candidate, left to right, stopping at the first conjunct that fails.
+    pub fn check(&self, x: f64, y: f64) -> Result<Checked> {
+        let w = self.place(x, y)?;
+        let mut time = [Duration::ZERO; 3];
+        let t = Instant::now();
+        let stable = predicates::stable(&w, "cup", &self.stability)?;
+        time[0] = t.elapsed();
+        let verdict = if !stable {
+            Verdict::Unstable
+        } else {
+            let t = Instant::now();
+            let visible = predicates::visible(&w, &self.camera, "milk", &self.visibility)?;
+            time[1] = t.elapsed();
+            if !visible {
+                Verdict::Hidden
+            } else {
+                let t = Instant::now();
+                let reachable = predicates::reachable(&w, "pr2", "cup", None, &self.reach)?;
+                time[2] = t.elapsed();
+                if reachable {
+                    Verdict::Solution
+                } else {
+                    Verdict::Unreachable
+                }
+            }
+        };
+        Ok(Checked {
+            at: (x, y),
+            verdict,
+            time,
+        })
+    }
+
+    /// Candidates of `seed` in order until `n` solutions (or `limit` candidates).
+    pub fn run(&self, seed: u64, n: usize, limit: usize) -> Result<Run> {
+        let t = Instant::now();
+        let mut checked = Vec::new();
+        let mut found = 0;
+        for (x, y) in Candidates::new(seed).take(limit) {
+            let c = self.check(x, y)?;
+            found += usize::from(c.verdict == Verdict::Solution);
+            checked.push(c);
+            if found == n {
+                break;
+            }
+        }
+        Ok(Run {
+            checked,
+            total: t.elapsed(),
+        })
+    }
+}
+
+#[cfg(test)]
+mod test {
+    use super::*;
+
+    #[test]
+    fn candidates_lie_in_the_region_and_the_disc() {
+        for (x, y) in Candidates::new(3).take(500) {
+            assert!((REGION.0[0]..=REGION.1[0]).contains(&x));
+            assert!((REGION.0[1]..=REGION.1[1]).contains(&y));
+            assert!((x - 0.55).powi(2) + (y - 0.70).powi(2) <= 1.05 * 1.05);
+        }
+        let a: Vec<_> = Candidates::new(7).take(5).collect();
+        let b: Vec<_> = Candidates::new(7).take(5).collect();
+        assert_eq!(a, b);
+    }
+}

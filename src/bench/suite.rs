@@ -1,0 +1,459 @@
+//! Everything `spatula bench` measures, in order: the default kitchen, the benchmark scene
+//! of SCENE.md (its predicates at the fixed poses of § 10, verdicts checked) and the query
+//! of § 8 over seeds.
+
+use std::path::PathBuf;
+use std::time::{Duration, Instant};
+
+use anyhow::{bail, Context, Result};
+
+use super::query::{Query, Verdict, BAD};
+use super::report::{human, Report, Stat};
+use crate::bench_scene::{FAR, GOOD, OCCLUDING};
+use crate::physics::{ContactParams, StabilityParams};
+use crate::predicates::{self, BlockingParams, ReachParams, VisibilityParams};
+use crate::render::{Backend, Camera, Intrinsics};
+use crate::world::{kitchen_world, Pose, World};
+
+/// What to run.
+#[derive(Clone, Debug, Default)]
+pub struct Options {
+    /// Fewer repetitions and seeds: under a minute.
+    pub quick: bool,
+    /// The real data (`.../pycram`); `None` runs the default scene only.
+    pub data_dir: Option<PathBuf>,
+}
+
+impl Options {
+    fn runs(&self) -> usize {
+        if self.quick {
+            5
+        } else {
+            20
+        }
+    }
+}
+
+/// Runs the benchmark. A verdict at a fixed pose that differs from SCENE.md's is an error
+/// after the report is complete (the report says which).
+pub fn run(options: &Options) -> Result<(Report, Vec<String>)> {
+    let mut report = Report::default();
+    facts(&mut report);
+    default_scene(&mut report, options)?;
+    let mut mismatches = Vec::new();
+    match &options.data_dir {
+        Some(dir) => {
+            let q = bench_scene(&mut report, options, dir, &mut mismatches)?;
+            query(&mut report, options, &q)?;
+        }
+        None => report.facts.push((
+            "benchmark scene".into(),
+            "skipped: no ../shared/data/pycram (set SPATULA_DATA_DIR)".into(),
+        )),
+    }
+    report.section("memory");
+    report.row("peak resident memory", None, peak_memory());
+    Ok((report, mismatches))
+}
+
+fn facts(report: &mut Report) {
+    let cpu = std::fs::read_to_string("/proc/cpuinfo")
+        .ok()
+        .and_then(|s| {
+            s.lines()
+                .find(|l| l.starts_with("model name"))
+                .and_then(|l| l.split(':').nth(1))
+                .map(|m| m.trim().to_string())
+        })
+        .unwrap_or_else(|| "unknown".into());
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    report
+        .facts
+        .push(("machine".into(), format!("{cores} × {cpu}")));
+    report.facts.push((
+        "build".into(),
+        if cfg!(debug_assertions) {
+            "debug (numbers are not representative: install with cargo install --path .)".into()
+        } else {
+            "release".into()
+        },
+    ));
+    report
+        .facts
+        .push(("gpu".into(), crate::render::gpu_status()));
+}
+
+fn default_scene(report: &mut Report, o: &Options) -> Result<()> {
+    report.section("default scene (the default kitchen, spatula's PR2)");
+    let w = kitchen_world();
+    let runs = o.runs();
+    let copy = Stat::measure(runs * 100, || Ok::<_, anyhow::Error>(w.clone()))?;
+    report.target("world copy", copy, "", 1e-6);
+    let mut k = 0u32;
+    let fresh = |k: &mut u32| -> Result<World> {
+        *k += 1;
+        Ok(w.move_object(
+            "plate-1",
+            Pose::from_xyz(-0.40, 0.40 + f64::from(*k % 7) * 1e-3, 0.75),
+        )?)
+    };
+    let pairs = Stat::measure(runs, || {
+        let w = fresh(&mut k)?;
+        Ok::<_, anyhow::Error>(predicates::contact_pairs(&w, &ContactParams::default()).len())
+    })?;
+    report.row("contact-pairs (new world value)", Some(pairs), "");
+    let sp = StabilityParams::default();
+    let stable = predicates::stable(&w, "cup-1", &sp)?;
+    let st = Stat::measure(runs, || {
+        let w = fresh(&mut k)?;
+        Ok::<_, anyhow::Error>(predicates::stable(&w, "cup-1", &sp)?)
+    })?;
+    report.row("stable? cup-1", Some(st), stable.to_string());
+    let cam = head_camera(&w)?;
+    let vp = VisibilityParams {
+        backend: Backend::Cpu,
+        ..VisibilityParams::default()
+    };
+    let vis = predicates::visibility(&w, &cam, "mondamin", &vp)?;
+    let vt = Stat::measure(runs, || {
+        Ok::<_, anyhow::Error>(predicates::visibility_report(&w, &cam, "mondamin", &vp)?)
+    })?;
+    report.row(
+        "visible? + occluders of mondamin, CPU 160 × 120",
+        Some(vt),
+        format!("pct {vis:.3}"),
+    );
+    let rp = ReachParams::default();
+    let reach = predicates::reachable(&w, "pr2", "cup-1", None, &rp)?;
+    let rt = Stat::measure(runs, || {
+        Ok::<_, anyhow::Error>(predicates::reachable(&w, "pr2", "cup-1", None, &rp)?)
+    })?;
+    report.row("reachable? cup-1", Some(rt), reach.to_string());
+    // The paper's Fig. 7 query as a designator, through Scheme and miniKanren.
+    let mut s = crate::Session::with_seed(1).map_err(|e| anyhow::anyhow!("{e}"))?;
+    s.eval(
+        "(define k (kitchen-world))
+         (define (fig7) (a location ((on counter) (for cup-1) (visible mondamin) (in-reach cup-1))))
+         (define (first) (reference (fig7) k))
+         (define (ten) (designator-solutions (fig7) 10))",
+    )
+    .map_err(|e| anyhow::anyhow!("{e}"))?;
+    let first = Stat::measure(runs, || s.call("first", &[])).map_err(|e| anyhow::anyhow!("{e}"))?;
+    report.row("Fig. 7 designator, first solution", Some(first), "");
+    let ten =
+        Stat::measure(runs.min(10), || s.call("ten", &[])).map_err(|e| anyhow::anyhow!("{e}"))?;
+    report.row("Fig. 7 designator, ten solutions", Some(ten), "");
+    Ok(())
+}
+
+/// The default robot's head camera, with the session's default intrinsics.
+fn head_camera(w: &World) -> Result<Camera> {
+    let link = crate::designators::camera_link(w, "pr2")?;
+    let o = w.object("pr2")?;
+    let a = o.articulation().context("pr2 is a robot")?;
+    let pose = o
+        .link_pose(a.model().link(&link)?)
+        .context("the camera link has a pose")?;
+    Ok(Camera::new(pose, Intrinsics::default())?)
+}
+
+fn bench_scene(
+    report: &mut Report,
+    o: &Options,
+    dir: &std::path::Path,
+    mismatches: &mut Vec<String>,
+) -> Result<Query> {
+    report.section("benchmark scene (SCENE.md: the real kitchen, the real PR2, real meshes)");
+    let runs = o.runs();
+    let t = Instant::now();
+    let q = Query::on_bench_scene(dir)?;
+    report.row(
+        "loading the scene (URDFs, meshes, 2 s of settling), cold",
+        Some(Stat::of(&[t.elapsed()])),
+        "",
+    );
+    let copy = Stat::measure(runs * 100, || Ok::<_, anyhow::Error>(q.world.clone()))?;
+    report.target("world copy", copy, "", 1e-6);
+    let at = |p: [f64; 3]| q.place(p[0], p[1]);
+    let good = at(GOOD)?;
+    // Contacts in the base state, where the cup has settled at GOOD (§ 12.3).
+    let base = &q.world;
+    let cp = ContactParams::default();
+    let c = predicates::contact(base, "cup", "sink_area", &cp)?;
+    let ct = Stat::measure(runs, || {
+        Ok::<_, anyhow::Error>(predicates::contact(base, "cup", "sink_area", &cp)?)
+    })?;
+    report.row(
+        "contact cup sink_area (settled at GOOD)",
+        Some(ct),
+        c.to_string(),
+    );
+    let list = predicates::contacts(base, "cup", &cp)?;
+    let lt = Stat::measure(runs, || {
+        Ok::<_, anyhow::Error>(predicates::contacts(base, "cup", &cp)?)
+    })?;
+    report.row(
+        "contacts of the cup (settled at GOOD)",
+        Some(lt),
+        format!("{list:?}"),
+    );
+    expect(
+        mismatches,
+        "contacts of the cup at GOOD are sink_area",
+        list == ["sink_area"],
+    );
+
+    // stable: a new world value each run, so nothing is reused from an earlier check.
+    let mut k = 0u32;
+    let mut stable_at = |p: [f64; 3]| -> Result<(Stat, bool, f64, f64)> {
+        let mut verdict = true;
+        let mut motion = (0.0, 0.0);
+        let s = Stat::measure(runs, || {
+            k += 1;
+            let w = q.place(p[0] + f64::from(k % 3) * 1e-9, p[1])?;
+            let r = predicates::stability_report(&w, "cup", &q.stability)?;
+            let i = w.resolve("cup")?.object();
+            let m = r.motion(i).context("the cup was simulated")?;
+            verdict = !m.moved;
+            motion = (m.translation, m.rotation);
+            Ok::<_, anyhow::Error>(())
+        })?;
+        Ok((s, verdict, motion.0, motion.1))
+    };
+    let (s, v, d, a) = stable_at(GOOD)?;
+    report.target(
+        "stable? cup at GOOD",
+        s,
+        format!("{v} (moved {d:.4} m, {a:.4} rad)"),
+        1e-3,
+    );
+    expect(mismatches, "stable at GOOD", v);
+    let (s, v, d, a) = stable_at(BAD)?;
+    report.row(
+        "stable? cup at BAD",
+        Some(s),
+        format!("{v} (moved {d:.3} m, {a:.3} rad)"),
+    );
+    expect(mismatches, "unstable at BAD", !v);
+    let occluding = at(OCCLUDING)?;
+    for (backend, label) in [(Backend::Cpu, "CPU"), (Backend::Gpu, "GPU")] {
+        let vp = VisibilityParams {
+            backend,
+            ..q.visibility
+        };
+        let first = predicates::visibility_report(&good, &q.camera, "milk", &vp);
+        let Ok(g) = first else {
+            report.row(
+                &format!("visible? + occluders, {label}"),
+                None,
+                format!("skipped: {}", first.unwrap_err()),
+            );
+            continue;
+        };
+        let st = Stat::measure(runs, || {
+            Ok::<_, anyhow::Error>(predicates::visibility_report(
+                &good, &q.camera, "milk", &vp,
+            )?)
+        })?;
+        let name = format!("visible? + occluders of the milk at GOOD, {label} 320 × 200");
+        let result = format!("pct {:.3}, {} px", g.ratio, g.visible_pixels);
+        if backend == Backend::Cpu {
+            report.target(&name, st, result, 5e-4);
+        } else {
+            report.row(&name, Some(st), result);
+        }
+        let oc = predicates::visibility_report(&occluding, &q.camera, "milk", &vp)?;
+        let st = Stat::measure(runs, || {
+            Ok::<_, anyhow::Error>(predicates::visibility_report(
+                &occluding, &q.camera, "milk", &vp,
+            )?)
+        })?;
+        let occluders: Vec<&str> = oc.occluders.iter().map(|(n, _)| n.as_str()).collect();
+        let name = format!("... with the cup at OCCLUDING, {label}");
+        let result = format!("pct {:.3}, occluders {occluders:?}", oc.ratio);
+        if backend == Backend::Cpu {
+            report.target(&name, st, result, 5e-4);
+        } else {
+            report.row(&name, Some(st), result);
+        }
+        expect(mismatches, &format!("visible at GOOD ({label})"), g.visible);
+        expect(
+            mismatches,
+            &format!("hidden at OCCLUDING by the cup ({label})"),
+            !oc.visible && occluders.first() == Some(&"cup"),
+        );
+    }
+    let reach_at = |p: [f64; 3]| -> Result<(Stat, bool)> {
+        let w = q.place(p[0], p[1])?;
+        let v = predicates::reachable(&w, "pr2", "cup", None, &q.reach)?;
+        let s = Stat::measure(runs, || {
+            Ok::<_, anyhow::Error>(predicates::reachable(&w, "pr2", "cup", None, &q.reach)?)
+        })?;
+        Ok((s, v))
+    };
+    let (s, v) = reach_at(GOOD)?;
+    report.target("reachable? cup at GOOD", s, v.to_string(), 5e-4);
+    expect(mismatches, "reachable at GOOD", v);
+    let (s, v) = reach_at(OCCLUDING)?;
+    report.row("reachable? cup at OCCLUDING", Some(s), v.to_string());
+    expect(mismatches, "reachable at OCCLUDING", v);
+    let (s, v) = reach_at(FAR)?;
+    report.row(
+        "reachable? cup at FAR (every attempt fails)",
+        Some(s),
+        v.to_string(),
+    );
+    expect(mismatches, "unreachable at FAR", !v);
+    let far = at(FAR)?;
+    expect(
+        mismatches,
+        "stable at FAR",
+        predicates::stable(&far, "cup", &q.stability)?,
+    );
+    expect(
+        mismatches,
+        "visible at FAR",
+        predicates::visible(&far, &q.camera, "milk", &q.visibility)?,
+    );
+    expect(
+        mismatches,
+        "stable at OCCLUDING",
+        predicates::stable(&occluding, "cup", &q.stability)?,
+    );
+    let bp = BlockingParams::default();
+    let b = predicates::blocking(&good, "pr2", "cup", &bp)?;
+    let bt = Stat::measure(runs, || {
+        Ok::<_, anyhow::Error>(predicates::blocking(&good, "pr2", "cup", &bp)?)
+    })?;
+    report.row("blocking of the cup at GOOD", Some(bt), format!("{b:?}"));
+    report.row(
+        "verdicts at SCENE.md § 10's poses",
+        None,
+        if mismatches.is_empty() {
+            "all as the file states".to_string()
+        } else {
+            format!("DIFFER: {}", mismatches.join("; "))
+        },
+    );
+    Ok(q)
+}
+
+fn expect(mismatches: &mut Vec<String>, what: &str, ok: bool) {
+    if !ok {
+        mismatches.push(what.to_string());
+    }
+}
+
+fn query(report: &mut Report, o: &Options, q: &Query) -> Result<()> {
+    report.section("the query of SCENE.md § 8: stable, then visible, then reachable");
+    let seeds: u64 = if o.quick { 5 } else { 20 };
+    let mut totals = Vec::new();
+    let mut tried = Vec::new();
+    for seed in 0..seeds {
+        let r = q.run(seed, 1, 10_000)?;
+        if r.solutions().is_empty() {
+            bail!("seed {seed}: no solution in 10000 candidates");
+        }
+        totals.push(r.total);
+        tried.push(r.checked.len());
+    }
+    tried.sort_unstable();
+    report.target(
+        &format!("first solution, seeds 0..{}", seeds - 1),
+        Stat::of(&totals),
+        format!(
+            "candidates tried: median {}, max {}",
+            tried[tried.len() / 2],
+            tried.last().copied().unwrap_or(0)
+        ),
+        5e-3,
+    );
+    let ten_seeds: u64 = if o.quick { 2 } else { 5 };
+    let mut totals = Vec::new();
+    let mut rejected = [0usize; 3];
+    let mut checked = 0;
+    let mut time = [Duration::ZERO; 3];
+    for seed in 0..ten_seeds {
+        let r = q.run(seed, 10, 10_000)?;
+        totals.push(r.total);
+        checked += r.checked.len();
+        for (a, b) in rejected.iter_mut().zip(r.rejected()) {
+            *a += b;
+        }
+        for (a, b) in time.iter_mut().zip(r.predicate_time()) {
+            *a += b;
+        }
+    }
+    report.target(
+        &format!("ten solutions, seeds 0..{}", ten_seeds - 1),
+        Stat::of(&totals),
+        format!(
+            "{checked} candidates; rejected by stable {}, visible {}, reachable {}",
+            rejected[0], rejected[1], rejected[2]
+        ),
+        5e-2,
+    );
+    report.row(
+        "... time in each predicate",
+        None,
+        format!(
+            "stable {}, visible {}, reachable {}",
+            human(time[0].as_secs_f64()),
+            human(time[1].as_secs_f64()),
+            human(time[2].as_secs_f64())
+        ),
+    );
+    // Seed 0's first 40 candidates, every conjunct checked (SCENE.md § 12.7 compares these).
+    let mut shares = [0usize; 3];
+    let mut solutions = 0;
+    for (x, y) in super::query::Candidates::new(0).take(40) {
+        let w = q.place(x, y)?;
+        let s = predicates::stable(&w, "cup", &q.stability)?;
+        let v = predicates::visible(&w, &q.camera, "milk", &q.visibility)?;
+        let r = predicates::reachable(&w, "pr2", "cup", None, &q.reach)?;
+        shares[0] += usize::from(!s);
+        shares[1] += usize::from(!v);
+        shares[2] += usize::from(!r);
+        solutions += usize::from(s && v && r);
+    }
+    report.row(
+        "seed 0, first 40 candidates, no short-circuit",
+        None,
+        format!(
+            "{}/40 unstable, {}/40 hidden, {}/40 unreachable, {solutions} solutions (SCENE.md: 6, 7, 12, 19)",
+            shares[0], shares[1], shares[2]
+        ),
+    );
+    let first = q.check(q_first(0).0, q_first(0).1)?;
+    report.row(
+        "seed 0's first candidate",
+        None,
+        format!(
+            "{} (SCENE.md: a solution)",
+            if first.verdict == Verdict::Solution {
+                "a solution"
+            } else {
+                "not a solution"
+            }
+        ),
+    );
+    Ok(())
+}
+
+fn q_first(seed: u64) -> (f64, f64) {
+    super::query::Candidates::new(seed)
+        .next()
+        .expect("an endless stream")
+}
+
+/// Peak resident memory of this process (`VmHWM`), or "unknown".
+fn peak_memory() -> String {
+    std::fs::read_to_string("/proc/self/status")
+        .ok()
+        .and_then(|s| {
+            s.lines()
+                .find(|l| l.starts_with("VmHWM"))
+                .map(|l| l.trim_start_matches("VmHWM:").trim().to_string())
+        })
+        .unwrap_or_else(|| "unknown".into())
+}
