@@ -139,3 +139,33 @@ fn stability_never_changes_the_world() {
     let _ = stable_objects(&w, &StabilityParams::default());
     assert_eq!(before, w.snapshot());
 }
+
+#[test]
+fn judged_by_the_final_pose_falls_still_count_and_motions_are_where_objects_ended() {
+    use spatula::physics::{settled, Judge};
+    use spatula::predicates::stability_report;
+    let final_judge = StabilityParams {
+        judge: Judge::Final,
+        ..StabilityParams::default()
+    };
+    // A mug dropped from 8 mm lands 8 mm lower: largest seen and final agree it moved
+    // less than 1 cm; from 3 cm it moved 3 cm by both.
+    let w = put(table(), "mug", "mug", Pose::from_xyz(0.0, 0.0, TOP + 0.008));
+    assert!(stable(&w, "mug", &final_judge).unwrap());
+    let w = put(table(), "mug", "mug", Pose::from_xyz(0.0, 0.0, TOP + 0.03));
+    assert!(!stable(&w, "mug", &final_judge).unwrap());
+    assert!(!is_stable(&w, "mug"));
+    // A mug past the edge falls either way; judged finally, its motion is where it ended.
+    let w = put(table(), "mug", "mug", Pose::from_xyz(0.42, 0.0, TOP));
+    assert!(!stable(&w, "mug", &final_judge).unwrap());
+    let i = w.resolve("mug").unwrap().object();
+    let r = stability_report(&w, "mug", &final_judge).unwrap();
+    let m = r.motion(i).unwrap();
+    assert!((m.end.distance(w.object("mug").unwrap().pose()) - m.translation).abs() < 1e-9);
+    // Settling moves a dropped mug onto the table and leaves a resting one in place.
+    let w = put(table(), "mug", "mug", Pose::from_xyz(0.0, 0.0, TOP + 0.005));
+    let s = settled(&w, 1.0, &StabilityParams::default());
+    let z = s.object("mug").unwrap().pose().xyz()[2];
+    assert!((z - TOP).abs() < 1e-3, "settled at {z}");
+    assert!(is_stable(&s, "mug"));
+}
