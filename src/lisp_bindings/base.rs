@@ -16,6 +16,14 @@ pub fn module() -> BuiltInModule {
     scheme_fn!(m, "raise-error", "message", |a| {
         Err(error(string("raise-error", "the message", &a[0])?))
     });
+    scheme_fn!(m, "temp-directory", "", |_a| {
+        use steel::rvals::IntoSteelVal;
+        std::env::temp_dir()
+            .to_string_lossy()
+            .trim_end_matches('/')
+            .to_string()
+            .into_steelval()
+    });
     scheme_fn!(m, "value->string", "value", |a| {
         Ok(SteelVal::StringV(write_value(&a[0]).into()))
     });

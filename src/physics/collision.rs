@@ -53,6 +53,33 @@ pub(crate) struct PlacedPart {
     pub(crate) dynamic: bool,
 }
 
+/// One object's parts in the world frame: link, shapes, bounds.
+#[allow(clippy::type_complexity)]
+struct ObjectParts(Vec<(Option<usize>, Vec<(SharedShape, PPose)>, Aabb)>);
+
+impl ObjectParts {
+    fn of(o: &crate::world::Object) -> ObjectParts {
+        ObjectParts(
+            o.parts()
+                .into_iter()
+                .map(|part| {
+                    let pose = to_parry_pose(&part.pose);
+                    let shapes: Vec<(SharedShape, PPose)> = part
+                        .shapes
+                        .iter()
+                        .map(|s| (s.collider().clone(), pose * *s.collider_local()))
+                        .collect();
+                    let mut aabb = Aabb::new_invalid();
+                    for (shape, p) in &shapes {
+                        aabb.merge(&shape.compute_aabb(p));
+                    }
+                    (part.link, shapes, aabb)
+                })
+                .collect(),
+        )
+    }
+}
+
 /// The collision view of one world value. See the module docs.
 ///
 /// It works on **parts**: a rigid object is one part, an articulated object one part per
@@ -75,25 +102,15 @@ impl CollisionScene {
         let mut object_parts = Vec::with_capacity(world.len());
         for (i, o) in world.objects().enumerate() {
             let start = parts.len();
-            for part in o.parts() {
-                let pose = to_parry_pose(&part.pose);
-                let shapes: Vec<(SharedShape, PPose)> = part
-                    .shapes
-                    .iter()
-                    .map(|s| (s.collider().clone(), pose * *s.collider_local()))
-                    .collect();
-                let mut aabb = Aabb::new_invalid();
-                for (shape, p) in &shapes {
-                    aabb.merge(&shape.compute_aabb(p));
-                }
-                parts.push(PlacedPart {
-                    object: i,
-                    link: part.link,
-                    shapes,
-                    aabb,
-                    dynamic: o.is_dynamic(),
-                });
-            }
+            // Placed once per object value: a world that moved one object re-places only it.
+            let own = o.cached(ObjectParts::of);
+            parts.extend(own.0.iter().map(|(link, shapes, aabb)| PlacedPart {
+                object: i,
+                link: *link,
+                shapes: shapes.clone(),
+                aabb: *aabb,
+                dynamic: o.is_dynamic(),
+            }));
             object_parts.push(start..parts.len());
         }
         CollisionScene {

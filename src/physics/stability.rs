@@ -310,10 +310,13 @@ pub fn simulate(
     for &p in &fixed {
         let friction = objects[scene.part_object(p)].friction() as f32;
         for (shape, at) in &scene.parts[p].shapes {
+            // Fixed colliders carry no mass: density 0 spares rapier computing a triangle
+            // mesh's inertia for every check.
             let c = ColliderBuilder::new(shape.clone())
                 .position(*at)
                 .friction(friction)
-                .restitution(0.0);
+                .restitution(0.0)
+                .density(0.0);
             phys.insert_collider(c, Some(ground));
         }
     }

@@ -17,6 +17,7 @@ use parry3d::shape::SharedShape;
 use crate::world::{to_parry_pose, Entity, World};
 
 /// A part that is seen: a rigid object or a link with visual shapes.
+#[derive(Clone)]
 pub struct RenderPart {
     /// What it is.
     pub entity: Entity,
@@ -28,11 +29,13 @@ pub struct RenderPart {
     /// For each convex shape, its face planes in the world, `(n, c)` with `n·x + c <= 0`
     /// inside: a ray meets a convex polyhedron in a few dozen dot products, much faster
     /// than through a triangle mesh's BVH, and at the same faces.
-    pub planes: Vec<Option<Vec<[f32; 4]>>>,
+    pub planes: Vec<Option<Arc<[[f32; 4]]>>>,
     /// World bounds of all its shapes, `(min, max)`.
     pub bounds: ([f64; 3], [f64; 3]),
     /// Its colour, RGB in 0..1.
     pub color: [f32; 3],
+    /// Each shape's world bounds, for the scene's BVH.
+    pub boxes: Vec<Aabb>,
 }
 
 /// See the module docs.
@@ -73,6 +76,38 @@ impl RenderScene {
     fn build(world: &World) -> RenderScene {
         let mut parts = Vec::new();
         for (i, o) in world.objects().enumerate() {
+            // Made once per object value: a world that moved one object re-places only it.
+            let own = o.cached(ObjectParts::of);
+            parts.extend(own.0.iter().map(|p| RenderPart {
+                entity: match p.entity {
+                    Entity::Link(_, l) => Entity::Link(i, l),
+                    Entity::Object(_) => Entity::Object(i),
+                },
+                ..p.clone()
+            }));
+        }
+        let mut leaves = Vec::new();
+        let mut boxes: Vec<Aabb> = Vec::new();
+        for (p, part) in parts.iter().enumerate() {
+            for (k, b) in part.boxes.iter().enumerate() {
+                leaves.push((p, k));
+                boxes.push(*b);
+            }
+        }
+        let bvh = Bvh::from_leaves(BvhBuildStrategy::Binned, &boxes);
+        RenderScene { parts, leaves, bvh }
+    }
+}
+
+/// One object's render parts, in the world frame; their entities name object 0 (the scene
+/// puts in the object's index).
+struct ObjectParts(Vec<RenderPart>);
+
+impl ObjectParts {
+    fn of(o: &crate::world::Object) -> ObjectParts {
+        let i = 0;
+        let mut parts = Vec::new();
+        {
             for vp in o.visual_parts() {
                 let at = to_parry_pose(&vp.pose);
                 let shapes: Vec<(SharedShape, PPose)> = vp
@@ -95,7 +130,7 @@ impl RenderScene {
                             local_planes(s.collider())
                                 .iter()
                                 .map(|p| transform_plane(p, world_at))
-                                .collect()
+                                .collect::<Arc<[[f32; 4]]>>()
                         })
                     })
                     .collect();
@@ -116,6 +151,10 @@ impl RenderScene {
                     Some(c) => [c[0] as f32, c[1] as f32, c[2] as f32],
                     None => palette_color(o.type_name()),
                 };
+                let boxes = shapes
+                    .iter()
+                    .map(|(s, at)| s.compute_aabb(at).loosened(1e-5))
+                    .collect();
                 parts.push(RenderPart {
                     entity,
                     shapes,
@@ -123,21 +162,15 @@ impl RenderScene {
                     planes,
                     bounds: (lo, hi),
                     color,
+                    boxes,
                 });
             }
         }
-        let mut leaves = Vec::new();
-        let mut boxes: Vec<Aabb> = Vec::new();
-        for (p, part) in parts.iter().enumerate() {
-            for (k, (s, at)) in part.shapes.iter().enumerate() {
-                leaves.push((p, k));
-                boxes.push(s.compute_aabb(at).loosened(1e-5));
-            }
-        }
-        let bvh = Bvh::from_leaves(BvhBuildStrategy::Binned, &boxes);
-        RenderScene { parts, leaves, bvh }
+        ObjectParts(parts)
     }
+}
 
+impl RenderScene {
     /// The parts of an entity: an object's (all its links, for a model) or a link's.
     pub fn entity_parts(&self, e: Entity) -> Vec<usize> {
         self.parts

@@ -5,7 +5,6 @@
 //! Wherever an object name is accepted, a link name is too.
 
 use std::collections::HashMap;
-use std::sync::OnceLock;
 
 use super::{Pose, World, WorldError};
 
@@ -40,13 +39,30 @@ fn union(a: Option<Bounds>, b: Bounds) -> Bounds {
 }
 
 /// An object's bounds, all of it and per link.
-struct ObjectBounds {
-    whole: Option<Bounds>,
+pub(super) struct ObjectBounds {
+    pub(super) whole: Option<Bounds>,
     links: Vec<Option<Bounds>>,
 }
 
-/// [`World::entity_aabb`]'s cache: one slot per object of a world value.
-struct EntityBounds(Vec<OnceLock<ObjectBounds>>);
+impl ObjectBounds {
+    pub(super) fn of(o: &super::Object) -> ObjectBounds {
+        let mut links: Vec<Option<Bounds>> = Vec::new();
+        let mut whole: Option<Bounds> = None;
+        for part in o.parts() {
+            for s in part.shapes {
+                let ab = s.aabb(&part.pose);
+                whole = Some(union(whole, ab));
+                if let Some(l) = part.link {
+                    if links.len() <= l {
+                        links.resize(l + 1, None);
+                    }
+                    links[l] = Some(union(links[l], ab));
+                }
+            }
+        }
+        ObjectBounds { whole, links }
+    }
+}
 
 /// Bare link name -> every (object, link) that has it.
 struct LinkIndex(HashMap<String, Vec<(usize, usize)>>);
@@ -122,30 +138,11 @@ impl World {
     }
 
     /// World-frame bounds `(min, max)` of an entity's collision shapes, in `f64`; the point
-    /// bounds of its pose when it has none. Computed once per world value and object (a
-    /// mesh's bounds take a pass over its vertices), then shared.
+    /// bounds of its pose when it has none. Computed once per object value (a mesh's
+    /// bounds take a pass over its vertices) and shared by the worlds that hold it.
     pub fn entity_aabb(&self, e: Entity) -> ([f64; 3], [f64; 3]) {
-        let i = e.object();
-        let cache = self
-            .cached(|w| EntityBounds((0..w.objects().count()).map(|_| OnceLock::new()).collect()));
-        let b = cache.0[i].get_or_init(|| {
-            let o = self.objects().nth(i).expect("object index");
-            let mut links: Vec<Option<Bounds>> = Vec::new();
-            let mut whole: Option<Bounds> = None;
-            for part in o.parts() {
-                for s in part.shapes {
-                    let ab = s.aabb(&part.pose);
-                    whole = Some(union(whole, ab));
-                    if let Some(l) = part.link {
-                        if links.len() <= l {
-                            links.resize(l + 1, None);
-                        }
-                        links[l] = Some(union(links[l], ab));
-                    }
-                }
-            }
-            ObjectBounds { whole, links }
-        });
+        let o = self.objects().nth(e.object()).expect("object index");
+        let b = o.cached(ObjectBounds::of);
         let found = match e {
             Entity::Object(_) => b.whole,
             Entity::Link(_, l) => b.links.get(l).copied().flatten(),

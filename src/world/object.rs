@@ -1,6 +1,7 @@
 //! Objects: named rigid bodies with collision shapes, a pose and physical properties.
 
-use std::sync::Arc;
+use std::any::{Any, TypeId};
+use std::sync::{Arc, Mutex};
 
 use super::{Articulation, Pose, Shape, WorldError};
 
@@ -110,6 +111,35 @@ pub struct Object {
     body: Body,
     pose: Pose,
     physical: Physical,
+    cache: ObjectCache,
+}
+
+/// Values derived from one object value (its bounds, its parts for collision and
+/// rendering), made on first use. Worlds that share the object share them, so a world
+/// that differs in one object rebuilds only that object's. A changed object is a new value
+/// and starts empty: cloning gives an empty cache, never a stale one.
+#[derive(Default)]
+struct ObjectCache {
+    slots: Mutex<Vec<(TypeId, Arc<dyn Any + Send + Sync>)>>,
+}
+
+impl Clone for ObjectCache {
+    fn clone(&self) -> Self {
+        ObjectCache::default()
+    }
+}
+
+impl PartialEq for ObjectCache {
+    /// Caches hold what the object already determines.
+    fn eq(&self, _: &Self) -> bool {
+        true
+    }
+}
+
+impl std::fmt::Debug for ObjectCache {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("ObjectCache")
+    }
 }
 
 impl Object {
@@ -148,6 +178,7 @@ impl Object {
             body: Body::Rigid(shapes),
             pose,
             physical,
+            cache: ObjectCache::default(),
         })
     }
 
@@ -165,7 +196,31 @@ impl Object {
             body: Body::Articulated(Arc::new(articulation)),
             pose,
             physical,
+            cache: ObjectCache::default(),
         }
+    }
+
+    /// A value derived from this object, computed by `make` the first time it is asked for
+    /// and shared afterwards, by every world holding this object value (one slot per type).
+    pub fn cached<T: Any + Send + Sync>(&self, make: impl FnOnce(&Object) -> T) -> Arc<T> {
+        let id = TypeId::of::<T>();
+        let find = |slots: &Vec<(TypeId, Arc<dyn Any + Send + Sync>)>| {
+            slots
+                .iter()
+                .find(|(t, _)| *t == id)
+                .and_then(|(_, v)| v.clone().downcast::<T>().ok())
+        };
+        if let Some(v) = find(&self.cache.slots.lock().unwrap_or_else(|p| p.into_inner())) {
+            return v;
+        }
+        // Made without the lock held: `make` may ask for other cached values.
+        let value = Arc::new(make(self));
+        let mut slots = self.cache.slots.lock().unwrap_or_else(|p| p.into_inner());
+        if let Some(v) = find(&slots) {
+            return v;
+        }
+        slots.push((id, value.clone()));
+        value
     }
 
     /// What the object is made of.
@@ -307,7 +362,11 @@ impl Object {
 
     /// World-frame axis-aligned bounds of all shapes at the object's pose, `(min, max)`.
     pub fn aabb(&self) -> ([f64; 3], [f64; 3]) {
-        self.aabb_at(&self.pose)
+        let b = self.cached(super::entity::ObjectBounds::of);
+        b.whole.unwrap_or_else(|| {
+            let p = self.pose.xyz();
+            (p, p)
+        })
     }
 
     /// World-frame axis-aligned bounds if the object stood at `pose`. An articulated

@@ -82,8 +82,8 @@
 
 ;; Pictures.
 (test "a picture of a costmap"
-  (costmap->png cm "/tmp/spatula-costmap-test.png" 'samples 20 'width 200)
-  "/tmp/spatula-costmap-test.png")
+  (costmap->png cm (string-append (temp-directory) "/spatula-costmap-test.png") 'samples 20 'width 200)
+  (string-append (temp-directory) "/spatula-costmap-test.png"))
 
 ;; Bad input.
 (test-error "an unknown support" (make-costmap k (on 'countr)) "countr")

@@ -50,22 +50,23 @@
 (test-error "visibleo needs a camera" (run 1 (q) (fresh (c) (visibleo k c 'cup-1))) "the camera must be bound")
 (test-error "occludingo needs a world" (run 1 (q) (fresh (w) (occludingo w cam 'cup-1 q))) "W must be bound")
 
-;; Pictures and predicted views.
-(test "render-png writes a file" (render-png k cam "target/test-scene.png") "target/test-scene.png")
+;; Pictures and predicted views, written to the system's temporary folder.
+(define (tmp name) (string-append (temp-directory) "/" name))
+(test "render-png writes a file" (render-png k cam (tmp "spatula-test-scene.png")) (tmp "spatula-test-scene.png"))
 (test "render-ids-png returns its legend"
-  (map car (render-ids-png k cam "target/test-ids.png"))
+  (map car (render-ids-png k cam (tmp "spatula-test-ids.png")))
   '(floor counter mondamin cup-1 bowl-1 spatula-1))
 (test "render-visibility-pngs writes the paper's four images, making the folder"
-  (render-visibility-pngs hidden cam 'mondamin "target/test-visibility")
-  '("target/test-visibility/1-scene.png" "target/test-visibility/2-object-centred.png"
-    "target/test-visibility/3-object-mask.png" "target/test-visibility/4-scene-ids.png"))
+  (render-visibility-pngs hidden cam 'mondamin (tmp "spatula-test-visibility"))
+  (map tmp '("spatula-test-visibility/1-scene.png" "spatula-test-visibility/2-object-centred.png"
+             "spatula-test-visibility/3-object-mask.png" "spatula-test-visibility/4-scene-ids.png")))
 (define depth (render-depth k cam))
 (test "a depth image" (depth-image-size depth) '(160 120))
 (test "depth at the image centre is on the counter, in metres"
   (let ((d (depth-image-ref depth 80 60))) (and (> d 0.5) (< d 1.2))) #t)
 (test "depth where nothing is" (depth-image-ref (render-depth (make-world) cam) 80 60) #f)
 (test "the expected point cloud has a point per pixel that sees something"
-  (> (expected-point-cloud k cam "target/test-view.ply") 10000) #t)
+  (> (expected-point-cloud k cam (tmp "spatula-test-view.ply")) 10000) #t)
 
 ;; Bad input.
 (test-error "a zero field of view" (make-camera (make-pose 0 0 1) 'hfov 0) "horizontal field of view 0 rad")
@@ -76,7 +77,7 @@
 (test-error "a NaN camera pose" (visible? k '((+nan.0 0 1) (0 0 0 1)) 'cup-1) "coordinate x is NaN")
 (test-error "not a camera" (visible? k 42 'cup-1) "the camera must be a camera")
 (test-error "an unknown object" (visible? k cam 'teapot) "no object `teapot`")
-(test-error "a missing output folder" (render-png k cam "target/no/such/folder/x.png") "does not exist; create it first")
+(test-error "a missing output folder" (render-png k cam (tmp "spatula-no/such/folder/x.png")) "does not exist; create it first")
 (test-error "an unknown backend" (set-render-backend! 'vulkan) "unknown backend 'vulkan; known: 'auto 'cpu 'gpu")
 (test-error "a threshold out of range" (set-visibility-threshold! 1.5) "0 to 1")
 (test-error "a pixel outside the depth image" (depth-image-ref depth 200 10) "outside the 160x120 image")
