@@ -5,7 +5,7 @@ use steel::steel_vm::builtin::BuiltInModule;
 
 use super::convert::{error, fail, finite, make_list, name, show, symbol, symbols, world};
 use super::state::current_state;
-use crate::physics::StabilityParams;
+use crate::physics::{Judge, StabilityParams};
 use crate::predicates;
 
 fn point(p: [f64; 3]) -> SteelVal {
@@ -44,6 +44,13 @@ pub const PARAMETERS: &[(&str, &str)] = &[
         "largest gap that counts as contact, metres (default 0.001)",
     ),
 ];
+
+fn judge_name(j: Judge) -> &'static str {
+    match j {
+        Judge::Largest => "largest",
+        Judge::Final => "final",
+    }
+}
 
 fn get(p: &StabilityParams, key: &str) -> f64 {
     match key {
@@ -174,18 +181,36 @@ pub fn module() -> BuiltInModule {
     });
     scheme_fn!(m, "physics-parameters", "", |_a| {
         let p = current_state().lock().physics;
-        Ok(make_list(
-            PARAMETERS
-                .iter()
-                .map(|(k, _)| make_list(vec![symbol(k), SteelVal::NumV(get(&p, k))]))
-                .collect(),
-        ))
+        let mut rows: Vec<SteelVal> = PARAMETERS
+            .iter()
+            .map(|(k, _)| make_list(vec![symbol(k), SteelVal::NumV(get(&p, k))]))
+            .collect();
+        rows.push(make_list(vec![
+            symbol("judge"),
+            symbol(judge_name(p.judge)),
+        ]));
+        Ok(make_list(rows))
     });
     scheme_fn!(m, "set-physics-parameter!", "key value", |a| {
         const F: &str = "set-physics-parameter!";
         let key = name(F, "the key", &a[0])?;
+        if key == "judge" {
+            let j = match &a[1] {
+                SteelVal::SymbolV(s) if s.as_str() == "largest" => Judge::Largest,
+                SteelVal::SymbolV(s) if s.as_str() == "final" => Judge::Final,
+                v => {
+                    return Err(error(format!(
+                        "{F}: 'judge is 'largest (the largest motion seen, the default) or 'final (where the object ends, the paper's); got {}",
+                        show(v)
+                    )))
+                }
+            };
+            current_state().lock().physics.judge = j;
+            return Ok(SteelVal::Void);
+        }
         if !PARAMETERS.iter().any(|(k, _)| *k == key) {
-            let known: Vec<String> = PARAMETERS.iter().map(|(k, _)| format!("'{k}")).collect();
+            let mut known: Vec<String> = PARAMETERS.iter().map(|(k, _)| format!("'{k}")).collect();
+            known.push("'judge".to_string());
             return Err(error(format!(
                 "{F}: unknown parameter '{key}; known: {}",
                 known.join(" ")

@@ -48,7 +48,17 @@
 
 (test "physics parameters have the documented defaults"
   (map car (physics-parameters))
-  '(duration dt max-translation max-rotation time-until-sleep placement-gap neighbourhood contact-distance))
+  '(duration dt max-translation max-rotation time-until-sleep placement-gap neighbourhood contact-distance judge))
+(test "motions are judged by the largest seen unless told otherwise"
+  (cadr (assoc 'judge (physics-parameters))) 'largest)
+(test "judged by where it ends, a cup on the floor after a fall has still moved"
+  (begin
+    (set-physics-parameter! 'judge 'final)
+    (let ((r (stable? (assert-pose k 'cup-1 (make-pose 1.3 0.55 1.2)) 'cup-1)))
+      (set-physics-parameter! 'judge 'largest)
+      r))
+  #f)
+(test-error "judge takes largest or final" (set-physics-parameter! 'judge 'median) "'judge is 'largest")
 (test "a looser contact distance finds the 2 mm gap"
   (begin
     (set-physics-parameter! 'contact-distance 0.003)
