@@ -17,7 +17,7 @@
 //!   for candidate poses.
 //! - [`designators`]: location, object and action designators; locations compile into
 //!   costmaps and validators, resolved in `lib/designators.scm`; plans in `lib/plans.scm`.
-//! - [`bench`]: what `spatula bench` measures, and numpy's generator for its candidates.
+//! - [`mod@bench`]: what `spatula bench` measures, and numpy's generator for its candidates.
 //! - [`bench_scene`]: the benchmark scene of `../shared/bench/SCENE.md` (real data, read in
 //!   place).
 //! - [`lisp_bindings`]: the only code that touches Steel: Scheme functions over the above,

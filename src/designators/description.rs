@@ -70,7 +70,6 @@ impl Kind {
                 ("to", Purpose),
                 ("obj", Thing),
                 ("robot", Name),
-                ("pose", PoseValue),
             ],
             Kind::Object => &[
                 ("type", Name),
@@ -106,8 +105,6 @@ pub enum Expect {
     Purpose,
     /// A location designator, a pose or an object (its place).
     Place,
-    /// A pose `((x y z) (qx qy qz qw))`.
-    PoseValue,
     /// A number.
     Number,
 }
@@ -122,7 +119,6 @@ impl Expect {
             }
             Expect::Purpose => "reach or see",
             Expect::Place => "a location designator, a pose or an object's name",
-            Expect::PoseValue => "a pose ((x y z) (qx qy qz qw))",
             Expect::Number => "a number",
         }
     }
@@ -196,7 +192,6 @@ impl Value {
             (Expect::Purpose, Value::Symbol(s)) => s == "reach" || s == "see",
             (Expect::Place, Value::Symbol(_) | Value::Pose(_)) => true,
             (Expect::Place, Value::Designator(d)) => d.kind() != Kind::Action,
-            (Expect::PoseValue, Value::Pose(_)) => true,
             (Expect::Number, Value::Number(_)) => true,
             _ => false,
         }
