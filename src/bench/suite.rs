@@ -424,7 +424,8 @@ fn query(report: &mut Report, o: &Options, q: &Query) -> Result<()> {
             shares[0], shares[1], shares[2]
         ),
     );
-    let first = q.check(q_first(0).0, q_first(0).1)?;
+    let (x, y) = q_first(0);
+    let first = q.check(x, y)?;
     report.row(
         "seed 0's first candidate",
         None,

@@ -173,11 +173,6 @@ fn to_scheme(v: &Value) -> SResult<SteelVal> {
     })
 }
 
-/// A Scheme value stored as a solution.
-fn solution_of(fname: &str, v: &SteelVal) -> SResult<Value> {
-    value_of(fname, v)
-}
-
 /// `("unstable" stable cup-1)`: why a candidate failing it is turned down, and the check.
 fn validator_value(v: &Validator) -> SResult<SteelVal> {
     let spec = validator_spec(v);
@@ -414,7 +409,7 @@ pub fn module() -> BuiltInModule {
     });
     scheme_fn!(m, "%designator-add-solution!", "designator value", |a| {
         let d = designator_arg("%designator-add-solution!", &a[0])?;
-        let v = solution_of("%designator-add-solution!", &a[1])?;
+        let v = value_of("%designator-add-solution!", &a[1])?;
         d.chain().lock().solutions.push(v);
         Ok(SteelVal::Void)
     });
@@ -435,7 +430,7 @@ pub fn module() -> BuiltInModule {
             let d = designator_arg(F, &a[0])?;
             let c = list(F, "the candidates", &a[1])?
                 .iter()
-                .map(|v| solution_of(F, v))
+                .map(|v| value_of(F, v))
                 .collect::<SResult<Vec<_>>>()?;
             d.chain().lock().candidates = Some(c);
             Ok(SteelVal::Void)

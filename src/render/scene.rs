@@ -105,66 +105,63 @@ struct ObjectParts(Vec<RenderPart>);
 
 impl ObjectParts {
     fn of(o: &crate::world::Object) -> ObjectParts {
-        let i = 0;
         let mut parts = Vec::new();
-        {
-            for vp in o.visual_parts() {
-                let at = to_parry_pose(&vp.pose);
-                let shapes: Vec<(SharedShape, PPose)> = vp
-                    .shapes
-                    .iter()
-                    .map(|s| (render_shape(s.collider()), at * *s.collider_local()))
-                    .collect();
-                let convex: Vec<bool> = vp
-                    .shapes
-                    .iter()
-                    .map(|s| s.collider().as_trimesh().is_none())
-                    .collect();
-                let planes = vp
-                    .shapes
-                    .iter()
-                    .zip(&shapes)
-                    .zip(&convex)
-                    .map(|((s, (_, world_at)), &c)| {
-                        c.then(|| {
-                            local_planes(s.collider())
-                                .iter()
-                                .map(|p| transform_plane(p, world_at))
-                                .collect::<Arc<[[f32; 4]]>>()
-                        })
+        for vp in o.visual_parts() {
+            let at = to_parry_pose(&vp.pose);
+            let shapes: Vec<(SharedShape, PPose)> = vp
+                .shapes
+                .iter()
+                .map(|s| (render_shape(s.collider()), at * *s.collider_local()))
+                .collect();
+            let convex: Vec<bool> = vp
+                .shapes
+                .iter()
+                .map(|s| s.collider().as_trimesh().is_none())
+                .collect();
+            let planes = vp
+                .shapes
+                .iter()
+                .zip(&shapes)
+                .zip(&convex)
+                .map(|((s, (_, world_at)), &c)| {
+                    c.then(|| {
+                        local_planes(s.collider())
+                            .iter()
+                            .map(|p| transform_plane(p, world_at))
+                            .collect::<Arc<[[f32; 4]]>>()
                     })
-                    .collect();
-                let mut lo = [f64::INFINITY; 3];
-                let mut hi = [f64::NEG_INFINITY; 3];
-                for s in &vp.shapes {
-                    let (a, b) = s.aabb(&vp.pose);
-                    for k in 0..3 {
-                        lo[k] = lo[k].min(a[k]);
-                        hi[k] = hi[k].max(b[k]);
-                    }
+                })
+                .collect();
+            let mut lo = [f64::INFINITY; 3];
+            let mut hi = [f64::NEG_INFINITY; 3];
+            for s in &vp.shapes {
+                let (a, b) = s.aabb(&vp.pose);
+                for k in 0..3 {
+                    lo[k] = lo[k].min(a[k]);
+                    hi[k] = hi[k].max(b[k]);
                 }
-                let entity = match vp.link {
-                    Some(l) => Entity::Link(i, l),
-                    None => Entity::Object(i),
-                };
-                let color = match vp.rgba {
-                    Some(c) => [c[0] as f32, c[1] as f32, c[2] as f32],
-                    None => palette_color(o.type_name()),
-                };
-                let boxes = shapes
-                    .iter()
-                    .map(|(s, at)| s.compute_aabb(at).loosened(1e-5))
-                    .collect();
-                parts.push(RenderPart {
-                    entity,
-                    shapes,
-                    convex,
-                    planes,
-                    bounds: (lo, hi),
-                    color,
-                    boxes,
-                });
             }
+            let entity = match vp.link {
+                Some(l) => Entity::Link(0, l),
+                None => Entity::Object(0),
+            };
+            let color = match vp.rgba {
+                Some(c) => [c[0] as f32, c[1] as f32, c[2] as f32],
+                None => palette_color(o.type_name()),
+            };
+            let boxes = shapes
+                .iter()
+                .map(|(s, at)| s.compute_aabb(at).loosened(1e-5))
+                .collect();
+            parts.push(RenderPart {
+                entity,
+                shapes,
+                convex,
+                planes,
+                bounds: (lo, hi),
+                color,
+                boxes,
+            });
         }
         ObjectParts(parts)
     }
