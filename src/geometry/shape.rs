@@ -7,8 +7,9 @@
 //! is made, and shared by every world that holds the object.
 
 use std::path::PathBuf;
-use std::sync::Arc;
+use std::sync::{Arc, OnceLock};
 
+use parry3d::mass_properties::MassProperties;
 use parry3d::math::{Pose as PPose, Vector as PVec};
 use parry3d::shape::SharedShape;
 
@@ -236,6 +237,8 @@ pub struct Shape {
     collider: SharedShape,
     /// `local` combined with the y-to-z correction, in parry's f32 types.
     collider_local: PPose,
+    /// Mass properties at density 1, computed when first asked for and shared.
+    unit_mass: Arc<OnceLock<MassProperties>>,
 }
 
 impl std::fmt::Debug for Shape {
@@ -270,6 +273,7 @@ impl Shape {
             local,
             collider,
             collider_local,
+            unit_mass: Arc::default(),
         })
     }
 
@@ -281,6 +285,7 @@ impl Shape {
             local,
             collider: self.collider.clone(),
             collider_local: to_parry_pose(&local) * correction,
+            unit_mass: self.unit_mass.clone(),
         }
     }
 
@@ -299,6 +304,20 @@ impl Shape {
         &self.collider
     }
 
+    /// The collider's mass properties for a mass of `mass` kilograms, in the collider's
+    /// frame. Computed once per shape (for a mesh hull, a sum over its tetrahedra that
+    /// rapier would otherwise repeat for every stability check).
+    pub fn mass_properties(&self, mass: f32) -> MassProperties {
+        let mut m = *self.unit_mass();
+        m.set_mass(mass, true);
+        m
+    }
+
+    fn unit_mass(&self) -> &MassProperties {
+        self.unit_mass
+            .get_or_init(|| self.collider.mass_properties(1.0))
+    }
+
     /// Pose of the parry shape in the object frame (includes the z-axis correction).
     pub fn collider_local(&self) -> &PPose {
         &self.collider_local
@@ -306,7 +325,7 @@ impl Shape {
 
     /// Volume in cubic metres (used to share an object's mass among its shapes).
     pub fn volume(&self) -> f64 {
-        self.collider.mass_properties(1.0).mass() as f64
+        self.unit_mass().mass() as f64
     }
 
     /// Axis-aligned bounds in the frame of `object_pose`'s parent (the world), as

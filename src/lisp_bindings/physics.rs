@@ -43,6 +43,10 @@ pub const PARAMETERS: &[(&str, &str)] = &[
         "contact-distance",
         "largest gap that counts as contact, metres (default 0.001)",
     ),
+    (
+        "solver-iterations",
+        "velocity-solver iterations per simulation step (default 4, rapier's)",
+    ),
 ];
 
 fn judge_name(j: Judge) -> &'static str {
@@ -61,6 +65,7 @@ fn get(p: &StabilityParams, key: &str) -> f64 {
         "time-until-sleep" => p.time_until_sleep,
         "placement-gap" => p.placement_gap,
         "neighbourhood" => p.neighbourhood,
+        "solver-iterations" => p.solver_iterations as f64,
         _ => p.contact.distance,
     }
 }
@@ -74,6 +79,8 @@ fn set(p: &mut StabilityParams, key: &str, v: f64) {
         "time-until-sleep" => p.time_until_sleep = v,
         "placement-gap" => p.placement_gap = v,
         "neighbourhood" => p.neighbourhood = v,
+        // Checked to be a whole number by the caller; `validate` checks the range.
+        "solver-iterations" => p.solver_iterations = v as usize,
         _ => p.contact.distance = v,
     }
 }
@@ -183,7 +190,13 @@ pub fn module() -> BuiltInModule {
         let p = current_state().lock().physics;
         let mut rows: Vec<SteelVal> = PARAMETERS
             .iter()
-            .map(|(k, _)| make_list(vec![symbol(k), SteelVal::NumV(get(&p, k))]))
+            .map(|(k, _)| {
+                let v = match *k {
+                    "solver-iterations" => SteelVal::IntV(p.solver_iterations as isize),
+                    _ => SteelVal::NumV(get(&p, k)),
+                };
+                make_list(vec![symbol(k), v])
+            })
             .collect();
         rows.push(make_list(vec![
             symbol("judge"),
@@ -217,6 +230,12 @@ pub fn module() -> BuiltInModule {
             )));
         }
         let v = finite(F, "the value", &a[1])?;
+        if key == "solver-iterations" && v.fract() != 0.0 {
+            return Err(error(format!(
+                "{F}: 'solver-iterations must be a whole number from 1 to 64; got {}",
+                show(&a[1])
+            )));
+        }
         let shared = current_state();
         let mut s = shared.lock();
         let mut p = s.physics;

@@ -47,6 +47,8 @@ pub struct StabilityParams {
     pub contact: ContactParams,
     /// Which motion is held to the thresholds (default [`Judge::Largest`]).
     pub judge: Judge,
+    /// Velocity-solver iterations per step (rapier's `num_solver_iterations`, default 4).
+    pub solver_iterations: usize,
 }
 
 /// Which motion of an object is compared with the thresholds.
@@ -74,6 +76,7 @@ impl Default for StabilityParams {
             neighbourhood: 0.05,
             contact: ContactParams::default(),
             judge: Judge::Largest,
+            solver_iterations: 4,
         }
     }
 }
@@ -111,6 +114,12 @@ impl StabilityParams {
                 self.contact.distance >= 0.0,
             ),
         ];
+        if !(1..=64).contains(&self.solver_iterations) {
+            return Err(format!(
+                "stability parameter solver-iterations is {}; it must be an integer from 1 to 64",
+                self.solver_iterations
+            ));
+        }
         for (name, v, ok) in checks {
             if !(v.is_finite() && ok) {
                 return Err(format!(
@@ -276,6 +285,7 @@ pub fn simulate(
     };
     phys.integration_parameters = IntegrationParameters {
         dt: params.dt as f32,
+        num_solver_iterations: params.solver_iterations.max(1),
         ..IntegrationParameters::default()
     };
     // Dynamic parts are whole rigid objects.
@@ -300,7 +310,8 @@ pub fn simulate(
                 .position(*s.collider_local())
                 .friction(o.friction() as f32)
                 .restitution(0.0)
-                .mass((o.mass() * share) as f32);
+                // Mass properties made once per shape, not by rapier for every check.
+                .mass_properties(s.mass_properties((o.mass() * share) as f32));
             phys.insert_collider(c, Some(h));
         }
         handles.push((i, h));

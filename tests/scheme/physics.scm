@@ -48,7 +48,7 @@
 
 (test "physics parameters have the documented defaults"
   (map car (physics-parameters))
-  '(duration dt max-translation max-rotation time-until-sleep placement-gap neighbourhood contact-distance judge))
+  '(duration dt max-translation max-rotation time-until-sleep placement-gap neighbourhood contact-distance solver-iterations judge))
 (test "motions are judged by the largest seen unless told otherwise"
   (cadr (assoc 'judge (physics-parameters))) 'largest)
 (test "judged by where it ends, a cup on the floor after a fall has still moved"
@@ -58,6 +58,19 @@
       (set-physics-parameter! 'judge 'largest)
       r))
   #f)
+(test "the solver runs rapier's 4 iterations unless told otherwise"
+  (cadr (assoc 'solver-iterations (physics-parameters))) 4)
+(test-error "solver iterations are whole numbers" (set-physics-parameter! 'solver-iterations 2.5)
+  "'solver-iterations must be a whole number from 1 to 64; got 2.5")
+(test-error "and at least one" (set-physics-parameter! 'solver-iterations 0)
+  "solver-iterations is 0; it must be an integer from 1 to 64")
+(test "with one solver iteration a cup resting on the counter is still stable"
+  (begin
+    (set-physics-parameter! 'solver-iterations 1)
+    (let ((r (stable? k 'cup-1)))
+      (set-physics-parameter! 'solver-iterations 4)
+      r))
+  #t)
 (test-error "judge takes largest or final" (set-physics-parameter! 'judge 'median) "'judge is 'largest")
 (test "a looser contact distance finds the 2 mm gap"
   (begin
