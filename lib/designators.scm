@@ -54,26 +54,43 @@
 (define *max-samples* (box 500))
 (define *min-distance* (box 0.05))
 
-;; -> ((max-samples . 500) (min-distance . 0.05))
+;; How a location's candidates are checked: 'parallel (in Rust, `threads` at a time, the
+;; default) or 'relational (the miniKanren query designator->query shows). Both give the
+;; same solutions, candidates tried and rejection counts.
+(define *search* (box 'parallel))
+(define *threads* (box (%default-threads)))
+
+;; -> ((max-samples . 500) (min-distance . 0.05) (search . parallel) (threads . 2))
 (define (designator-parameters)
   (list (cons 'max-samples (unbox *max-samples*))
-        (cons 'min-distance (unbox *min-distance*))))
+        (cons 'min-distance (unbox *min-distance*))
+        (cons 'search (unbox *search*))
+        (cons 'threads (unbox *threads*))))
 
 (define (set-designator-parameter! key value)
+  (define (bad what)
+    (raise-error (string-append "set-designator-parameter!: " (symbol->string key) " must be "
+                                what ", got " (value->string value))))
   (cond
     ((equal? key 'max-samples)
      (if (and (integer? value) (> value 0))
          (begin (set-box! *max-samples* value) (if #f #f))
-         (raise-error (string-append "set-designator-parameter!: max-samples must be a positive integer, got "
-                                     (value->string value)))))
+         (bad "a positive integer")))
     ((equal? key 'min-distance)
      (if (and (number? value) (>= value 0))
          (begin (set-box! *min-distance* value) (if #f #f))
-         (raise-error (string-append "set-designator-parameter!: min-distance must be a number >= 0 (metres), got "
-                                     (value->string value)))))
+         (bad "a number >= 0 (metres)")))
+    ((equal? key 'search)
+     (if (member value '(parallel relational))
+         (begin (set-box! *search* value) (if #f #f))
+         (bad "parallel or relational")))
+    ((equal? key 'threads)
+     (if (and (integer? value) (> value 0) (<= value 256))
+         (begin (set-box! *threads* value) (if #f #f))
+         (bad "an integer from 1 to 256")))
     (else
      (raise-error (string-append "set-designator-parameter!: unknown parameter "
-                                 (value->string key) "; known: max-samples, min-distance")))))
+                                 (value->string key) "; known: max-samples, min-distance, search, threads")))))
 
 ;; ---------------------------------------------------------------------------
 ;; Failures: a kind (location-not-found, object-not-found, ...), the designator that
@@ -201,14 +218,19 @@
         (search-candidates! d w plan))))
 
 (define (search-candidates! d w plan)
-    (let ((answer (run 1 (p) (location-goal d w plan p))))
-      (if (null? answer)
-          (begin
-            (%designator-fail! d
-              (string-append "no pose in " (number->string (designator-tried d)) " samples: "
-                             (%designator-summary d)))
-            #f)
-          (begin (%designator-add-solution! d (car answer)) #t))))
+  (let ((found (if (equal? (unbox *search*) 'relational)
+                   (let ((answer (run 1 (p) (location-goal d w plan p))))
+                     (and (pair? answer)
+                          (begin (%designator-add-solution! d (car answer)) #t)))
+                   (%designator-search! d w (unbox *max-samples*) (unbox *min-distance*)
+                                        (unbox *threads*)))))
+    (if found
+        #t
+        (begin
+          (%designator-fail! d
+            (string-append "no pose in " (number->string (designator-tried d)) " samples: "
+                           (%designator-summary d)))
+          #f))))
 
 ;; The query of a location designator, as a goal over the fresh pose p.
 (define (location-goal d w plan p)
@@ -217,10 +239,28 @@
         (fresh (w2)
           (candidateo d p)
           (assert-poseo w placed p w2)
-          (conj-list (validator-goals d plan w2)))
+          (checked d (validator-goals d plan w2)))
         (fresh ()
           (candidateo d p)
-          (conj-list (validator-goals d plan w))))))
+          (checked d (validator-goals d plan w))))))
+
+;; The validators ((reason . goal) ...) in order, each run to its first answer before the
+;; next candidate is drawn: they are checks of a ground world, so nothing is lost, and
+;; the search draws candidates in order without interleaving's lookahead (the parallel
+;; search's order). A candidate turned down is counted under the first one that failed.
+(define (checked d vs)
+  (lambda (st)
+    (let loop ((vs vs) (st st))
+      (if (null? vs)
+          st
+          (let ((st2 (first-state (cdr (car vs)) st)))
+            (if st2
+                (loop (cdr vs) st2)
+                (begin (%designator-reject! d (car (car vs))) #f)))))))
+
+(define (first-state g st)
+  (let ((r (%mk-take 1 (lambda () (g st)))))
+    (if (pair? r) (car r) #f)))
 
 (define (conj-list gs)
   (if (null? gs)
@@ -256,16 +296,9 @@
                  ((< (pose-distance (car ss) pose) m) #t)
                  (else (loop (cdr ss))))))))
 
-;; A goal that counts its failures under `reason`.
-(define (tallied d reason g)
-  (lambda (st)
-    (let ((r (g st)))
-      (if (not r)
-          (begin (%designator-reject! d reason) #f)
-          r))))
-
+;; The validators as (reason . goal), in order.
 (define (validator-goals d plan w2)
-  (map (lambda (v) (tallied d (car v) (validator-goal (cdr v) plan w2)))
+  (map (lambda (v) (cons (car v) (validator-goal (cdr v) plan w2)))
        (plan-validators plan)))
 
 (define (check-goal ok?) (if ok? succeed fail))

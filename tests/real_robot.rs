@@ -395,3 +395,34 @@ fn the_benchmark_query_gives_scene_md_verdicts_at_its_fixed_poses() {
     assert_eq!(run.solutions().len(), 3);
     assert_eq!(run.solutions()[0], (x, y));
 }
+
+#[test]
+fn the_benchmark_query_answers_alike_on_any_thread_count() {
+    use spatula::bench::query::Query;
+    let Some(dir) = data_dir() else {
+        eprintln!("skipped: no real data");
+        return;
+    };
+    let q = Query::on_bench_scene(&dir).unwrap();
+    let answer = |seed: u64, threads: usize| -> Vec<_> {
+        q.run_on(seed, 6, 200, threads)
+            .unwrap()
+            .checked
+            .iter()
+            .map(|c| (c.at, c.verdict))
+            .collect()
+    };
+    for seed in [0, 3] {
+        let serial = answer(seed, 1);
+        // Rejections by every conjunct, so the order of reading verdicts matters.
+        let rejected = q.run_on(seed, 6, 200, 1).unwrap().rejected();
+        assert!(serial.len() > 6, "seed {seed}: {rejected:?}");
+        for threads in [2, 3, 8] {
+            assert_eq!(
+                answer(seed, threads),
+                serial,
+                "seed {seed}, {threads} threads"
+            );
+        }
+    }
+}

@@ -7,6 +7,7 @@ use std::time::{Duration, Instant};
 use anyhow::Result;
 
 use super::NumpyRng;
+use crate::designators::resolve::{batch_size, check_all, first_failure};
 use crate::physics::{Judge, StabilityParams};
 use crate::predicates::{self, ReachParams, VisibilityParams};
 use crate::render::Camera;
@@ -192,17 +193,78 @@ impl Query {
         })
     }
 
+    /// [`check`](Self::check) with the three conjuncts run side by side (on the current
+    /// rayon pool) and read left to right: the same verdict, and the time of each.
+    pub fn check_side_by_side(&self, x: f64, y: f64) -> Result<Checked> {
+        let w = self.place(x, y)?;
+        let timed = |f: &(dyn Fn() -> Result<bool> + Sync)| {
+            let t = Instant::now();
+            let r = f();
+            (r, t.elapsed())
+        };
+        let ((s, ts), ((v, tv), (r, tr))) = rayon::join(
+            || timed(&|| Ok(predicates::stable(&w, "cup", &self.stability)?)),
+            || {
+                rayon::join(
+                    || {
+                        timed(&|| {
+                            Ok(predicates::visible(
+                                &w,
+                                &self.camera,
+                                "milk",
+                                &self.visibility,
+                            )?)
+                        })
+                    },
+                    || timed(&|| Ok(predicates::reachable(&w, "pr2", "cup", None, &self.reach)?)),
+                )
+            },
+        );
+        let verdict = match first_failure(vec![s, v, r])? {
+            Some(0) => Verdict::Unstable,
+            Some(1) => Verdict::Hidden,
+            Some(_) => Verdict::Unreachable,
+            None => Verdict::Solution,
+        };
+        Ok(Checked {
+            at: (x, y),
+            verdict,
+            time: [ts, tv, tr],
+        })
+    }
+
     /// Candidates of `seed` in order until `n` solutions (or `limit` candidates).
     pub fn run(&self, seed: u64, n: usize, limit: usize) -> Result<Run> {
+        self.run_on(seed, n, limit, 1)
+    }
+
+    /// [`run`](Self::run) with candidates checked on `threads` threads, a batch at a
+    /// time and each candidate's conjuncts side by side; what was checked past the `n`-th
+    /// solution is dropped, so the answer is the serial one.
+    pub fn run_on(&self, seed: u64, n: usize, limit: usize, threads: usize) -> Result<Run> {
         let t = Instant::now();
         let mut checked = Vec::new();
         let mut found = 0;
-        for (x, y) in Candidates::new(seed).take(limit) {
-            let c = self.check(x, y)?;
-            found += usize::from(c.verdict == Verdict::Solution);
-            checked.push(c);
-            if found == n {
+        let mut candidates = Candidates::new(seed).take(limit);
+        'search: for k in 0.. {
+            let round: Vec<(f64, f64)> = candidates.by_ref().take(batch_size(threads, k)).collect();
+            if round.is_empty() {
                 break;
+            }
+            let check = |&(x, y): &(f64, f64)| {
+                if threads == 1 {
+                    self.check(x, y)
+                } else {
+                    self.check_side_by_side(x, y)
+                }
+            };
+            for c in check_all(threads, &round, check) {
+                let c = c?;
+                found += usize::from(c.verdict == Verdict::Solution);
+                checked.push(c);
+                if found == n {
+                    break 'search;
+                }
             }
         }
         Ok(Run {

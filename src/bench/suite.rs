@@ -346,63 +346,91 @@ fn expect(mismatches: &mut Vec<String>, what: &str, ok: bool) {
 
 fn query(report: &mut Report, o: &Options, q: &Query) -> Result<()> {
     report.section("the query of SCENE.md § 8: stable, then visible, then reachable");
+    let cores = crate::designators::resolve::default_threads();
     let seeds: u64 = if o.quick { 5 } else { 20 };
-    let mut totals = Vec::new();
-    let mut tried = Vec::new();
-    for seed in 0..seeds {
-        let r = q.run(seed, 1, 10_000)?;
-        if r.solutions().is_empty() {
-            bail!("seed {seed}: no solution in 10000 candidates");
-        }
-        totals.push(r.total);
-        tried.push(r.checked.len());
-    }
-    tried.sort_unstable();
-    report.target(
-        &format!("first solution, seeds 0..{}", seeds - 1),
-        Stat::of(&totals),
-        format!(
-            "candidates tried: median {}, max {}",
-            tried[tried.len() / 2],
-            tried.last().copied().unwrap_or(0)
-        ),
-        5e-3,
-    );
     let ten_seeds: u64 = if o.quick { 2 } else { 5 };
-    let mut totals = Vec::new();
-    let mut rejected = [0usize; 3];
-    let mut checked = 0;
-    let mut time = [Duration::ZERO; 3];
-    for seed in 0..ten_seeds {
-        let r = q.run(seed, 10, 10_000)?;
-        totals.push(r.total);
-        checked += r.checked.len();
-        for (a, b) in rejected.iter_mut().zip(r.rejected()) {
-            *a += b;
+    let mut medians = Vec::new();
+    for threads in [1, cores] {
+        if threads == 1 && cores == 1 {
+            continue;
         }
-        for (a, b) in time.iter_mut().zip(r.predicate_time()) {
-            *a += b;
+        let first = runs(q, seeds, 1, threads)?;
+        let ten = runs(q, ten_seeds, 10, threads)?;
+        if threads > 1 {
+            let serial = runs(q, ten_seeds, 10, 1)?;
+            for (seed, (a, b)) in serial.iter().zip(&ten).enumerate() {
+                let at = |r: &super::query::Run| -> Vec<_> {
+                    r.checked.iter().map(|c| (c.at, c.verdict)).collect()
+                };
+                if at(a) != at(b) {
+                    bail!("seed {seed}: {threads} threads checked other candidates or gave other verdicts than 1");
+                }
+            }
         }
+        let on = if threads == 1 {
+            "1 thread".to_string()
+        } else {
+            format!("{threads} threads")
+        };
+        let totals: Vec<Duration> = first.iter().map(|r| r.total).collect();
+        let mut tried: Vec<usize> = first.iter().map(|r| r.checked.len()).collect();
+        tried.sort_unstable();
+        let first_stat = Stat::of(&totals);
+        report.target(
+            &format!("first solution, seeds 0..{}, {on}", seeds - 1),
+            first_stat,
+            format!(
+                "candidates tried: median {}, max {}",
+                tried[tried.len() / 2],
+                tried.last().copied().unwrap_or(0)
+            ),
+            5e-3,
+        );
+        let totals: Vec<Duration> = ten.iter().map(|r| r.total).collect();
+        let mut rejected = [0usize; 3];
+        let mut time = [Duration::ZERO; 3];
+        for r in &ten {
+            for (a, b) in rejected.iter_mut().zip(r.rejected()) {
+                *a += b;
+            }
+            for (a, b) in time.iter_mut().zip(r.predicate_time()) {
+                *a += b;
+            }
+        }
+        let checked: usize = ten.iter().map(|r| r.checked.len()).sum();
+        let ten_stat = Stat::of(&totals);
+        report.target(
+            &format!("ten solutions, seeds 0..{}, {on}", ten_seeds - 1),
+            ten_stat,
+            format!(
+                "{checked} candidates; rejected by stable {}, visible {}, reachable {}",
+                rejected[0], rejected[1], rejected[2]
+            ),
+            5e-2,
+        );
+        report.row(
+            "... time in each predicate",
+            None,
+            format!(
+                "stable {}, visible {}, reachable {}",
+                human(time[0].as_secs_f64()),
+                human(time[1].as_secs_f64()),
+                human(time[2].as_secs_f64())
+            ),
+        );
+        medians.push((first_stat.median, ten_stat.median));
     }
-    report.target(
-        &format!("ten solutions, seeds 0..{}", ten_seeds - 1),
-        Stat::of(&totals),
-        format!(
-            "{checked} candidates; rejected by stable {}, visible {}, reachable {}",
-            rejected[0], rejected[1], rejected[2]
-        ),
-        5e-2,
-    );
-    report.row(
-        "... time in each predicate",
-        None,
-        format!(
-            "stable {}, visible {}, reachable {}",
-            human(time[0].as_secs_f64()),
-            human(time[1].as_secs_f64()),
-            human(time[2].as_secs_f64())
-        ),
-    );
+    if let [(f1, t1), (fn_, tn)] = medians[..] {
+        report.row(
+            &format!("speed-up on {cores} threads (same answers as 1)"),
+            None,
+            format!(
+                "first solution {:.2}×, ten solutions {:.2}×",
+                f1 / fn_,
+                t1 / tn
+            ),
+        );
+    }
     // Seed 0's first 40 candidates, every conjunct checked (SCENE.md § 12.7 compares these).
     let mut shares = [0usize; 3];
     let mut solutions = 0;
@@ -439,6 +467,19 @@ fn query(report: &mut Report, o: &Options, q: &Query) -> Result<()> {
         ),
     );
     Ok(())
+}
+
+/// The first `n` solutions of seeds `0..seeds` on `threads` threads.
+fn runs(q: &Query, seeds: u64, n: usize, threads: usize) -> Result<Vec<super::query::Run>> {
+    (0..seeds)
+        .map(|seed| {
+            let r = q.run_on(seed, n, 10_000, threads)?;
+            if r.solutions().len() < n {
+                bail!("seed {seed}: fewer than {n} solutions in 10000 candidates");
+            }
+            Ok(r)
+        })
+        .collect()
 }
 
 fn q_first(seed: u64) -> (f64, f64) {

@@ -1,11 +1,13 @@
 //! The solutions a designator and its `next-solution` successors share: found so far, in
 //! order, with the generator they came from and why candidates were turned down.
 
+use std::collections::VecDeque;
 use std::sync::{Mutex, MutexGuard};
 
 use super::description::Value;
+use super::location::LocationPlan;
 use crate::costmap::CostmapSampler;
-use crate::world::World;
+use crate::world::{Pose, World};
 
 /// A designator's chain of solutions (shared by `Arc` between the designators of one chain).
 #[derive(Debug, Default)]
@@ -21,6 +23,11 @@ pub struct ChainState {
     /// The candidate stream of a location: the costmap's sampler, continued across
     /// `next-solution` while the world stays the same.
     pub sampler: Option<CostmapSampler>,
+    /// The location plan of the last search, compiled against its world.
+    pub plan: Option<LocationPlan>,
+    /// Candidates drawn from the sampler but not used (a parallel search's batch past its
+    /// solution): drawn again, first, by the next search.
+    pub pending: VecDeque<Pose>,
     /// The candidates of an object designator, in world order, once listed.
     pub candidates: Option<Vec<Value>>,
     /// Solutions found, in order: solution `i` is designator `i`'s reference.
@@ -47,6 +54,31 @@ impl ChainState {
             Some((_, n)) => *n += 1,
             None => self.rejected.push((reason.to_string(), 1)),
         }
+    }
+
+    /// The next candidate (given back ones first), counted as tried.
+    pub fn draw(&mut self) -> Option<Pose> {
+        let p = match self.pending.pop_front() {
+            Some(p) => p,
+            None => self.sampler.as_mut()?.next()?,
+        };
+        self.tried += 1;
+        Some(p)
+    }
+
+    /// Gives back candidates drawn but not used, in order: they are no longer tried.
+    pub fn give_back(&mut self, poses: &[Pose]) {
+        for p in poses.iter().rev() {
+            self.pending.push_front(*p);
+        }
+        self.tried -= poses.len() as u64;
+    }
+
+    /// A new candidate stream.
+    pub fn set_sampler(&mut self, sampler: CostmapSampler, world: World) {
+        self.sampler = Some(sampler);
+        self.pending.clear();
+        self.world = Some(world);
     }
 
     /// Starts counting a new search.

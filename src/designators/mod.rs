@@ -6,15 +6,19 @@
 //! | [`description`] | `Designator`, `Kind`, `Value`: what a designator says, checked key by key |
 //! | [`location`] | a location designator compiled into costmap constraints and validators |
 //! | [`chain`] | the solutions a designator shares with its `next-solution` successors |
+//! | [`resolve`] | a location's search in Rust, candidates checked on all cores |
 //!
-//! Resolution itself runs in the relational layer (`lib/designators.scm`): a location's
-//! candidates come from its costmap as a miniKanren stream and its validators are the
-//! relations `stableo`, `visibleo`, `reachableo`, ... over a copy of the world with the
-//! object moved to the candidate, as the paper translates a designator into a query.
+//! A location resolves in one of two ways that give the same answers (a test holds them
+//! to it). The relational search (`lib/designators.scm`) is the paper's: candidates come
+//! from the costmap as a miniKanren stream and the validators are the relations
+//! `stableo`, `visibleo`, `reachableo`, ... over a copy of the world with the object moved
+//! to the candidate. The parallel search ([`resolve::Search`], the default) checks the
+//! same candidates with the same predicates, several at once.
 
 pub mod chain;
 pub mod description;
 pub mod location;
+pub mod resolve;
 
 pub use chain::{Chain, ChainState};
 pub use description::{Designator, Expect, Kind, Property, Value};

@@ -1,6 +1,6 @@
 //! Scheme module `spatula/designator-core`: designator values, their descriptions, the plans
-//! location designators compile into, and the chain state resolution keeps. The search
-//! itself is Scheme (`lib/designators.scm`), over the relations.
+//! location designators compile into, the chain state resolution keeps, and the parallel
+//! search (`%designator-search!`). The relational search is Scheme (`lib/designators.scm`).
 
 use std::sync::Arc;
 
@@ -8,11 +8,12 @@ use steel::rvals::{Custom, CustomType, IntoSteelVal, SteelVal};
 use steel::steel_vm::builtin::BuiltInModule;
 
 use super::convert::{
-    custom, error, fail, list, make_list, name, pose, pose_value, show, string, symbol, world,
-    SResult,
+    count, custom, error, fail, list, make_list, name, number, pose, pose_value, show, string,
+    symbol, world, SResult,
 };
 use super::costmap::costmap_value;
 use crate::costmap::{Costmap, CostmapError, CostmapOptions};
+use crate::designators::resolve::{Checks, Search};
 use crate::designators::{self, Designator, Kind, Validator, Value};
 use crate::world::World;
 
@@ -344,9 +345,9 @@ pub fn module() -> BuiltInModule {
                 .is_some_and(|old| old.similar(&w, 1e-6));
             if state.sampler.is_none() || !same {
                 let seed = super::state::current_state().lock().next_seed();
-                state.sampler = Some(map.sampler(seed));
-                state.world = Some(w.clone());
+                state.set_sampler(map.sampler(seed), w.clone());
             }
+            state.plan = Some(plan.clone());
         }
         let validators = plan
             .validators
@@ -363,15 +364,58 @@ pub fn module() -> BuiltInModule {
     });
     scheme_fn!(m, "%designator-draw!", "designator", |a| {
         let d = designator_arg("%designator-draw!", &a[0])?;
-        let mut state = d.chain().lock();
-        let next = state.sampler.as_mut().and_then(|s| s.next());
+        let next = d.chain().lock().draw();
         match next {
-            Some(p) => {
-                state.tried += 1;
-                Ok(pose_value(&p))
-            }
+            Some(p) => Ok(pose_value(&p)),
             None => Ok(SteelVal::BoolV(false)),
         }
+    });
+    scheme_fn!(
+        m,
+        "%designator-search!",
+        "designator world max-samples min-distance threads",
+        |a| {
+            const F: &str = "reference";
+            let d = designator_arg(F, &a[0])?;
+            let w = world(F, &a[1])?;
+            let max_samples = count(F, "max-samples", &a[2])?;
+            let min_distance = number(F, "min-distance", &a[3])?;
+            let threads = count(F, "threads", &a[4])? as usize;
+            let checks = {
+                let s = super::state::current_state();
+                let s = s.lock();
+                Checks {
+                    physics: s.physics,
+                    reach: s.reach,
+                    blocking_solutions: s.blocking_solutions,
+                    camera: s.camera,
+                    visibility: s.visibility,
+                }
+            };
+            let mut state = d.chain().lock();
+            let plan = state
+                .plan
+                .clone()
+                .ok_or_else(|| error(format!("{F}: {} has no location plan", d.description())))?;
+            let search = Search {
+                world: &w,
+                plan: &plan,
+                checks: &checks,
+                max_samples,
+                min_distance,
+                threads,
+            };
+            match search.next(&mut state) {
+                Ok(Some(p)) => Ok(pose_value(&p)),
+                Ok(None) => Ok(SteelVal::BoolV(false)),
+                Err(e) => Err(error(format!("{F}: {}: {e}", d.description()))),
+            }
+        }
+    );
+    scheme_fn!(m, "%default-threads", "", |_a| {
+        Ok(SteelVal::IntV(
+            designators::resolve::default_threads() as isize
+        ))
     });
     scheme_fn!(m, "%designator-reject!", "designator reason", |a| {
         let d = designator_arg("%designator-reject!", &a[0])?;

@@ -209,7 +209,7 @@ pub fn module() -> BuiltInModule {
     });
     scheme_fn!(m, "look-at", "world robot target [link]", |a| {
         const F: &str = "look-at";
-        let (w, r, art) = robot_arg(F, a)?;
+        let (w, r, _) = robot_arg(F, a)?;
         let target = match &a[2] {
             SteelVal::ListV(l) if l.len() == 3 => {
                 let v: Vec<f64> = l
@@ -220,30 +220,14 @@ pub fn module() -> BuiltInModule {
             }
             v => {
                 let n = name(F, "the target (an object or a point (x y z))", v)?;
-                let (lo, hi) = w.entity_aabb(w.resolve(&n).map_err(fail(F))?);
-                [0, 1, 2].map(|k| (lo[k] + hi[k]) / 2.0)
+                predicates::target_point(&w, &n).map_err(fail(F))?
             }
         };
         let link = match a.get(3) {
             Some(v) => name(F, "the camera link", v)?,
             None => crate::designators::camera_link(&w, &r).map_err(fail(F))?,
         };
-        let model = art.model();
-        let l = model.link(&link).map_err(fail(F))?;
-        let arm_joints: Vec<usize> = art.arms().iter().flat_map(|x| x.joints.clone()).collect();
-        let joints = crate::robot::aiming_joints(model, l, &arm_joints);
-        if joints.is_empty() {
-            return Err(error(format!(
-                "{F}: no joint of `{r}` outside its arms turns `{link}`"
-            )));
-        }
-        let base = *w.object(&r).map_err(fail(F))?.pose();
-        let (state, _) =
-            crate::robot::aim(model, art.state(), &base, l, &joints, target).map_err(fail(F))?;
-        world_value(
-            w.update_articulation(&r, |art| art.with_state(state))
-                .map_err(fail(F))?,
-        )
+        world_value(predicates::look_at(&w, &r, target, &link).map_err(fail(F))?)
     });
     scheme_fn!(m, "link-pose", "world robot link", |a| {
         const F: &str = "link-pose";

@@ -71,9 +71,10 @@
   (>= (xy-distance p1 p2) (cdr (assq 'min-distance (designator-parameters)))) #t)
 (test "the first designator keeps its solution" (equal? (reference fig7) p1) #t)
 
-;; A crate where the second solution is, then the third searched in that world.
+;; A flat crate (low enough to hide nothing of the mix) where the second solution is, then
+;; the third searched in that world.
 (define crated (assert-object k 'box 'crate p2 'static #t
-                 'shapes (list (shape-at (box-shape 0.3 0.3 0.1) (make-pose 0 0 0.05)))))
+                 'shapes (list (shape-at (box-shape 0.3 0.3 0.02) (make-pose 0 0 0.01)))))
 (define fig7-3 (next-solution fig7-2 crated))
 (define p-crated (reference fig7-3))
 (test "a new search in a changed world samples that world's costmap"
@@ -132,6 +133,45 @@
 (test-error "unknown parameters are named" (set-designator-parameter! 'samples 3) "known: max-samples")
 (test-error "an unknown object is an error naming it"
   (reference (a location ((on counter) (for mug-9))) k) "no object `mug-9`")
+;; ---------------------------------------------------------------------------
+;; The parallel search (the default) and the relational one give the same answers:
+;; solutions, candidates tried and rejection counts, whatever the thread count.
+(define (search-with mode threads make)
+  (set-designator-parameter! 'search mode)
+  (set-designator-parameter! 'threads threads)
+  (set-seed! 11)
+  (let* ((d (make)) (s (designator-solutions d 8)))
+    (list s (designator-tried d) (designator-rejections d))))
+(define (same-answers? make)
+  (let ((r (search-with 'relational 1 make)))
+    (and (equal? r (search-with 'parallel 1 make))
+         (equal? r (search-with 'parallel 2 make))
+         (equal? r (search-with 'parallel 5 make))
+         r)))
+(define base-spot (lambda () (a location ((to reach) (obj cup-1)))))
+(define base-answers (same-answers? base-spot))
+(test "a robot base spot: the same eight solutions on 1, 2 and 5 threads and relationally"
+  (and base-answers (length (car base-answers))) 8)
+(test "... with candidates turned down, counted alike"
+  (and base-answers (> (cadr (assoc "in collision" (caddr base-answers))) 0)) #t)
+(define (many-checks) (a location ((on counter) (for cup-1) (near mondamin) (visible mondamin)
+                                    (not-occluding mondamin) (in-reach cup-1))))
+(test "five checks per candidate: the same answers"
+  (and (same-answers? many-checks) #t) #t)
+(set-designator-parameter! 'max-samples 40)
+(test "a search that gives up: the same tally on any thread count"
+  (and (same-answers? (lambda () (a location ((on counter) (for cup-1) (in-reach bowl-1)))))
+       #t) #t)
+(set-designator-parameter! 'max-samples 500)
+(set-designator-parameter! 'search 'parallel)
+(set-designator-parameter! 'threads 2)
+(test-error "search takes parallel or relational" (set-designator-parameter! 'search 'fast)
+  "search must be parallel or relational, got fast")
+(test-error "threads are counted" (set-designator-parameter! 'threads 0)
+  "threads must be an integer from 1 to 256, got 0")
+(test "the parameters list search and threads"
+  (map car (designator-parameters)) '(max-samples min-distance search threads))
+
 (test-error "not-occluding is about what is placed"
   (reference (a location ((on counter) (not-occluding mondamin))) k) "add (for name)")
 (test-error "a location needs a support or a purpose"

@@ -1,0 +1,287 @@
+//! A location designator's search in Rust, on all cores: candidates drawn in order from the
+//! chain's sampler, each checked by the plan's validators left to right (the first that
+//! fails is counted), a batch of candidates at a time on a thread pool.
+//!
+//! The answer is the serial search's whatever the thread count: a candidate's verdict
+//! depends on nothing but the world and the candidate, and verdicts are read in draw
+//! order, so the first solution is the first candidate in order that passes. Candidates a
+//! batch drew past the solution go back to the chain, to be drawn first by the next
+//! search, so `tried`, the rejection counts and the following solutions are the serial
+//! ones too. The relational search in `lib/designators.scm` answers the same.
+
+use std::collections::HashMap;
+use std::sync::{Arc, Mutex, OnceLock};
+
+use rayon::prelude::*;
+
+use super::description::Value;
+use super::location::{LocationPlan, Validator};
+use super::ChainState;
+use crate::physics::StabilityParams;
+use crate::predicates::{self, BlockingParams, PredicateError, ReachParams, VisibilityParams};
+use crate::render::{Camera, Intrinsics};
+use crate::world::{Pose, World};
+
+/// The parameters the validators check with (a session's, in Scheme).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Checks {
+    /// `stable`, and contact for `collision-free` and `blocking`.
+    pub physics: StabilityParams,
+    /// `reachable` and `blocking`.
+    pub reach: ReachParams,
+    /// IK solutions per arm and grasp that `blocking` checks.
+    pub blocking_solutions: usize,
+    /// The robot camera's intrinsics.
+    pub camera: Intrinsics,
+    /// `visible` and `occluders`.
+    pub visibility: VisibilityParams,
+}
+
+impl Default for Checks {
+    fn default() -> Self {
+        Checks {
+            physics: StabilityParams::default(),
+            reach: ReachParams::default(),
+            blocking_solutions: BlockingParams::default().solutions,
+            camera: Intrinsics::default(),
+            visibility: VisibilityParams::default(),
+        }
+    }
+}
+
+/// One search for a location designator's next solution.
+#[derive(Clone, Debug)]
+pub struct Search<'a> {
+    /// The world candidates are checked in (the placed object is moved in a copy).
+    pub world: &'a World,
+    /// The designator compiled against that world.
+    pub plan: &'a LocationPlan,
+    /// The validators' parameters.
+    pub checks: &'a Checks,
+    /// Candidates drawn per search at most (`max-samples`).
+    pub max_samples: u64,
+    /// A candidate this close to an earlier solution is turned down, metres.
+    pub min_distance: f64,
+    /// Threads checking candidates (1: on the calling thread).
+    pub threads: usize,
+}
+
+/// The reason a candidate near an earlier solution is turned down with.
+pub const NEAR_EARLIER: &str = "near an earlier solution";
+
+impl Search<'_> {
+    /// The index of the first validator that turns `pose` down, or `None` when it passes.
+    pub fn verdict(&self, pose: &Pose) -> Result<Option<usize>, PredicateError> {
+        let w = self.world_at(pose)?;
+        for (k, v) in self.plan.validators.iter().enumerate() {
+            if !self.passes(&w, v)? {
+                return Ok(Some(k));
+            }
+        }
+        Ok(None)
+    }
+
+    /// [`verdict`](Self::verdict) with every validator run at once (on the current rayon
+    /// pool); read in order, so a validator's error counts only where the serial check
+    /// would have reached it.
+    pub fn verdict_side_by_side(&self, pose: &Pose) -> Result<Option<usize>, PredicateError> {
+        let w = self.world_at(pose)?;
+        let results: Vec<_> = self
+            .plan
+            .validators
+            .par_iter()
+            .map(|v| self.passes(&w, v))
+            .collect();
+        first_failure(results)
+    }
+
+    fn world_at(&self, pose: &Pose) -> Result<World, PredicateError> {
+        Ok(match &self.plan.placed {
+            Some(o) => self.world.move_object(o, *pose)?,
+            None => self.world.clone(),
+        })
+    }
+
+    fn robot(&self) -> Result<&str, PredicateError> {
+        self.plan.robot.as_deref().ok_or_else(|| {
+            PredicateError::BadParameter("the designator's checks need a robot".into())
+        })
+    }
+
+    fn placed(&self) -> Result<&str, PredicateError> {
+        self.plan.placed.as_deref().ok_or_else(|| {
+            PredicateError::BadParameter("the designator's checks need an object placed".into())
+        })
+    }
+
+    fn camera(&self, w: &World) -> Result<Camera, PredicateError> {
+        let link = self.plan.camera_link.as_deref().ok_or_else(|| {
+            PredicateError::BadParameter("the designator's checks need a robot camera".into())
+        })?;
+        predicates::link_camera(w, self.robot()?, link, self.checks.camera)
+    }
+
+    fn passes(&self, w: &World, v: &Validator) -> Result<bool, PredicateError> {
+        let c = self.checks;
+        Ok(match v {
+            Validator::Stable(o) => predicates::stable(w, o, &c.physics)?,
+            Validator::Reachable(o) => predicates::reachable(w, self.robot()?, o, None, &c.reach)?,
+            Validator::Visible(o) => predicates::visible(w, &self.camera(w)?, o, &c.visibility)?,
+            Validator::Seen(o) => {
+                let link = self.plan.camera_link.as_deref().unwrap_or_default();
+                let target = predicates::target_point(w, o)?;
+                let turned = predicates::look_at(w, self.robot()?, target, link)?;
+                predicates::visible(&turned, &self.camera(&turned)?, o, &c.visibility)?
+            }
+            Validator::NotOccluding(o) => {
+                let placed = self.placed()?;
+                !predicates::occluders(w, &self.camera(w)?, o, &c.visibility)?
+                    .iter()
+                    .any(|x| x == placed)
+            }
+            Validator::NotBlocking(o) => {
+                let params = BlockingParams {
+                    reach: c.reach,
+                    solutions: c.blocking_solutions,
+                    contact: c.physics.contact,
+                };
+                let placed = self.placed()?;
+                !predicates::blocking(w, self.robot()?, o, &params)?
+                    .iter()
+                    .any(|x| x == placed)
+            }
+            Validator::CollisionFree(allowed) => {
+                predicates::contacts(w, self.placed()?, &c.physics.contact)?
+                    .iter()
+                    .all(|x| allowed.contains(x))
+            }
+        })
+    }
+
+    fn near_earlier(&self, pose: &Pose, solutions: &[Value]) -> bool {
+        self.min_distance > 0.0
+            && solutions.iter().any(|s| match s {
+                Value::Pose(p) => p.distance(pose) < self.min_distance,
+                _ => false,
+            })
+    }
+
+    /// Finds the chain's next solution from its candidate stream, recording it, the
+    /// candidates tried and why the others were turned down in `state` exactly as the
+    /// serial search does; `None` when `max_samples` candidates (or the stream) ran out.
+    /// An error of a validator (an unknown object) is the error of the first candidate,
+    /// in order, that met it.
+    pub fn next(&self, state: &mut ChainState) -> Result<Option<Pose>, PredicateError> {
+        let threads = self.threads.max(1);
+        let mut round = 0;
+        loop {
+            let room = self.max_samples.saturating_sub(state.tried) as usize;
+            let batch = batch_size(threads, round).min(room);
+            let drawn: Vec<Pose> = (0..batch).map_while(|_| state.draw()).collect();
+            round += 1;
+            if drawn.is_empty() {
+                return Ok(None);
+            }
+            // The pose the relational search checks: the sample as Scheme reads it back.
+            let poses: Vec<Pose> = drawn.iter().map(as_read_back).collect();
+            let known = state.solutions.clone();
+            let check = |p: &Pose| -> Result<Option<usize>, PredicateError> {
+                if self.near_earlier(p, &known) {
+                    return Ok(None); // Turned down below without a check.
+                }
+                if threads == 1 {
+                    self.verdict(p)
+                } else {
+                    self.verdict_side_by_side(p)
+                }
+            };
+            let verdicts = check_all(threads, &poses, check);
+            for (k, (p, v)) in poses.iter().zip(verdicts).enumerate() {
+                if self.near_earlier(p, &state.solutions) {
+                    state.reject(NEAR_EARLIER);
+                    continue;
+                }
+                match v {
+                    Err(e) => {
+                        state.give_back(&drawn[k + 1..]);
+                        return Err(e);
+                    }
+                    Ok(Some(failed)) => state.reject(&self.plan.validators[failed].reason()),
+                    Ok(None) => {
+                        state.give_back(&drawn[k + 1..]);
+                        state.solutions.push(Value::Pose(*p));
+                        return Ok(Some(*p));
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// The index of the first check that failed, reading results in order: an error is
+/// returned only where no earlier check failed.
+pub fn first_failure<E>(results: Vec<Result<bool, E>>) -> Result<Option<usize>, E> {
+    for (k, r) in results.into_iter().enumerate() {
+        if !r? {
+            return Ok(Some(k));
+        }
+    }
+    Ok(None)
+}
+
+/// `p` written as a Scheme pose and read back (the quaternion normalised again), as the
+/// relational search sees a sample.
+fn as_read_back(p: &Pose) -> Pose {
+    Pose::try_new(p.xyz(), p.quaternion()).unwrap_or(*p)
+}
+
+/// Candidates checked in round `round` (0, 1, ...) of a search on `threads` threads: one,
+/// then twice as many each round up to two per thread. A first candidate that passes
+/// costs no more than on one thread (its checks run side by side), and later rounds keep
+/// every thread busy when verdicts differ in cost while little is checked past a solution.
+pub fn batch_size(threads: usize, round: usize) -> usize {
+    if threads <= 1 {
+        1
+    } else {
+        (1usize << round.min(16)).min(2 * threads)
+    }
+}
+
+/// `check` of every item, in order, on `threads` threads (1: on this thread).
+pub fn check_all<T: Sync, V: Send>(
+    threads: usize,
+    items: &[T],
+    check: impl Fn(&T) -> V + Sync + Send,
+) -> Vec<V> {
+    if threads <= 1 {
+        items.iter().map(check).collect()
+    } else {
+        pool(threads).install(|| items.par_iter().map(&check).collect())
+    }
+}
+
+/// A pool of `n` threads, made once per size and kept.
+pub fn pool(n: usize) -> Arc<rayon::ThreadPool> {
+    static POOLS: OnceLock<Mutex<HashMap<usize, Arc<rayon::ThreadPool>>>> = OnceLock::new();
+    let mut pools = POOLS
+        .get_or_init(Default::default)
+        .lock()
+        .unwrap_or_else(|p| p.into_inner());
+    pools
+        .entry(n)
+        .or_insert_with(|| {
+            Arc::new(
+                rayon::ThreadPoolBuilder::new()
+                    .num_threads(n)
+                    .thread_name(|i| format!("spatula-check-{i}"))
+                    .build()
+                    .expect("a thread pool"),
+            )
+        })
+        .clone()
+}
+
+/// The number of threads a search uses by default: one per core.
+pub fn default_threads() -> usize {
+    std::thread::available_parallelism().map_or(1, |n| n.get())
+}
