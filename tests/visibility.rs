@@ -259,3 +259,44 @@ fn an_object_at_the_image_edge_is_judged_where_it_is() {
             .visible
     );
 }
+
+#[test]
+fn casting_against_the_leaves_in_view_is_casting_against_the_whole_scene() {
+    use spatula::render::{leaves_in_view, render_pixels, render_pixels_among, RenderScene};
+    let w = kitchen_world();
+    let pr2 = w.object("pr2").unwrap();
+    let art = pr2.articulation().unwrap();
+    let link = art.model().link("wide_stereo_optical_frame").unwrap();
+    let head = Camera::new(pr2.link_pose(link).unwrap(), Intrinsics::default()).unwrap();
+    // From the robot's head (its own links around the camera straddle the camera plane)
+    // and from a camera across the kitchen.
+    let across = Camera::new(Pose::identity(), Intrinsics::default())
+        .unwrap()
+        .looking_at([1.3, 0.5, 0.9]);
+    let scene = RenderScene::of(&w);
+    for cam in [head, across] {
+        let (wd, ht) = (cam.intrinsics.width, cam.intrinsics.height);
+        // A window of the image, and depth limits that cut through the scene.
+        let rect = (wd / 4, ht / 4, 3 * wd / 4, 3 * ht / 4);
+        let pixels: Vec<u32> = (rect.1..rect.3)
+            .flat_map(|v| (rect.0..rect.2).map(move |u| v * wd + u))
+            .collect();
+        for until in [1.2, 2.5, cam.intrinsics.far] {
+            let limits = vec![until; pixels.len()];
+            let whole = render_pixels(&scene, &cam, &pixels, Some(&limits), &[]);
+            let leaves = leaves_in_view(&scene, &cam, rect, until, &[]);
+            assert!(leaves.len() < scene.parts.len());
+            let among = render_pixels_among(&scene, &cam, &pixels, &limits, &leaves);
+            let hits = whole.iter().filter(|h| h.is_some()).count();
+            assert!(hits > pixels.len() / 10, "{hits} hits");
+            for (k, (a, b)) in whole.iter().zip(&among).enumerate() {
+                assert_eq!(
+                    a.map(|h| (h.part, h.depth)),
+                    b.map(|h| (h.part, h.depth)),
+                    "pixel {}, until {until}",
+                    pixels[k]
+                );
+            }
+        }
+    }
+}

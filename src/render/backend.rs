@@ -8,7 +8,7 @@ use super::camera::Camera;
 use super::gpu::{GpuRenderer, GpuRequest};
 use super::image::IdImage;
 use super::raster::rasterize;
-use super::raycast::{render_pixels, render_rect};
+use super::raycast::{leaves_in_view, render_pixels_among, render_rect};
 use super::scene::RenderScene;
 use super::RenderError;
 use crate::world::{Entity, World};
@@ -147,14 +147,15 @@ pub fn three_renders(
         Some(rect) => rasterize(&scene, &aimed, &parts, rect).count(&parts),
         None => 0,
     };
-    let alone = camera
-        .screen_box(bounds)
-        .map(|rect| rasterize(&scene, camera, &parts, rect));
-    let mask: Vec<u32> = match &alone {
-        Some(img) => (0..img.ids.len() as u32)
+    let rect = camera.screen_box(bounds);
+    let alone = rect.map(|rect| rasterize(&scene, camera, &parts, rect));
+    // The object's pixels, row-major; nothing outside its screen box is drawn.
+    let mask: Vec<u32> = match (&alone, rect) {
+        (Some(img), Some((u0, v0, u1, v1))) => (v0..v1)
+            .flat_map(|v| (u0..u1).map(move |u| v * img.width + u))
             .filter(|&i| img.ids[i as usize] > 0)
             .collect(),
-        None => Vec::new(),
+        _ => Vec::new(),
     };
     // Only what lies in front of the object matters: look no farther than just past it,
     // and not at the object itself (rasterized above).
@@ -168,7 +169,15 @@ pub fn three_renders(
             .collect(),
         None => Vec::new(),
     };
-    let seen = render_pixels(&scene, camera, &mask, Some(&until), &parts)
+    // Only leaves whose boxes cover the object's screen box in front of it can cover it.
+    let in_view = match rect {
+        Some(rect) => {
+            let deepest = until.iter().copied().fold(0.0, f64::max);
+            leaves_in_view(&scene, camera, rect, deepest, &parts)
+        }
+        None => Vec::new(),
+    };
+    let seen = render_pixels_among(&scene, camera, &mask, &until, &in_view)
         .into_iter()
         .zip(&mask)
         .map(|(h, &i)| {

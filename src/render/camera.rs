@@ -156,7 +156,59 @@ impl Camera {
     /// The pixel rectangle `[u0, u1) x [v0, v1)` covering the bounds `(lo, hi)`, or `None`
     /// when they are off screen, behind the camera or beyond the far plane. Boxes that
     /// straddle the camera plane cover the whole image.
-    pub fn screen_box(&self, (lo, hi): ([f64; 3], [f64; 3])) -> Option<(u32, u32, u32, u32)> {
+    pub fn screen_box(&self, bounds: ([f64; 3], [f64; 3])) -> Option<(u32, u32, u32, u32)> {
+        self.screen_box_and_depth(bounds).map(|(r, _)| r)
+    }
+
+    /// Whether anything inside the bounds `(lo, hi)` can show at a pixel of `rect` at a
+    /// depth from `near` to `far`: false only when the box lies wholly outside one of the
+    /// planes of that frustum (so no ray through the rectangle meets it in that range).
+    pub fn box_may_show_in(
+        &self,
+        (lo, hi): ([f64; 3], [f64; 3]),
+        rect: (u32, u32, u32, u32),
+        (near, far): (f64, f64),
+    ) -> bool {
+        let f = self.intrinsics.focal();
+        let (cx, cy) = (
+            self.intrinsics.width as f64 / 2.0,
+            self.intrinsics.height as f64 / 2.0,
+        );
+        let slope = |p: u32, c: f64| (p as f64 - c) / f;
+        let (a0, a1) = (slope(rect.0, cx), slope(rect.2, cx));
+        let (b0, b1) = (slope(rect.1, cy), slope(rect.3, cy));
+        let iso = self.pose.isometry();
+        let corners = (0..8).map(|k| {
+            iso.inverse_transform_point(&Point3::new(
+                if k & 1 == 0 { lo[0] } else { hi[0] },
+                if k & 2 == 0 { lo[1] } else { hi[1] },
+                if k & 4 == 0 { lo[2] } else { hi[2] },
+            ))
+        });
+        // For each half-space of the frustum, does some corner lie inside it?
+        let mut inside = [false; 6];
+        for c in corners {
+            let tests = [
+                c.z >= near,
+                c.z <= far,
+                c.x - a0 * c.z >= 0.0,
+                c.x - a1 * c.z <= 0.0,
+                c.y - b0 * c.z >= 0.0,
+                c.y - b1 * c.z <= 0.0,
+            ];
+            for (i, t) in inside.iter_mut().zip(tests) {
+                *i |= t;
+            }
+        }
+        inside.iter().all(|&i| i)
+    }
+
+    /// [`screen_box`](Self::screen_box) and the least depth of the bounds along the
+    /// optical axis (0 for bounds that straddle the camera plane).
+    pub fn screen_box_and_depth(
+        &self,
+        (lo, hi): ([f64; 3], [f64; 3]),
+    ) -> Option<((u32, u32, u32, u32), f64)> {
         let (w, h) = (self.intrinsics.width as f64, self.intrinsics.height as f64);
         let mut umin = f64::INFINITY;
         let mut umax = f64::NEG_INFINITY;
@@ -183,7 +235,7 @@ impl Camera {
             return None;
         }
         if in_front < 8 {
-            return Some((0, 0, self.intrinsics.width, self.intrinsics.height));
+            return Some(((0, 0, self.intrinsics.width, self.intrinsics.height), 0.0));
         }
         let clamp = |x: f64, m: f64| x.clamp(0.0, m) as u32;
         let (u0, u1) = (clamp(umin.floor(), w), clamp(umax.ceil(), w));
@@ -191,7 +243,7 @@ impl Camera {
         if u0 >= u1 || v0 >= v1 {
             return None;
         }
-        Some((u0, v0, u1, v1))
+        Some(((u0, v0, u1, v1), nearest))
     }
 }
 

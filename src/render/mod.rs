@@ -23,6 +23,9 @@ pub use image::IdImage;
 pub(crate) use picture::legend_strip;
 pub use picture::{depth_png, ids_png, point_cloud_ply, scene_png, write_png};
 pub use raster::rasterize;
-pub use raycast::{cast_pixel, cast_pixel_until, render_pixels, render_rect, Hit};
+pub use raycast::{
+    cast_pixel, cast_pixel_until, leaves_in_view, render_pixels, render_pixels_among, render_rect,
+    Hit,
+};
 pub(crate) use scene::tessellate;
 pub use scene::{palette_color, RenderPart, RenderScene};

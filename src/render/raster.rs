@@ -22,6 +22,7 @@ pub fn rasterize(
 ) -> IdImage {
     let i = &camera.intrinsics;
     let mut img = IdImage::empty(i.width, i.height);
+    let focal = i.focal();
     let to_cam = camera.pose.isometry().inverse();
     for &p in parts {
         let part = &scene.parts[p];
@@ -61,8 +62,9 @@ pub fn rasterize(
                         continue;
                     }
                 }
-                for clipped in clip_near(tri, i.near) {
-                    fill(&mut img, camera, clipped, p as u32 + 1, rect);
+                let (clipped, n) = clip_near(tri, i.near);
+                for t in &clipped[..n] {
+                    fill(&mut img, camera, focal, *t, p as u32 + 1, rect);
                 }
             }
         }
@@ -89,32 +91,37 @@ fn faces_away(t: &[CamPoint; 3], c: [f64; 3]) -> bool {
     dot(n, t[0]) > 0.0
 }
 
-/// The parts of a triangle in front of the near plane, as triangles.
-fn clip_near(tri: [CamPoint; 3], near: f64) -> Vec<[CamPoint; 3]> {
-    let inside: Vec<bool> = tri.iter().map(|p| p[2] >= near).collect();
+/// The parts of a triangle in front of the near plane: up to two triangles (the first
+/// `n` of the array), without allocating.
+fn clip_near(tri: [CamPoint; 3], near: f64) -> ([[CamPoint; 3]; 2], usize) {
+    let inside = tri.map(|p| p[2] >= near);
     let n = inside.iter().filter(|&&b| b).count();
     if n == 3 {
-        return vec![tri];
+        return ([tri, tri], 1);
     }
     if n == 0 {
-        return Vec::new();
+        return ([tri, tri], 0);
     }
-    // Sutherland–Hodgman against z = near.
-    let mut poly: Vec<CamPoint> = Vec::with_capacity(4);
+    // Sutherland–Hodgman against z = near: a triangle (one vertex inside) or a quad (two).
+    let mut poly = [[0.0; 3]; 4];
+    let mut len = 0;
     for k in 0..3 {
         let (a, b) = (tri[k], tri[(k + 1) % 3]);
         let (ia, ib) = (inside[k], inside[(k + 1) % 3]);
         if ia {
-            poly.push(a);
+            poly[len] = a;
+            len += 1;
         }
         if ia != ib {
             let t = (near - a[2]) / (b[2] - a[2]);
-            poly.push([a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), near]);
+            poly[len] = [a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), near];
+            len += 1;
         }
     }
-    (1..poly.len() - 1)
-        .map(|k| [poly[0], poly[k], poly[k + 1]])
-        .collect()
+    (
+        [[poly[0], poly[1], poly[2]], [poly[0], poly[2], poly[3]]],
+        len - 2,
+    )
 }
 
 /// Fills the pixels whose centres the triangle covers, keeping the nearest depth. Each
@@ -122,12 +129,12 @@ fn clip_near(tri: [CamPoint; 3], near: f64) -> Vec<[CamPoint; 3]> {
 fn fill(
     img: &mut IdImage,
     camera: &Camera,
+    f: f64,
     tri: [CamPoint; 3],
     id: u32,
     rect: (u32, u32, u32, u32),
 ) {
     let i = &camera.intrinsics;
-    let f = i.focal();
     let (cx, cy) = (i.width as f64 / 2.0, i.height as f64 / 2.0);
     let s: [(f64, f64, f64); 3] =
         tri.map(|p| (cx + f * p[0] / p[2], cy + f * p[1] / p[2], 1.0 / p[2]));

@@ -44,7 +44,10 @@ pub struct RenderScene {
     pub parts: Vec<RenderPart>,
     /// For each BVH leaf: (part, shape within the part).
     pub(crate) leaves: Vec<(usize, usize)>,
-    pub(crate) bvh: Bvh,
+    /// Over the leaves, built when a whole-scene ray cast first needs it (a visibility
+    /// check casts only against the leaves in its view and never does).
+    bvh: OnceLock<Bvh>,
+    boxes: Vec<Aabb>,
 }
 
 /// A colour for an object without one: a fixed palette indexed by a hash of its type.
@@ -94,8 +97,18 @@ impl RenderScene {
                 boxes.push(*b);
             }
         }
-        let bvh = Bvh::from_leaves(BvhBuildStrategy::Binned, &boxes);
-        RenderScene { parts, leaves, bvh }
+        RenderScene {
+            parts,
+            leaves,
+            bvh: OnceLock::new(),
+            boxes,
+        }
+    }
+
+    /// The BVH over the leaves (built on first use).
+    pub(crate) fn bvh(&self) -> &Bvh {
+        self.bvh
+            .get_or_init(|| Bvh::from_leaves(BvhBuildStrategy::Binned, &self.boxes))
     }
 }
 
