@@ -25,7 +25,7 @@ pub use picture::{depth_png, ids_png, point_cloud_ply, scene_png, write_png};
 pub use raster::rasterize;
 pub use raycast::{
     cast_pixel, cast_pixel_until, leaves_in_view, render_pixels, render_pixels_among, render_rect,
-    Hit,
+    Hit, LeafInView,
 };
 pub(crate) use scene::tessellate;
 pub use scene::{palette_color, RenderPart, RenderScene};

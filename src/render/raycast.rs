@@ -134,7 +134,7 @@ impl PixelRay {
         true
     }
 
-    fn into_hit(&self, part: usize, t: f32, shade: f32) -> Hit {
+    fn hit_at(&self, part: usize, t: f32, shade: f32) -> Hit {
         Hit {
             part,
             depth: ((self.start + t as f64) * self.cos) as f32,
@@ -189,8 +189,12 @@ pub fn cast_pixel_until(
             }
         }
     }
-    best.map(|(part, t, shade)| r.into_hit(part, t, shade))
+    best.map(|(part, t, shade)| r.hit_at(part, t, shade))
 }
+
+/// A leaf of a render scene's BVH (a part's shape) and the pixel rectangle
+/// `(u0, v0, u1, v1)` its box covers.
+pub type LeafInView = (usize, (u32, u32, u32, u32));
 
 /// The scene's leaves (shapes) that can show in `rect` nearer than depth `until`, each
 /// with the pixel rectangle (within `rect`) that its bounding box covers; the parts in
@@ -202,7 +206,7 @@ pub fn leaves_in_view(
     rect: (u32, u32, u32, u32),
     until: f64,
     skip: &[usize],
-) -> Vec<(usize, (u32, u32, u32, u32))> {
+) -> Vec<LeafInView> {
     let (u0, v0, u1, v1) = rect;
     let depths = (camera.intrinsics.near, until.min(camera.intrinsics.far));
     scene
@@ -236,7 +240,7 @@ pub fn render_pixels_among(
     camera: &Camera,
     pixels: &[u32],
     until: &[f64],
-    leaves: &[(usize, (u32, u32, u32, u32))],
+    leaves: &[LeafInView],
 ) -> Vec<Option<Hit>> {
     let w = camera.intrinsics.width;
     pixels
@@ -268,7 +272,7 @@ pub fn render_pixels_among(
                 }
             }
             let r = ray.flatten()?;
-            best.map(|(part, t, shade)| r.into_hit(part, t, shade))
+            best.map(|(part, t, shade)| r.hit_at(part, t, shade))
         })
         .collect()
 }
