@@ -105,3 +105,84 @@ pub fn bench_camera(w: &World) -> Result<Camera> {
         },
     )?)
 }
+
+/// The supports clutter is put on: the kitchen island, the table and the sink counter.
+pub const CLUTTER_SUPPORTS: [&str; 3] = ["kitchen_island_surface", "table_area_main", "sink_area"];
+
+/// `w` with cylinders (3 cm radius, 10 cm tall, 0.1 kg) standing on [`CLUTTER_SUPPORTS`]
+/// until it holds `n` objects besides the kitchen and the robot, each touching its support
+/// alone, at least 9 cm apart and away from the query: none on the counter between y = 0.15 and 1.25 (the candidates'
+/// region and the camera's line of sight to the milk, with a margin). The objects the
+/// query does not touch, for the scaling benchmark; the same `seed` gives the same world.
+pub fn cluttered(w: &World, n: usize, seed: u64) -> Result<World> {
+    use crate::costmap::{PoseOnOptions, PoseOnSampler};
+    use crate::world::{Geometry, Shape};
+    let movable = |w: &World| w.objects().filter(|o| o.articulation().is_none()).count();
+    let shape = Shape::new(Geometry::Cylinder {
+        radius: 0.03,
+        height: 0.10,
+    })?;
+    let options = ObjectOptions {
+        mass: Some(0.1),
+        shapes: Some(vec![shape]),
+        ..Default::default()
+    };
+    // One sampler per support, for a template of the clutter's shape.
+    let template = w.assert_object(
+        "bottle",
+        "clutter-template",
+        Pose::from_xyz(0.0, 0.0, 9.0),
+        &options,
+    )?;
+    let mut samplers = CLUTTER_SUPPORTS
+        .iter()
+        .enumerate()
+        .map(|(k, s)| {
+            let o = PoseOnOptions {
+                seed: seed.wrapping_mul(31).wrapping_add(k as u64),
+                ..PoseOnOptions::default()
+            };
+            Ok(PoseOnSampler::new(&template, s, "clutter-template", o)?)
+        })
+        .collect::<Result<Vec<_>>>()?;
+    let mut taken: Vec<[f64; 2]> = w
+        .objects()
+        .filter(|o| o.articulation().is_none())
+        .map(|o| {
+            let [x, y, _] = o.pose().xyz();
+            [x, y]
+        })
+        .collect();
+    let contact = crate::physics::ContactParams::default();
+    let mut out = w.clone();
+    let mut k = 0;
+    let mut misses = 0;
+    while movable(&out) < n {
+        let m = samplers.len();
+        let p = samplers[k % m].next_pose()?;
+        k += 1;
+        let [x, y, _] = p.xyz();
+        let on_counter = (1.0..=2.1).contains(&x) && (0.15..=1.25).contains(&y);
+        let crowded = taken
+            .iter()
+            .any(|t| (t[0] - x).powi(2) + (t[1] - y).powi(2) < 0.09f64.powi(2));
+        if misses > 100_000 {
+            anyhow::bail!("no room for {n} objects on {CLUTTER_SUPPORTS:?}");
+        }
+        if on_counter || crowded {
+            misses += 1;
+            continue;
+        }
+        let name = format!("clutter-{}", taken.len() + 1);
+        let next = out.assert_object("bottle", &name, p, &options)?;
+        // On its support alone: not against a wall or a panel beside it.
+        let touching = crate::predicates::contacts(&next, &name, &contact)?;
+        if touching.len() != 1 {
+            misses += 1;
+            continue;
+        }
+        taken.push([x, y]);
+        out = next;
+    }
+    Ok(out)
+}

@@ -426,3 +426,56 @@ fn the_benchmark_query_answers_alike_on_any_thread_count() {
         }
     }
 }
+
+#[test]
+fn clutter_stands_on_its_supports_and_leaves_the_query_alone() {
+    use spatula::bench::query::Query;
+    use spatula::bench_scene::{cluttered, CLUTTER_SUPPORTS, GOOD};
+    let Some(dir) = data_dir() else {
+        eprintln!("skipped: no real data");
+        return;
+    };
+    let q = Query::on_bench_scene(&dir).unwrap();
+    let w = cluttered(&q.world, 60, 1).unwrap();
+    let clutter: Vec<String> = w
+        .objects()
+        .map(|o| o.name().to_string())
+        .filter(|n| n.starts_with("clutter-"))
+        .collect();
+    assert_eq!(
+        clutter.len(),
+        56,
+        "60 objects besides the kitchen and the robot"
+    );
+    let cp = spatula::physics::ContactParams::default();
+    let mut supports = std::collections::BTreeSet::new();
+    for n in &clutter {
+        // Each stands on one support and touches nothing else.
+        let touching = spatula::predicates::contacts(&w, n, &cp).unwrap();
+        assert_eq!(touching.len(), 1, "{n} touches {touching:?}");
+        supports.insert(touching[0].clone());
+    }
+    assert!(
+        supports.len() >= 2,
+        "clutter on {supports:?} of {CLUTTER_SUPPORTS:?}"
+    );
+    let sp = spatula::physics::StabilityParams::default();
+    for n in clutter.iter().step_by(7) {
+        assert!(
+            spatula::predicates::stable(&w, n, &sp).unwrap(),
+            "{n} falls"
+        );
+    }
+    // The cup's check simulates the same island, with the same outcome, among the clutter.
+    let report = |w: &spatula::world::World| {
+        let w = w
+            .move_object(
+                "cup",
+                spatula::world::Pose::from_xyz(GOOD[0], GOOD[1], GOOD[2]),
+            )
+            .unwrap();
+        let r = spatula::predicates::stability_report(&w, "cup", &q.stability).unwrap();
+        (r.motions.len(), r.fixed, r.steps, r.motions[0].end)
+    };
+    assert_eq!(report(&w), report(&q.world));
+}

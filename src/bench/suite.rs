@@ -45,6 +45,7 @@ pub fn run(options: &Options) -> Result<(Report, Vec<String>)> {
         Some(dir) => {
             let q = bench_scene(&mut report, options, dir, &mut mismatches)?;
             query(&mut report, options, &q)?;
+            scaling(&mut report, options, &q, &mut mismatches)?;
         }
         None => report.facts.push((
             "benchmark scene".into(),
@@ -466,6 +467,83 @@ fn query(report: &mut Report, o: &Options, q: &Query) -> Result<()> {
             }
         ),
     );
+    Ok(())
+}
+
+/// The query on the benchmark scene with clutter it does not touch: 10, 50 and 200
+/// objects besides the kitchen and the robot. Each check gets a new world value (as each
+/// candidate does), so per-world caches are rebuilt every time.
+fn scaling(
+    report: &mut Report,
+    o: &Options,
+    q: &Query,
+    mismatches: &mut Vec<String>,
+) -> Result<()> {
+    report
+        .section("scaling: the same query with 10, 50 and 200 objects (cylinders off the counter)");
+    let cores = crate::designators::resolve::default_threads();
+    let runs = o.runs();
+    let reference = q.run_on(0, 10, 10_000, cores)?;
+    let answers =
+        |r: &super::query::Run| -> Vec<_> { r.checked.iter().map(|c| (c.at, c.verdict)).collect() };
+    for n in [10, 50, 200] {
+        let t = Instant::now();
+        let world = crate::bench_scene::cluttered(&q.world, n, 1)?;
+        let built = t.elapsed();
+        let qn = Query { world, ..q.clone() };
+        let mut k = 0u32;
+        let mut fresh = || {
+            k += 1;
+            qn.place(GOOD[0] + f64::from(k % 3) * 1e-9, GOOD[1])
+        };
+        let st = Stat::measure(runs, || {
+            Ok::<_, anyhow::Error>(predicates::stable(&fresh()?, "cup", &qn.stability)?)
+        })?;
+        let vt = Stat::measure(runs, || {
+            Ok::<_, anyhow::Error>(predicates::visibility_report(
+                &fresh()?,
+                &qn.camera,
+                "milk",
+                &qn.visibility,
+            )?)
+        })?;
+        let run = qn.run_on(0, 10, 10_000, cores)?;
+        let same = answers(&run) == answers(&reference);
+        if !same {
+            mismatches.push(format!(
+                "with {n} objects the query gave other answers than without the clutter"
+            ));
+        }
+        let objects = qn.world.len();
+        report.row(
+            &format!("{n} objects: stable? cup at GOOD"),
+            Some(st),
+            format!(
+                "{objects} objects in the world, built in {}",
+                human(built.as_secs_f64())
+            ),
+        );
+        report.row(
+            &format!("{n} objects: visible? + occluders at GOOD"),
+            Some(vt),
+            "",
+        );
+        let per = run.total.as_secs_f64() / 10.0;
+        report.row(
+            &format!("{n} objects: time per solution (ten, seed 0, {cores} threads)"),
+            None,
+            format!(
+                "{} ({} candidates; {})",
+                human(per),
+                run.checked.len(),
+                if same {
+                    "the answers without the clutter"
+                } else {
+                    "OTHER answers than without the clutter"
+                }
+            ),
+        );
+    }
     Ok(())
 }
 

@@ -249,6 +249,18 @@ impl CollisionScene {
         pairs
     }
 
+    /// The parts touching part `p`, sorted: a bounds test against every part and the
+    /// narrow phase only where bounds meet, so the cost is that of the few parts near `p`
+    /// however many objects the scene holds elsewhere (no scene-wide pair list is made).
+    pub fn touching_part(&self, p: usize, params: &ContactParams) -> Vec<usize> {
+        let eps = params.distance as f32;
+        let near = self.parts[p].aabb.loosened(eps);
+        (0..self.parts.len())
+            .filter(|&q| q != p && near.intersects(&self.parts[q].aabb))
+            .filter(|&q| self.part_contact(p, q, params).is_some())
+            .collect()
+    }
+
     /// Parts touching any of `shapes` (placed in the world), except those `skip` rejects,
     /// sorted. For shapes that are not in the scene, such as a robot arm at a candidate
     /// configuration.

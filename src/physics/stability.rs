@@ -223,13 +223,10 @@ pub fn simulate(
     let objects: Vec<_> = world.objects().collect();
     let np = scene.len();
 
-    // Grow the island over parts, through dynamic ones.
-    let pairs = scene.touching_pairs(&params.contact);
+    // Grow the island over parts, through dynamic ones, asking each part reached for what
+    // touches it: nothing elsewhere in the scene is tested. Every dynamic part of the
+    // island gets its neighbours (which is all `stack_levels` reads).
     let mut adjacency: Vec<Vec<usize>> = vec![Vec::new(); np];
-    for &(a, b) in pairs.iter() {
-        adjacency[a].push(b);
-        adjacency[b].push(a);
-    }
     let mut in_island = vec![false; np];
     let mut queue: VecDeque<usize> = VecDeque::new();
     for &w in watch {
@@ -243,6 +240,7 @@ pub fn simulate(
         }
     }
     while let Some(p) = queue.pop_front() {
+        adjacency[p] = scene.touching_part(p, &params.contact);
         for &q in &adjacency[p] {
             if !in_island[q] {
                 in_island[q] = true;
