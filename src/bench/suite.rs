@@ -139,11 +139,39 @@ fn default_scene(report: &mut Report, o: &Options) -> Result<()> {
          (define (ten) (designator-solutions (fig7) 10))",
     )
     .map_err(|e| anyhow::anyhow!("{e}"))?;
-    let first = Stat::measure(runs, || s.call("first", &[])).map_err(|e| anyhow::anyhow!("{e}"))?;
-    report.row("Fig. 7 designator, first solution", Some(first), "");
-    let ten =
-        Stat::measure(runs.min(10), || s.call("ten", &[])).map_err(|e| anyhow::anyhow!("{e}"))?;
-    report.row("Fig. 7 designator, ten solutions", Some(ten), "");
+    let cores = crate::designators::resolve::default_threads();
+    for (search, threads, label) in [
+        (
+            "parallel",
+            cores,
+            format!("parallel search, {cores} threads (the default)"),
+        ),
+        ("parallel", 1, "parallel search, 1 thread".to_string()),
+        (
+            "relational",
+            1,
+            "relational search (miniKanren)".to_string(),
+        ),
+    ] {
+        s.eval(&format!(
+            "(set-designator-parameter! 'search '{search}) (set-designator-parameter! 'threads {threads})"
+        ))
+        .map_err(|e| anyhow::anyhow!("{e}"))?;
+        let first =
+            Stat::measure(runs, || s.call("first", &[])).map_err(|e| anyhow::anyhow!("{e}"))?;
+        report.row(
+            &format!("Fig. 7 designator, first solution, {label}"),
+            Some(first),
+            "",
+        );
+        let ten = Stat::measure(runs.min(10), || s.call("ten", &[]))
+            .map_err(|e| anyhow::anyhow!("{e}"))?;
+        report.row(
+            &format!("Fig. 7 designator, ten solutions, {label}"),
+            Some(ten),
+            "",
+        );
+    }
     Ok(())
 }
 
