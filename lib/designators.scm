@@ -26,7 +26,7 @@
          designator-parameters set-designator-parameter! robot-camera
          make-failure failure? failure-kind failure-designator failure-message
          failure-step failure->string signal-failure signal %current-step %push-failure-handler! %pop-failure-handler!
-         %failure-handlers stands-on?)
+         %failure-handlers stands-on? with-timeout %call-with-timeout)
 
 ;; ---------------------------------------------------------------------------
 ;; Writing designators. The description is data, as if quasi-quoted: `,x` puts a value
@@ -91,6 +91,22 @@
     (else
      (raise-error (string-append "set-designator-parameter!: unknown parameter "
                                  (value->string key) "; known: max-samples, min-distance, search, threads")))))
+
+;; ---------------------------------------------------------------------------
+;; Limits. (with-timeout seconds expr ...) evaluates the body under a deadline: a
+;; designator's search (and `perform`, and `check-time`) past it raises a catchable
+;; error "timeout: (with-timeout s ...) ran past its limit"; code that never checks is
+;; interrupted half a second later with the whole evaluation. Deadlines nest.
+
+(define-syntax with-timeout
+  (syntax-rules ()
+    ((_ seconds body ...) (%call-with-timeout seconds (lambda () body ...)))))
+
+(define (%call-with-timeout seconds thunk)
+  (dynamic-wind
+    (lambda () (%push-deadline! seconds))
+    thunk
+    (lambda () (%pop-deadline!))))
 
 ;; ---------------------------------------------------------------------------
 ;; Failures: a kind (location-not-found, object-not-found, ...), the designator that

@@ -278,6 +278,7 @@
   (when (not (and (designator? action) (equal? (designator-kind action) 'action)))
     (raise-error (string-append "perform: expected an action designator, e.g. (an action ((type picking-up) (object cup-1))), got "
                                 (value->string action))))
+  (check-time)
   (set-box! %step (+ (unbox %step) 1))
   (set-box! %current-step
     (string-append "step " (number->string (unbox %step)) ": " (designator-description action)))

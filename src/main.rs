@@ -30,6 +30,9 @@ enum Command {
         /// Write a picture of the robot's view after every plan step into this folder.
         #[arg(long, value_name = "DIR")]
         render: Option<PathBuf>,
+        /// Stop the run after this many seconds with a timeout error (0: no limit).
+        #[arg(long, value_name = "SECONDS", default_value_t = 600.0)]
+        time_limit: f64,
     },
     /// Measure the paper's query on the benchmark scene (../shared/bench/SCENE.md) and the
     /// default kitchen; prints a table and JSON.
@@ -58,7 +61,11 @@ fn main() -> ExitCode {
     let args = Args::parse();
     let result = match args.command.unwrap_or(Command::Repl) {
         Command::Repl => cli::repl::main(args.seed),
-        Command::Run { file, render } => cli::run::main(&file, args.seed, render.as_deref()),
+        Command::Run {
+            file,
+            render,
+            time_limit,
+        } => cli::run::main(&file, args.seed, render.as_deref(), time_limit),
         Command::Test { path } => cli::test::main(&path, args.seed),
         Command::Bench { quick, json } => cli::bench::main(quick, json.as_deref()),
     };

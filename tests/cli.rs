@@ -252,3 +252,29 @@ fn an_unhandled_plan_failure_fails_the_run_and_shows_the_step() {
     );
     assert!(err.contains("plan step: step 1:"), "{err}");
 }
+
+#[test]
+fn run_stops_at_its_time_limit_and_says_so() {
+    let f = temp_file("spin.scm", "(define (spin n) (spin (+ n 1)))\n(spin 0)\n");
+    let out = spatula()
+        .args(["run", "--time-limit", "0.5"])
+        .arg(&f)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        stderr.contains("timeout: the evaluation ran past its time limit of 0.5 s")
+            && !stderr.contains("Interrupted by user"),
+        "{stderr}"
+    );
+    let bad = spatula()
+        .args(["run", "--time-limit=-3"])
+        .arg(&f)
+        .output()
+        .unwrap();
+    assert_eq!(bad.status.code(), Some(2));
+    assert!(
+        String::from_utf8_lossy(&bad.stderr).contains("--time-limit must be a number of seconds")
+    );
+}

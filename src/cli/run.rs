@@ -8,8 +8,16 @@ use spatula::Session;
 
 /// Evaluates `file`; on error prints the located report and exits with status 1. With
 /// `render`, plans write a picture of the robot's view after each step into that folder.
-pub fn main(file: &Path, seed: u64, render: Option<&Path>) -> Result<ExitCode> {
+/// The run stops after `time_limit` seconds (0: no limit) with a `timeout:` error.
+pub fn main(file: &Path, seed: u64, render: Option<&Path>, time_limit: f64) -> Result<ExitCode> {
+    anyhow::ensure!(
+        time_limit.is_finite() && time_limit >= 0.0,
+        "--time-limit must be a number of seconds >= 0 (0: none), got {time_limit}"
+    );
     let mut session = Session::with_seed(seed).map_err(|e| anyhow::anyhow!("{e}"))?;
+    if time_limit > 0.0 {
+        session.set_time_limit(Some(std::time::Duration::from_secs_f64(time_limit)));
+    }
     let interrupter = session.interrupter();
     let _ = ctrlc::set_handler(move || interrupter.interrupt());
     if let Some(dir) = render {

@@ -50,7 +50,7 @@ impl Default for Checks {
 }
 
 /// One search for a location designator's next solution.
-#[derive(Clone, Debug)]
+#[derive(Clone)]
 pub struct Search<'a> {
     /// The world candidates are checked in (the placed object is moved in a copy).
     pub world: &'a World,
@@ -64,6 +64,35 @@ pub struct Search<'a> {
     pub min_distance: f64,
     /// Threads checking candidates (1: on the calling thread).
     pub threads: usize,
+    /// Asked before each round of candidates: `Some(why)` stops the search (an interrupt,
+    /// a deadline).
+    pub stop: Option<&'a (dyn Fn() -> Option<String> + Sync)>,
+}
+
+/// Why a search ended without an answer either way.
+#[derive(Debug, Clone, PartialEq)]
+pub enum SearchError {
+    /// A validator could not answer (an unknown object, a bad parameter).
+    Predicate(PredicateError),
+    /// The search was told to stop: interrupted, or past a deadline.
+    Stopped(String),
+}
+
+impl std::fmt::Display for SearchError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            SearchError::Predicate(e) => e.fmt(f),
+            SearchError::Stopped(why) => f.write_str(why),
+        }
+    }
+}
+
+impl std::error::Error for SearchError {}
+
+impl From<PredicateError> for SearchError {
+    fn from(e: PredicateError) -> Self {
+        SearchError::Predicate(e)
+    }
 }
 
 /// The reason a candidate near an earlier solution is turned down with.
@@ -171,10 +200,13 @@ impl Search<'_> {
     /// serial search does; `None` when `max_samples` candidates (or the stream) ran out.
     /// An error of a validator (an unknown object) is the error of the first candidate,
     /// in order, that met it.
-    pub fn next(&self, state: &mut ChainState) -> Result<Option<Pose>, PredicateError> {
+    pub fn next(&self, state: &mut ChainState) -> Result<Option<Pose>, SearchError> {
         let threads = self.threads.max(1);
         let mut round = 0;
         loop {
+            if let Some(why) = self.stop.and_then(|stop| stop()) {
+                return Err(SearchError::Stopped(why));
+            }
             let room = self.max_samples.saturating_sub(state.tried) as usize;
             let batch = batch_size(threads, round).min(room);
             let drawn: Vec<Pose> = (0..batch).map_while(|_| state.draw()).collect();
@@ -204,7 +236,7 @@ impl Search<'_> {
                 match v {
                     Err(e) => {
                         state.give_back(&drawn[k + 1..]);
-                        return Err(e);
+                        return Err(e.into());
                     }
                     Ok(Some(failed)) => state.reject(&self.plan.validators[failed].reason()),
                     Ok(None) => {

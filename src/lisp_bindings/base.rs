@@ -5,8 +5,9 @@ use std::io::Write;
 use steel::rvals::SteelVal;
 use steel::steel_vm::builtin::BuiltInModule;
 
-use super::convert::{error, string};
+use super::convert::{error, number, string};
 use super::print::{display_value, write_value};
+use super::state::{current_state, Deadline, DeadlineKind};
 
 /// The `spatula/base` module.
 pub fn module() -> BuiltInModule {
@@ -23,6 +24,41 @@ pub fn module() -> BuiltInModule {
             .trim_end_matches('/')
             .to_string()
             .into_steelval()
+    });
+    // Limits (lib/designators.scm's `with-timeout`): deadlines nest, innermost last.
+    scheme_fn!(m, "%push-deadline!", "seconds", |a| {
+        const F: &str = "with-timeout";
+        let secs = number(F, "the limit (seconds)", &a[0])?;
+        if !(secs.is_finite() && secs > 0.0 && secs <= 1e6) {
+            return Err(error(format!(
+                "{F}: the limit must be a positive number of seconds (at most 1e6), got {}",
+                super::convert::show(&a[0])
+            )));
+        }
+        current_state().lock().deadlines.push(Deadline {
+            at: std::time::Instant::now() + std::time::Duration::from_secs_f64(secs),
+            seconds: secs,
+            what: DeadlineKind::WithTimeout,
+        });
+        Ok(SteelVal::Void)
+    });
+    scheme_fn!(m, "%pop-deadline!", "", |_a| {
+        let shared = current_state();
+        let mut s = shared.lock();
+        if let Some(k) = s
+            .deadlines
+            .iter()
+            .rposition(|d| d.what == DeadlineKind::WithTimeout)
+        {
+            s.deadlines.remove(k);
+        }
+        Ok(SteelVal::Void)
+    });
+    scheme_fn!(m, "check-time", "", |_a| {
+        match current_state().lock().overdue() {
+            Some(why) => Err(error(why)),
+            None => Ok(SteelVal::Void),
+        }
     });
     scheme_fn!(m, "value->string", "value", |a| {
         Ok(SteelVal::StringV(write_value(&a[0]).into()))

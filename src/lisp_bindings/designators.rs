@@ -364,6 +364,10 @@ pub fn module() -> BuiltInModule {
     });
     scheme_fn!(m, "%designator-draw!", "designator", |a| {
         let d = designator_arg("%designator-draw!", &a[0])?;
+        // The relational search asks for one candidate at a time: the place to stop it.
+        if let Some(why) = super::state::current_state().lock().overdue() {
+            return Err(error(format!("reference: {}: {why}", d.description())));
+        }
         let next = d.chain().lock().draw();
         match next {
             Some(p) => Ok(pose_value(&p)),
@@ -381,16 +385,17 @@ pub fn module() -> BuiltInModule {
             let max_samples = count(F, "max-samples", &a[2])?;
             let min_distance = number(F, "min-distance", &a[3])?;
             let threads = count(F, "threads", &a[4])? as usize;
-            let checks = {
+            let (checks, stop) = {
                 let s = super::state::current_state();
                 let s = s.lock();
-                Checks {
+                let checks = Checks {
                     physics: s.physics,
                     reach: s.reach,
                     blocking_solutions: s.blocking_solutions,
                     camera: s.camera,
                     visibility: s.visibility,
-                }
+                };
+                (checks, s.stop_check())
             };
             let mut state = d.chain().lock();
             let plan = state
@@ -404,6 +409,7 @@ pub fn module() -> BuiltInModule {
                 max_samples,
                 min_distance,
                 threads,
+                stop: Some(&stop),
             };
             match search.next(&mut state) {
                 Ok(Some(p)) => Ok(pose_value(&p)),

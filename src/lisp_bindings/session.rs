@@ -12,10 +12,17 @@
 //! Every evaluation runs under `catch_unwind`: a panic in Rust or inside Steel becomes an
 //! [`EvalError`] and the session stays usable. A failed evaluation changes no world (worlds
 //! are immutable values); definitions made before the error stay, as in any REPL.
+//!
+//! Limits: [`Session::set_time_limit`] bounds each evaluation, `(with-timeout seconds
+//! expr)` a part of one, and an [`Interrupter`] (Ctrl-C) stops one; a designator's search
+//! in Rust checks them between rounds of candidates, and a watchdog thread interrupts code
+//! that never checks.
 
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::path::{Path, PathBuf};
-use std::sync::OnceLock;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Arc, OnceLock};
+use std::time::{Duration, Instant};
 
 use steel::rerrs::SteelErr;
 use steel::rvals::SteelVal;
@@ -24,7 +31,7 @@ use steel::steel_vm::ThreadStateController;
 
 use super::convert::{custom, pose};
 use super::print::write_value;
-use super::state::{enter, SessionState, Shared};
+use super::state::{enter, Deadline, DeadlineKind, SessionState, Shared};
 use super::{builtin_modules, PRELUDE, SCHEME_LIBRARIES};
 use crate::world::{Pose, World};
 
@@ -37,6 +44,8 @@ pub enum EvalErrorKind {
     Panic,
     /// Interrupted through an [`Interrupter`] (Ctrl-C in the REPL).
     Interrupted,
+    /// Past the session's time limit ([`Session::set_time_limit`]) or a `with-timeout`.
+    TimedOut,
     /// The source file could not be read.
     Io,
 }
@@ -128,14 +137,47 @@ impl std::fmt::Display for Value {
 
 /// Interrupts a running evaluation from another thread (Ctrl-C). Cheap to clone.
 #[derive(Clone)]
-pub struct Interrupter(ThreadStateController);
+pub struct Interrupter(ThreadStateController, Arc<AtomicBool>);
 
 impl Interrupter {
-    /// Stops the session's current evaluation at its next instruction; it returns an
+    /// Stops the session's current evaluation at its next instruction (a designator's
+    /// search in Rust at its next round of candidates); it returns an
     /// [`EvalErrorKind::Interrupted`] error. Without a running evaluation this does nothing.
     pub fn interrupt(&self) {
+        self.1.store(true, Ordering::Relaxed);
         self.0.interrupt();
     }
+}
+
+/// How long past a deadline the watchdog waits for the evaluation to stop at one of its
+/// own checks (a catchable `timeout:` error) before it interrupts it.
+const GRACE: Duration = Duration::from_millis(500);
+
+/// Watches `state`'s deadlines while the session lives: an evaluation still running
+/// [`GRACE`] after one is interrupted (Scheme code that never reaches a check, such as a
+/// loop of its own, is stopped this way).
+fn spawn_watchdog(
+    state: std::sync::Weak<std::sync::Mutex<SessionState>>,
+    c: ThreadStateController,
+) {
+    let _ = std::thread::Builder::new()
+        .name("spatula-watchdog".into())
+        .spawn(move || loop {
+            std::thread::sleep(Duration::from_millis(20));
+            let Some(shared) = state.upgrade() else {
+                return;
+            };
+            let mut s = shared.lock().unwrap_or_else(|p| p.into_inner());
+            if s.stop.load(Ordering::Relaxed) {
+                continue;
+            }
+            let now = Instant::now();
+            if let Some(d) = s.deadlines.iter().find(|d| now >= d.at + GRACE) {
+                s.stopped_because = Some(d.message());
+                s.stop.store(true, Ordering::Relaxed);
+                c.interrupt();
+            }
+        });
 }
 
 /// A Scheme session. See the module docs.
@@ -143,6 +185,7 @@ pub struct Session {
     engine: Engine,
     state: Shared,
     controller: ThreadStateController,
+    time_limit: Option<Duration>,
 }
 
 fn steel_home() {
@@ -176,10 +219,12 @@ impl Session {
             engine.register_steel_module(module.to_string(), source.to_string());
         }
         let controller = engine.get_thread_state_controller();
+        spawn_watchdog(state.downgrade(), controller.clone());
         let mut session = Session {
             engine,
             state,
             controller,
+            time_limit: None,
         };
         session.run_source(PRELUDE, None)?;
         Ok(session)
@@ -191,7 +236,7 @@ impl Session {
     }
 
     fn run_source(&mut self, source: &str, path: Option<PathBuf>) -> Result<Vec<Value>, EvalError> {
-        self.controller.resume();
+        self.start_evaluation();
         let _current = enter(&self.state);
         let engine = &mut self.engine;
         // Steel reads the file's metadata when given a path, so only real files get one.
@@ -199,29 +244,87 @@ impl Session {
             Some(p) => engine.compile_and_run_raw_program_with_path(source.to_string(), p),
             None => engine.compile_and_run_raw_program(source.to_string()),
         }));
-        self.controller.resume();
+        let stopped = self.end_evaluation();
         match result {
             Ok(Ok(values)) => Ok(values.into_iter().map(Value).collect()),
-            Ok(Err(e)) => Err(self.scheme_error(e)),
+            Ok(Err(e)) => Err(self.stopped_error(self.scheme_error(e), stopped)),
             Err(p) => Err(panic_error(&p)),
         }
+    }
+
+    /// Limits every later evaluation (`eval`, `eval_file`, `call`) to `limit` of wall
+    /// time (`None`: no limit, the default). Designator searches stop at their next round
+    /// with a catchable `timeout:` error; code that never checks is interrupted half a
+    /// second later. Either way the evaluation fails with [`EvalErrorKind::TimedOut`] and
+    /// the session stays usable.
+    pub fn set_time_limit(&mut self, limit: Option<Duration>) {
+        self.time_limit = limit;
+    }
+
+    fn start_evaluation(&mut self) {
+        self.controller.resume();
+        let mut s = self.state.lock();
+        s.stop.store(false, Ordering::Relaxed);
+        s.stopped_because = None;
+        s.deadlines.clear();
+        if let Some(l) = self.time_limit {
+            s.deadlines.push(Deadline {
+                at: Instant::now() + l,
+                seconds: l.as_secs_f64(),
+                what: DeadlineKind::TimeLimit,
+            });
+        }
+    }
+
+    /// Clears the evaluation's deadlines and stop flag; why it was stopped, if it was:
+    /// `Some(Some(message))` by the watchdog, `Some(None)` by an interrupt.
+    fn end_evaluation(&mut self) -> Option<Option<String>> {
+        let stopped = {
+            let mut s = self.state.lock();
+            s.deadlines.clear();
+            let was = s.stop.swap(false, Ordering::Relaxed);
+            let why = s.stopped_because.take();
+            was.then_some(why)
+        };
+        self.controller.resume();
+        stopped
+    }
+
+    fn stopped_error(&self, mut e: EvalError, stopped: Option<Option<String>>) -> EvalError {
+        match stopped {
+            Some(Some(why)) => {
+                e.kind = EvalErrorKind::TimedOut;
+                // Steel's report of the interrupt, with the reason in place of its words.
+                let rest: Vec<&str> = e
+                    .report
+                    .lines()
+                    .filter(|l| l.trim() != "interrupted" && !l.contains("Interrupted by user"))
+                    .collect();
+                e.report = format!("{why}\n{}", rest.join("\n")).trim_end().to_string();
+                e.message = why;
+            }
+            Some(None) => e.kind = EvalErrorKind::Interrupted,
+            None if e.message.contains("timeout:") => e.kind = EvalErrorKind::TimedOut,
+            None => {}
+        }
+        e
     }
 
     /// Calls the Scheme function bound to `name` with `args` (values from earlier
     /// evaluations) and returns its value. Cheaper than `eval` for a function called many
     /// times: nothing is compiled.
     pub fn call(&mut self, name: &str, args: &[Value]) -> Result<Value, EvalError> {
-        self.controller.resume();
+        self.start_evaluation();
         let _current = enter(&self.state);
         let engine = &mut self.engine;
         let args: Vec<SteelVal> = args.iter().map(|v| v.0.clone()).collect();
         let result = catch_unwind(AssertUnwindSafe(|| {
             engine.call_function_by_name_with_args(name, args)
         }));
-        self.controller.resume();
+        let stopped = self.end_evaluation();
         match result {
             Ok(Ok(v)) => Ok(Value(v)),
-            Ok(Err(e)) => Err(self.scheme_error(e)),
+            Ok(Err(e)) => Err(self.stopped_error(self.scheme_error(e), stopped)),
             Err(p) => Err(panic_error(&p)),
         }
     }
@@ -239,7 +342,7 @@ impl Session {
 
     /// A handle that interrupts this session's evaluations from another thread.
     pub fn interrupter(&self) -> Interrupter {
-        Interrupter(self.controller.clone())
+        Interrupter(self.controller.clone(), self.state.lock().stop.clone())
     }
 
     /// The REPL's belief state, `(current-world)`.
@@ -283,7 +386,7 @@ impl Session {
             .collect();
         let location = places
             .iter()
-            .find(|p| !p.starts_with("spatula/"))
+            .find(|p| !p.starts_with("spatula/") && !p.starts_with("#%private"))
             .or(places.first())
             .cloned();
         EvalError {

@@ -2,7 +2,9 @@
 //! parameters and the seed stream. One per [`Session`](super::Session); engines on other
 //! threads have their own.
 
-use std::sync::{Arc, Mutex, MutexGuard};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Arc, Mutex, MutexGuard, Weak};
+use std::time::Instant;
 
 use crate::physics::StabilityParams;
 use crate::world::{kitchen_world, World};
@@ -29,6 +31,49 @@ pub struct SessionState {
     pub seed: u64,
     /// How many seeds `(next-seed!)` has handed out since the seed was set.
     pub seeds_drawn: u64,
+    /// Set by an interrupt (Ctrl-C) or an overdue deadline: long computations in Rust (a
+    /// designator's search) stop at their next check. Cleared when an evaluation ends.
+    pub stop: Arc<AtomicBool>,
+    /// The deadlines of the evaluation under way: its time limit, then each enclosing
+    /// `with-timeout`, innermost last.
+    pub deadlines: Vec<Deadline>,
+    /// Why the watchdog stopped the evaluation, when it did.
+    pub stopped_because: Option<String>,
+}
+
+/// A point in time an evaluation (or part of it) must be done by.
+#[derive(Clone, Debug)]
+pub struct Deadline {
+    /// When.
+    pub at: Instant,
+    /// The limit it came from, seconds.
+    pub seconds: f64,
+    /// `with-timeout`, or the evaluation's time limit.
+    pub what: DeadlineKind,
+}
+
+/// Where a deadline comes from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum DeadlineKind {
+    /// The session's time limit for one evaluation (`spatula run --time-limit`).
+    TimeLimit,
+    /// A `(with-timeout seconds expr)` form.
+    WithTimeout,
+}
+
+impl Deadline {
+    /// The message of an evaluation stopped by this deadline.
+    pub fn message(&self) -> String {
+        match self.what {
+            DeadlineKind::TimeLimit => format!(
+                "timeout: the evaluation ran past its time limit of {} s (spatula run --time-limit)",
+                self.seconds
+            ),
+            DeadlineKind::WithTimeout => {
+                format!("timeout: (with-timeout {} ...) ran past its limit", self.seconds)
+            }
+        }
+    }
 }
 
 impl SessionState {
@@ -44,6 +89,42 @@ impl SessionState {
             visibility: crate::predicates::VisibilityParams::default(),
             seed,
             seeds_drawn: 0,
+            stop: Arc::new(AtomicBool::new(false)),
+            deadlines: Vec::new(),
+            stopped_because: None,
+        }
+    }
+
+    /// Why the evaluation must stop now, if it must: interrupted, or past a deadline.
+    pub fn overdue(&self) -> Option<String> {
+        if self.stop.load(Ordering::Relaxed) {
+            return Some(
+                self.stopped_because
+                    .clone()
+                    .unwrap_or_else(|| "interrupted".to_string()),
+            );
+        }
+        let now = Instant::now();
+        self.deadlines
+            .iter()
+            .find(|d| now >= d.at)
+            .map(Deadline::message)
+    }
+
+    /// A check that long computations call from any thread: `Some(why)` once they must
+    /// stop. It sees the deadlines of this moment and any later interrupt.
+    pub fn stop_check(&self) -> impl Fn() -> Option<String> + Send + Sync {
+        let stop = self.stop.clone();
+        let deadlines = self.deadlines.clone();
+        move || {
+            if stop.load(Ordering::Relaxed) {
+                return Some("interrupted".to_string());
+            }
+            let now = Instant::now();
+            deadlines
+                .iter()
+                .find(|d| now >= d.at)
+                .map(Deadline::message)
         }
     }
 
@@ -73,6 +154,11 @@ impl Shared {
     /// Locks the state (a panic elsewhere never poisons it for good).
     pub fn lock(&self) -> MutexGuard<'_, SessionState> {
         self.0.lock().unwrap_or_else(|p| p.into_inner())
+    }
+
+    /// A handle that does not keep the state alive (the watchdog's).
+    pub fn downgrade(&self) -> Weak<Mutex<SessionState>> {
+        Arc::downgrade(&self.0)
     }
 }
 
