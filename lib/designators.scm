@@ -116,11 +116,35 @@
 ;; The plan step being performed (set by the plan language), kept with each failure.
 (define %current-step (box #f))
 
-(struct failure (kind designator message step))
+(struct %failure (kind designator message step))
 
-(define (make-failure kind designator message) (failure kind designator message (unbox %current-step)))
+(define (failure? v) (%failure? v))
+
+(define (%need-failure fname v)
+  (when (not (%failure? v))
+    (raise-error (string-append fname ": expected a failure (from make-failure, or given to a "
+                                "with-failure-handling clause), got " (value->string v)))))
+
+(define (failure-kind f) (%need-failure "failure-kind" f) (%failure-kind f))
+(define (failure-designator f) (%need-failure "failure-designator" f) (%failure-designator f))
+(define (failure-message f) (%need-failure "failure-message" f) (%failure-message f))
+(define (failure-step f) (%need-failure "failure-step" f) (%failure-step f))
+
+;; Kind (a symbol such as location-not-found), designator (or #f), message (a string).
+(define (make-failure kind designator message)
+  (when (not (symbol? kind))
+    (raise-error (string-append "make-failure: the kind must be a symbol such as 'location-not-found, got "
+                                (value->string kind))))
+  (when (not (or (not designator) (designator? designator)))
+    (raise-error (string-append "make-failure: the designator must be a designator or #f, got "
+                                (value->string designator))))
+  (when (not (string? message))
+    (raise-error (string-append "make-failure: the message must be a string, got "
+                                (value->string message))))
+  (%failure kind designator message (unbox %current-step)))
 
 (define (failure->string f)
+  (%need-failure "failure->string" f)
   (string-append (symbol->string (failure-kind f)) ": " (failure-message f)
                  (if (failure-designator f)
                      (string-append "\n  designator: " (designator-description (failure-designator f)))
@@ -141,6 +165,7 @@
 
 ;; Passes a failure on to the innermost handler (or raises it as an error).
 (define (signal f)
+  (%need-failure "signal" f)
   (let ((hs (unbox %failure-handlers)))
     (if (pair? hs)
         ((car hs) f)
@@ -151,6 +176,11 @@
 
 (define (robot-camera w robot)
   (camera-at-link w robot (robot-camera-link w robot)))
+
+(define (%need-designator fname d)
+  (when (not (designator? d))
+    (raise-error (string-append fname ": expected a designator, e.g. (a location ((on counter))), got "
+                                (value->string d)))))
 
 ;; ---------------------------------------------------------------------------
 ;; Resolution.
@@ -206,6 +236,10 @@
 
 ;; The first n solutions of d's chain from d on (fewer if it gives out).
 (define (designator-solutions d n)
+  (%need-designator "designator-solutions" d)
+  (when (not (and (integer? n) (>= n 0)))
+    (raise-error (string-append "designator-solutions: the count must be an integer >= 0, got "
+                                (value->string n))))
   (let loop ((d d) (k 0) (acc '()))
     (if (or (not d) (>= k n))
         (reverse acc)
@@ -349,6 +383,10 @@
 ;; The query a designator is resolved by, as data (what the paper calls translating a
 ;; designator into a Prolog query).
 (define (designator->query d . rest)
+  (%need-designator "designator->query" d)
+  (when (and (pair? rest) (not (world? (car rest))))
+    (raise-error (string-append "designator->query: the world must be a world such as (kitchen-world), got "
+                                (value->string (car rest)))))
   (let* ((w (if (pair? rest) (car rest) (or (%designator-world d) (current-world))))
          (k (designator-kind d)))
     (cond
@@ -420,6 +458,9 @@
     (project (o) (check-goal (stands-on? w o s)))))
 
 (define (stands-on? w o s)
+  (when (not (world? w))
+    (raise-error (string-append "stands-on?: the world must be a world such as (kitchen-world), got "
+                                (value->string w))))
   (let ((ob (object-bounds w o)) (sb (object-bounds w s)))
     (and (>= (caddr (car ob)) (- (caddr (cadr sb)) 0.01))
          (> (caddr (car ob)) (+ (caddr (car sb)) 0.001)))))

@@ -12,6 +12,7 @@
 ;; - Steel has no multiple values: unification returns (S . added) or #f.
 
 (require-builtin spatula/logic)
+(require-builtin spatula/base)
 
 (provide run run* fresh conde == =/= symbolo numbero stringo absento
          conda condu onceo project succeed fail defrel
@@ -224,7 +225,10 @@
        (suspend (%mk-ifa %mk-ifu-loop %mk-st line0 line ...))))))
 
 ;; Goal -> Goal
-(define (onceo g) (condu (g)))
+(define (onceo g)
+  (when (not (procedure? g))
+    (raise-error (string-append "onceo: expected a goal, e.g. (== q 1), got " (value->string g))))
+  (condu (g)))
 
 ;; ---------------------------------------------------------------------------
 ;; Constraints.

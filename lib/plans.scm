@@ -140,7 +140,11 @@
 (define %step (box 0))
 (define %trace-output (box #t))
 
-(define (set-trace-output! on) (set-box! %trace-output on))
+(define (set-trace-output! on)
+  (when (not (boolean? on))
+    (raise-error (string-append "set-trace-output!: expected #t (print each traced line) or #f, got "
+                                (value->string on))))
+  (set-box! %trace-output on))
 
 (define (trace! . parts)
   (let ((line (apply string-append (map (lambda (p) (if (string? p) p (value->string p))) parts))))
@@ -289,7 +293,11 @@
 
 ;; With `spatula run --render DIR`: the robot's view after each step, DIR/step-NN.png.
 (define %render-dir (box #f))
-(define (set-render-dir! dir) (set-box! %render-dir dir))
+(define (set-render-dir! dir)
+  (when (not (or (not dir) (string? dir)))
+    (raise-error (string-append "set-render-dir!: expected a folder name (a string) or #f (no pictures), got "
+                                (value->string dir))))
+  (set-box! %render-dir dir))
 
 (define (picture! action)
   (let ((dir (unbox %render-dir)))

@@ -40,7 +40,11 @@ pub fn check_arity(args: &[SteelVal], name: &str, params: &str) -> SResult<()> {
         format!(
             "({name}{}{params}) takes {expected} argument{}, got {}",
             if params.is_empty() { "" } else { " " },
-            if expected == "1" { "" } else { "s" },
+            if min == 1 && max.is_none_or(|m| m == 1) {
+                ""
+            } else {
+                "s"
+            },
             args.len()
         ),
     ))

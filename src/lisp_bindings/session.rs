@@ -373,11 +373,20 @@ impl Session {
             message = "interrupted".to_string();
         }
         // Input without a file (REPL lines, `eval`) has no name in Steel's report.
-        let report = self
+        let mut report = self
             .engine
             .raise_error_to_string(e.clone())
             .unwrap_or_else(|| message.clone())
             .replace("┌─ :", "┌─ <input>:");
+        // Steel's arity errors for Scheme functions say "function expected 2 arguments,
+        // found 1"; the report underlines the call, so the message can name it.
+        if let Some(rest) = message.strip_prefix("function expected ") {
+            if let Some(f) = name_under_caret(&report) {
+                let better = format!("{f}: expected {}", rest.replacen("found", "got", 1));
+                report = report.replace(&message, &better);
+                message = better;
+            }
+        }
         // The report lists the failing call and the calls around it; the user's code is the
         // first place that is not inside spatula's own Scheme libraries.
         let places: Vec<String> = report
@@ -400,6 +409,24 @@ impl Session {
             report,
         }
     }
+}
+
+/// The text a Steel report underlines with `^^^` in the source line above the carets.
+fn name_under_caret(report: &str) -> Option<String> {
+    let lines: Vec<&str> = report.lines().collect();
+    lines.windows(2).find_map(|w| {
+        let (source, carets) = (w[0], w[1]);
+        let start = carets.find('^')?;
+        let len = carets[start..].chars().take_while(|&c| c == '^').count();
+        // The two lines share their prefix (line number gutter and `│ `) up to the carets.
+        let text: String = source
+            .chars()
+            .skip(carets[..start].chars().count())
+            .take(len)
+            .collect();
+        let name = text.trim_start_matches('(').trim();
+        (!name.is_empty() && !name.contains(char::is_whitespace)).then(|| name.to_string())
+    })
 }
 
 fn panic_error(p: &Box<dyn std::any::Any + Send>) -> EvalError {
