@@ -67,27 +67,28 @@
         (cons 'search (unbox *search*))
         (cons 'threads (unbox *threads*))))
 
+(define (%bad-designator-parameter key value what)
+  (raise-error (string-append "set-designator-parameter!: " (symbol->string key) " must be "
+                              what ", got " (value->string value))))
+
 (define (set-designator-parameter! key value)
-  (define (bad what)
-    (raise-error (string-append "set-designator-parameter!: " (symbol->string key) " must be "
-                                what ", got " (value->string value))))
   (cond
     ((equal? key 'max-samples)
      (if (and (integer? value) (> value 0))
          (begin (set-box! *max-samples* value) (if #f #f))
-         (bad "a positive integer")))
+         (%bad-designator-parameter key value "a positive integer")))
     ((equal? key 'min-distance)
      (if (and (number? value) (>= value 0))
          (begin (set-box! *min-distance* value) (if #f #f))
-         (bad "a number >= 0 (metres)")))
+         (%bad-designator-parameter key value "a number >= 0 (metres)")))
     ((equal? key 'search)
      (if (member value '(parallel relational))
          (begin (set-box! *search* value) (if #f #f))
-         (bad "parallel or relational")))
+         (%bad-designator-parameter key value "parallel or relational")))
     ((equal? key 'threads)
      (if (and (integer? value) (> value 0) (<= value 256))
          (begin (set-box! *threads* value) (if #f #f))
-         (bad "an integer from 1 to 256")))
+         (%bad-designator-parameter key value "an integer from 1 to 256")))
     (else
      (raise-error (string-append "set-designator-parameter!: unknown parameter "
                                  (value->string key) "; known: max-samples, min-distance, search, threads")))))
@@ -208,14 +209,17 @@
 
 ;; Solution of d, searching as far as needed; %no-solution when the chain gives out.
 (define (resolve! d w)
-  (let ((i (designator-index d))
-        (w (if w w (current-world))))
-    (let loop ()
-      (let ((have (%designator-solutions d)))
-        (cond
-          ((< i (length have)) (list-ref have i))
-          ((search-one! d w) (loop))
-          (else %no-solution))))))
+  (%resolve-from d (designator-index d) (if w w (current-world))))
+
+;; Loops in this library are top-level functions with their state as arguments: Steel
+;; 0.8.3 never frees a named let's (or an inner recursive define's) closure, nor what it
+;; captures, so a loop closing over a designator or a world leaked it on every call.
+(define (%resolve-from d i w)
+  (let ((have (%designator-solutions d)))
+    (cond
+      ((< i (length have)) (list-ref have i))
+      ((search-one! d w) (%resolve-from d i w))
+      (else %no-solution))))
 
 ;; Finds the chain's next solution and records it; #f (with the failure recorded) if none.
 (define (search-one! d w)
@@ -240,13 +244,15 @@
   (when (not (and (integer? n) (>= n 0)))
     (raise-error (string-append "designator-solutions: the count must be an integer >= 0, got "
                                 (value->string n))))
-  (let loop ((d d) (k 0) (acc '()))
-    (if (or (not d) (>= k n))
-        (reverse acc)
-        (let ((s (resolve! d #f)))
-          (if (eq? s %no-solution)
-              (reverse acc)
-              (loop (%designator-next d) (+ k 1) (cons s acc)))))))
+  (%solutions-from d n '()))
+
+(define (%solutions-from d n acc)
+  (if (or (not d) (<= n 0))
+      (reverse acc)
+      (let ((s (resolve! d #f)))
+        (if (eq? s %no-solution)
+            (reverse acc)
+            (%solutions-from (%designator-next d) (- n 1) (cons s acc))))))
 
 ;; ---------------------------------------------------------------------------
 ;; Locations.
@@ -299,14 +305,15 @@
 ;; the search draws candidates in order without interleaving's lookahead (the parallel
 ;; search's order). A candidate turned down is counted under the first one that failed.
 (define (checked d vs)
-  (lambda (st)
-    (let loop ((vs vs) (st st))
-      (if (null? vs)
-          st
-          (let ((st2 (first-state (cdr (car vs)) st)))
-            (if st2
-                (loop (cdr vs) st2)
-                (begin (%designator-reject! d (car (car vs))) #f)))))))
+  (lambda (st) (let ((r (%check-in-order d vs st))) r)))
+
+(define (%check-in-order d vs st)
+  (if (null? vs)
+      st
+      (let ((st2 (first-state (cdr (car vs)) st)))
+        (if st2
+            (%check-in-order d (cdr vs) st2)
+            (begin (%designator-reject! d (car (car vs))) #f)))))
 
 (define (first-state g st)
   (let ((r (%mk-take 1 (lambda () (g st)))))
@@ -340,11 +347,12 @@
 
 (define (near-earlier? d pose)
   (let ((m (unbox *min-distance*)))
-    (and (> m 0)
-         (let loop ((ss (%designator-solutions d)))
-           (cond ((null? ss) #f)
-                 ((< (pose-distance (car ss) pose) m) #t)
-                 (else (loop (cdr ss))))))))
+    (and (> m 0) (%near-any? (%designator-solutions d) pose m))))
+
+(define (%near-any? ss pose m)
+  (cond ((null? ss) #f)
+        ((< (pose-distance (car ss) pose) m) #t)
+        (else (%near-any? (cdr ss) pose m))))
 
 ;; The validators as (reason . goal), in order.
 (define (validator-goals d plan w2)
@@ -442,13 +450,17 @@
 
 ;; Cheap properties first: name, type, on, then the predicates.
 (define (sort-properties props)
-  (define (rank p)
-    (let ((k (car p)))
-      (cond ((equal? k 'name) 0) ((equal? k 'type) 1) ((equal? k 'on) 2) (else 3))))
-  (let loop ((r 0) (acc '()))
-    (if (> r 3)
-        acc
-        (loop (+ r 1) (append acc (filter (lambda (p) (= (rank p) r)) props))))))
+  (%properties-from-rank props 0 '()))
+
+(define (%property-rank p)
+  (let ((k (car p)))
+    (cond ((equal? k 'name) 0) ((equal? k 'type) 1) ((equal? k 'on) 2) (else 3))))
+
+(define (%properties-from-rank props r acc)
+  (if (> r 3)
+      acc
+      (%properties-from-rank props (+ r 1)
+                             (append acc (filter (lambda (p) (= (%property-rank p) r)) props)))))
 
 ;; o touches s and stands on it: its lowest point within 1 cm of s's top and above s's
 ;; own lowest point (an object beside a thin tray does not stand on it).

@@ -377,23 +377,26 @@
       (form (walk* v R) (walk* D^ R) (walk* T R) (walk* A^ R)))))
 
 ;; Term -> (Listof Var), without duplicates
-(define (term-vars term)
-  (define (rec term acc)
-    (cond
-      ((var? term) (if (%mk-memvar term acc) acc (cons term acc)))
-      ((pair? term) (rec (cdr term) (rec (car term) acc)))
-      (else acc)))
-  (rec term '()))
+(define (term-vars term) (%mk-term-vars term '()))
+
+(define (%mk-term-vars term acc)
+  (cond
+    ((var? term) (if (%mk-memvar term acc) acc (cons term acc)))
+    ((pair? term) (%mk-term-vars (cdr term) (%mk-term-vars (car term) acc)))
+    (else acc)))
 
 (define (%mk-memvar v vs)
   (cond ((null? vs) #f) ((var-eq? v (car vs)) #t) (else (%mk-memvar v (cdr vs)))))
 
 (define (all-relevant? relevant)
-  (lambda (t)
-    (let loop ((vs (term-vars t)))
-      (cond ((null? vs) #t)
-            ((%mk-memvar (car vs) relevant) (loop (cdr vs)))
-            (else #f)))))
+  (lambda (t) (let ((r (%mk-all-in? (term-vars t) relevant))) r)))
+
+;; Loops are top-level functions with their state as arguments: Steel 0.8.3 never frees
+;; a named let's (or an inner recursive define's) closure, nor what it captures.
+(define (%mk-all-in? vs relevant)
+  (cond ((null? vs) #t)
+        ((%mk-memvar (car vs) relevant) (%mk-all-in? (cdr vs) relevant))
+        (else #f)))
 
 ;; For each tag, (tag var ...) of the relevant vars with that type.
 (define (extract-T st relevant)
@@ -456,14 +459,17 @@
               (eq? (var-type t1 st) (var-type t2 st)))
           ((type-pred (var-type t1 st)) t2))))
 
-(define (rem-subsumed subsumed-by? el*)
-  (define (by-one-of? el els) (any-of (lambda (el2) (subsumed-by? el el2)) els))
-  (let loop ((el* el*) (result '()))
-    (cond
-      ((null? el*) result)
-      ((or (by-one-of? (car el*) (cdr el*)) (by-one-of? (car el*) result))
-       (loop (cdr el*) result))
-      (else (loop (cdr el*) (cons (car el*) result))))))
+(define (rem-subsumed subsumed-by? el*) (%mk-rem-subsumed subsumed-by? el* '()))
+
+(define (%mk-by-one-of? subsumed-by? el els) (any-of (lambda (el2) (subsumed-by? el el2)) els))
+
+(define (%mk-rem-subsumed subsumed-by? el* result)
+  (cond
+    ((null? el*) result)
+    ((or (%mk-by-one-of? subsumed-by? (car el*) (cdr el*))
+         (%mk-by-one-of? subsumed-by? (car el*) result))
+     (%mk-rem-subsumed subsumed-by? (cdr el*) result))
+    (else (%mk-rem-subsumed subsumed-by? (cdr el*) (cons (car el*) result)))))
 
 (define (a-subsumed-by? t1 t2)
   (and (var-eq? (cdr t1) (cdr t2)) (member* (car t2) (car t1))))
@@ -521,21 +527,22 @@
 
 ;; A stable merge sort (list-sort in faster-miniKanren's hosts is stable).
 (define (merge-sort less-eq? ls)
-  (define (merge a b)
-    (cond
-      ((null? a) b)
-      ((null? b) a)
-      ((less-eq? (car a) (car b)) (cons (car a) (merge (cdr a) b)))
-      (else (cons (car b) (merge a (cdr b))))))
-  (define (split ls)
-    (let loop ((slow ls) (fast ls) (front '()))
-      (if (or (null? fast) (null? (cdr fast)))
-          (cons (reverse front) slow)
-          (loop (cdr slow) (cddr fast) (cons (car slow) front)))))
   (if (or (null? ls) (null? (cdr ls)))
       ls
-      (let ((halves (split ls)))
-        (merge (merge-sort less-eq? (car halves)) (merge-sort less-eq? (cdr halves))))))
+      (let ((halves (%mk-split ls ls '())))
+        (%mk-merge less-eq? (merge-sort less-eq? (car halves)) (merge-sort less-eq? (cdr halves))))))
+
+(define (%mk-merge less-eq? a b)
+  (cond
+    ((null? a) b)
+    ((null? b) a)
+    ((less-eq? (car a) (car b)) (cons (car a) (%mk-merge less-eq? (cdr a) b)))
+    (else (cons (car b) (%mk-merge less-eq? a (cdr b))))))
+
+(define (%mk-split slow fast front)
+  (if (or (null? fast) (null? (cdr fast)))
+      (cons (reverse front) slow)
+      (%mk-split (cdr slow) (cddr fast) (cons (car slow) front))))
 
 ;; The order of atomic types, then #f, #t, (), pairs; other host values sort last by
 ;; their printed form (faster-miniKanren has none of those).

@@ -77,20 +77,21 @@
          (cdr (car clauses)))
         (else (%find-clause (cdr clauses) kind))))
 
+;; Loops in this library are top-level functions with their state as arguments: Steel
+;; 0.8.3 never frees a named let's closure nor what it captures (here, the plan's body).
 (define (%with-failure-handling clauses body)
-  (let loop ()
-    (let ((outcome (%attempt body)))
-      (if (car outcome)
-          (cdr outcome)
-          (let* ((f (cdr outcome))
-                 (h (%find-clause clauses (failure-kind f))))
-            (if (not h)
-                (signal f)
-                (let ((decision (%run-handler h f)))
-                  (cond
-                    ((equal? decision 'retry) (loop))
-                    ((and (pair? decision) (equal? (car decision) 'return)) (cdr decision))
-                    (else (signal f))))))))))
+  (let ((outcome (%attempt body)))
+    (if (car outcome)
+        (cdr outcome)
+        (let* ((f (cdr outcome))
+               (h (%find-clause clauses (failure-kind f))))
+          (if (not h)
+              (signal f)
+              (let ((decision (%run-handler h f)))
+                (cond
+                  ((equal? decision 'retry) (%with-failure-handling clauses body))
+                  ((and (pair? decision) (equal? (car decision) 'return)) (cdr decision))
+                  (else (signal f)))))))))
 
 ;; (with-failure-handling ((kind (f) handler ...) ...) body ...); kind `failure` matches
 ;; every failure.
@@ -123,12 +124,13 @@
 (define-syntax par
   (syntax-rules () ((_ body ...) (begin body ...))))
 
-(define (%try-in-order thunks)
-  (let loop ((ts thunks) (last #f))
-    (if (null? ts)
-        (if last (signal last) (fail-with 'plan-failure #f "try-in-order: no branch"))
-        (let ((outcome (%attempt (car ts))))
-          (if (car outcome) (cdr outcome) (loop (cdr ts) (cdr outcome)))))))
+(define (%try-in-order thunks) (%try-from thunks #f))
+
+(define (%try-from ts last)
+  (if (null? ts)
+      (if last (signal last) (fail-with 'plan-failure #f "try-in-order: no branch"))
+      (let ((outcome (%attempt (car ts))))
+        (if (car outcome) (cdr outcome) (%try-from (cdr ts) (cdr outcome))))))
 
 (define-syntax try-in-order
   (syntax-rules () ((_ body ...) (%try-in-order (list (lambda () body) ...)))))
@@ -245,12 +247,21 @@
   (let* ((w2 (assert-pose w robot p)))
     (carry w2 robot)))
 
-(define (carry w robot)
-  (let loop ((w w) (hs (unbox %held)))
-    (if (null? hs)
-        w
-        (let* ((h (car hs)) (o (car h)) (offset (caddr h)))
-          (loop (assert-pose w o (pose-compose (pose w robot) offset)) (cdr hs))))))
+(define (carry w robot) (%carry-held w robot (unbox %held)))
+
+(define (%carry-held w robot hs)
+  (if (null? hs)
+      w
+      (let* ((h (car hs)) (o (car h)) (offset (caddr h)))
+        (%carry-held (assert-pose w o (pose-compose (pose w robot) offset)) robot (cdr hs)))))
+
+;; w with each of xs moved as it stood relative to `before`, now relative to `to` (a load
+;; riding on an object that moved from before to to).
+(define (%move-load w xs to before)
+  (if (null? xs)
+      w
+      (%move-load (assert-pose w (car xs) (pose-compose to (pose-relative before (pose w (car xs)))))
+                  (cdr xs) to before)))
 
 ;; Holds o (in the arm's gripper, or standing on `on`, a held object).
 (define (hold! w robot o arm on)
@@ -384,12 +395,7 @@
                         (list (list 0.2 side (+ 1.0 (- (caddr (car before)) (caddr (car (object-bounds w o))))))
                               (cadr (pose-relative (pose w robot) before)))))
              (lifted (assert-pose w o carried))
-             (lifted (let loop ((w lifted) (xs load))
-                       (if (null? xs)
-                           w
-                           (loop (assert-pose w (car xs)
-                                   (pose-compose carried (pose-relative before (pose w (car xs)))))
-                                 (cdr xs))))))
+             (lifted (%move-load lifted load carried before)))
         (hold! lifted robot o arm #f)
         (for-each (lambda (x) (hold! lifted robot x arm o)) load)
         (set-current-world! lifted)
@@ -407,12 +413,7 @@
            (p (location-of action 'location))
            (w2 (assert-pose w o p))
            ;; The load keeps its place on the object.
-           (w2 (let loop ((w w2) (xs load))
-                 (if (null? xs)
-                     w
-                     (loop (assert-pose w (car xs)
-                             (pose-compose p (pose-relative before (pose w (car xs)))))
-                           (cdr xs))))))
+           (w2 (%move-load w2 load p before)))
       (when (not (stable? w2 o))
         (signal-failure 'manipulation-failure action
           (string-append (value->string o) " would not stay at " (describe-pose p))))
@@ -444,10 +445,11 @@
       (trace! "    poured " o " onto " target ": " name " at " (describe-pose (pose w2 name)))
       name)))
 
-(define (fresh-name w base)
-  (let loop ((k 1))
-    (let ((n (string->symbol (string-append (symbol->string base) "-" (number->string k)))))
-      (if (object? w n) (loop (+ k 1)) n))))
+(define (fresh-name w base) (%fresh-name-from w base 1))
+
+(define (%fresh-name-from w base k)
+  (let ((n (string->symbol (string-append (symbol->string base) "-" (number->string k)))))
+    (if (object? w n) (%fresh-name-from w base (+ k 1)) n)))
 
 (define (flip action)
   (let* ((w (current-world))

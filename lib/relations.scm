@@ -27,9 +27,12 @@
 
 ;; How a term reads in an error message: fresh variables print as _.
 (define (describe t)
-  (define (strip t)
-    (cond ((%mk-var? t) '_) ((pair? t) (cons (strip (car t)) (strip (cdr t)))) (else t)))
-  (if (%mk-var? t) "a fresh variable" (value->string (strip t))))
+  (if (%mk-var? t) "a fresh variable" (value->string (%strip-vars t))))
+
+;; A top-level function, not an inner define: Steel 0.8.3 never frees a recursive inner
+;; closure.
+(define (%strip-vars t)
+  (cond ((%mk-var? t) '_) ((pair? t) (cons (%strip-vars (car t)) (%strip-vars (cdr t)))) (else t)))
 
 (define (mode-error relation message)
   (raise-error (string-append relation ": " message)))

@@ -52,13 +52,15 @@
           (list (string-append "expected: " (value->string (cdr expected)))
                 (string-append "computed: " (value->string (cdr computed)))))))))
 
-(define (%contains? text part)
+(define (%contains? text part) (%contains-from? text part 0))
+
+;; A top-level loop: Steel 0.8.3 never frees a named let's closure nor what it captures.
+(define (%contains-from? text part i)
   (let ((n (string-length text)) (m (string-length part)))
-    (let loop ((i 0))
-      (cond
-        ((> (+ i m) n) #f)
-        ((string=? (substring text i (+ i m)) part) #t)
-        (else (loop (+ i 1)))))))
+    (cond
+      ((> (+ i m) n) #f)
+      ((string=? (substring text i (+ i m)) part) #t)
+      (else (%contains-from? text part (+ i 1))))))
 
 (define (%test-check-error name quoted thunk part)
   (let ((computed (%try thunk)))

@@ -43,6 +43,10 @@ enum Command {
         /// Write the JSON to this file instead of printing it.
         #[arg(long, value_name = "FILE")]
         json: Option<PathBuf>,
+        /// Also answer this many queries in one session and report its resident memory
+        /// at the start and the end (e.g. 10000).
+        #[arg(long, value_name = "QUERIES", default_value_t = 0)]
+        session: usize,
     },
     /// Run Scheme unit tests written with (test name expr expected).
     Test {
@@ -67,7 +71,11 @@ fn main() -> ExitCode {
             time_limit,
         } => cli::run::main(&file, args.seed, render.as_deref(), time_limit),
         Command::Test { path } => cli::test::main(&path, args.seed),
-        Command::Bench { quick, json } => cli::bench::main(quick, json.as_deref()),
+        Command::Bench {
+            quick,
+            json,
+            session,
+        } => cli::bench::main(quick, json.as_deref(), session),
     };
     match result {
         Ok(code) => code,

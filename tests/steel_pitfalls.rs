@@ -112,3 +112,29 @@ fn an_interrupt_stops_a_running_evaluation_and_keeps_the_session() {
     s.interrupter().interrupt();
     assert_eq!(eval(&mut s, "(+ 2 2)"), "4");
 }
+
+/// Steel 0.8.3 never frees a named let's closure, nor an inner recursive `define`'s, nor
+/// anything either captures: a loop closing over a designator leaked its chain (costmap,
+/// world, solutions) on every call, 23 MB over a 10,000-query session. The libraries
+/// therefore loop through top-level functions that take their state as arguments; this
+/// keeps it that way.
+#[test]
+fn the_scheme_libraries_loop_without_named_lets_or_inner_defines() {
+    let mut found = Vec::new();
+    for (_, file, source) in spatula::lisp_bindings::SCHEME_LIBRARIES {
+        for (n, line) in source.lines().enumerate() {
+            let code = line.split(';').next().unwrap_or("");
+            let named_let = code.match_indices("(let ").any(|(i, m)| {
+                code[i + m.len()..]
+                    .chars()
+                    .next()
+                    .is_some_and(|c| c != '(' && !c.is_whitespace())
+            });
+            let inner_define = code.starts_with(' ') && code.trim_start().starts_with("(define ");
+            if named_let || inner_define {
+                found.push(format!("{file}:{}: {}", n + 1, line.trim()));
+            }
+        }
+    }
+    assert!(found.is_empty(), "{}", found.join("\n"));
+}

@@ -22,6 +22,9 @@ pub struct Options {
     pub quick: bool,
     /// The real data (`.../pycram`); `None` runs the default scene only.
     pub data_dir: Option<PathBuf>,
+    /// Queries of the long-session measurement (resident memory at its start and end);
+    /// 0 leaves it out.
+    pub session_queries: usize,
 }
 
 impl Options {
@@ -39,6 +42,10 @@ impl Options {
 pub fn run(options: &Options) -> Result<(Report, Vec<String>)> {
     let mut report = Report::default();
     facts(&mut report);
+    // First, so that its memory readings are not those of the scenes loaded later.
+    if options.session_queries > 0 {
+        long_session(&mut report, options.session_queries)?;
+    }
     default_scene(&mut report, options)?;
     let mut mismatches = Vec::new();
     match &options.data_dir {
@@ -592,6 +599,73 @@ fn q_first(seed: u64) -> (f64, f64) {
     super::query::Candidates::new(seed)
         .next()
         .expect("an endless stream")
+}
+
+/// One session answering `n` queries in turn, each a line evaluated as the REPL does — the Fig. 7 designator's first solution, a
+/// `stable?`, a `visible?` and a `reachable?` in a world with the cup moved, a failed call
+/// — with resident memory read at the start, after a tenth, and at the end.
+fn long_session(report: &mut Report, n: usize) -> Result<()> {
+    report.section(&format!(
+        "a long session: {n} queries in one Scheme session"
+    ));
+    let mut s = crate::Session::with_seed(3).map_err(|e| anyhow::anyhow!("{e}"))?;
+    s.eval(
+        "(define k (kitchen-world))
+         (define cam (camera-at-link k 'pr2 'wide_stereo_optical_frame))
+         (define (query i)
+           (let ((w (assert-pose k 'cup-1 (make-pose (+ 1.25 (* 0.001 (modulo i 50))) 0.55 0.9001))))
+             (case (modulo i 5)
+               ((0) (reference (a location ((on counter) (for cup-1) (visible mondamin) (in-reach cup-1))) k))
+               ((1) (stable? w 'cup-1))
+               ((2) (visible? w cam 'mondamin))
+               ((3) (reachable? w 'pr2 'cup-1))
+               (else (with-handler (lambda (e) 'refused) (pose w 'mgu))))))",
+    )
+    .map_err(|e| anyhow::anyhow!("{e}"))?;
+    let rss = || resident_kb().unwrap_or(0);
+    let t = Instant::now();
+    let mut at_tenth = 0;
+    let start = rss();
+    for i in 0..n {
+        // Each query is a new line of source, as in the REPL.
+        s.eval(&format!("(query {i})"))
+            .map_err(|e| anyhow::anyhow!("query {i}: {e}"))?;
+        if i + 1 == n / 10 {
+            at_tenth = rss();
+        }
+    }
+    let end = rss();
+    let total = t.elapsed();
+    report.row(
+        "resident memory: start / after a tenth / end",
+        None,
+        format!(
+            "{start} kB / {at_tenth} kB / {end} kB (growth after the first tenth: {} kB)",
+            end as i64 - at_tenth as i64
+        ),
+    );
+    report.row(
+        "time per query",
+        None,
+        format!(
+            "{} ({} in all)",
+            human(total.as_secs_f64() / n as f64),
+            human(total.as_secs_f64())
+        ),
+    );
+    Ok(())
+}
+
+/// Resident memory of this process now (`VmRSS`), kB.
+fn resident_kb() -> Option<u64> {
+    std::fs::read_to_string("/proc/self/status")
+        .ok()?
+        .lines()
+        .find(|l| l.starts_with("VmRSS"))?
+        .split_whitespace()
+        .nth(1)?
+        .parse()
+        .ok()
 }
 
 /// Peak resident memory of this process (`VmHWM`), or "unknown".

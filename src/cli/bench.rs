@@ -8,10 +8,11 @@ use spatula::bench::suite::{run, Options};
 
 /// Runs the benchmark, prints the table, then the JSON (or writes it to `json`). Exits 1
 /// when a verdict at SCENE.md's fixed poses differs from the file's.
-pub fn main(quick: bool, json: Option<&Path>) -> Result<ExitCode> {
+pub fn main(quick: bool, json: Option<&Path>, session: usize) -> Result<ExitCode> {
     let options = Options {
         quick,
         data_dir: spatula::bench_scene::data_dir(),
+        session_queries: session,
     };
     let (report, mismatches) = run(&options)?;
     print!("{}", report.table());
