@@ -23,10 +23,18 @@ pub struct MeshData {
     pub triangles: Vec<[u32; 3]>,
 }
 
+/// Coordinates (after scaling) farther than this from the origin are refused, metres: a
+/// kitchen is metres across, and a mesh in micrometres or a corrupt file is not.
+pub const MAX_COORDINATE: f64 = 1e4;
+
 /// Reads every mesh in `path` into one triangle soup, multiplying coordinates by `scale`.
 ///
 /// Fails with a message naming the file when it is missing, unreadable, of an unknown
-/// format (accepted: `.stl`, `.obj`, `.dae`) or holds no triangles.
+/// format (accepted: `.stl`, `.obj`, `.dae`), truncated (a binary STL shorter than its
+/// header says), has a vertex that is not finite or lies beyond [`MAX_COORDINATE`], or
+/// holds no triangles. Repairs, silently: triangles of zero area (a repeated vertex, three
+/// points on a line) are dropped, and materials the file names but does not ship are
+/// ignored (collision geometry has none).
 pub fn read_mesh(path: &Path, scale: [f64; 3]) -> Result<MeshData, GeometryError> {
     let parts = read_mesh_parts(path, scale)?;
     let mut data = MeshData {
@@ -74,6 +82,9 @@ pub fn read_mesh_parts(path: &Path, scale: [f64; 3]) -> Result<Vec<MeshData>, Ge
             "unknown mesh format `.{ext}`; accepted: .stl, .obj, .dae"
         )));
     }
+    if ext == "stl" {
+        check_binary_stl_length(path).map_err(err)?;
+    }
     let loader = mesh_loader::Loader::default();
     // mesh-loader can panic on malformed input; a bad file must be an error, not a crash.
     let scene = std::panic::catch_unwind(|| loader.load(path))
@@ -98,21 +109,77 @@ pub fn read_mesh_parts(path: &Path, scale: [f64; 3]) -> Result<Vec<MeshData>, Ge
         if let Some(v) = vertices.iter().find(|v| v.iter().any(|c| !c.is_finite())) {
             return Err(err(format!("vertex {v:?} is not finite")));
         }
+        if let Some(v) = vertices
+            .iter()
+            .find(|v| v.iter().any(|c| c.abs() > MAX_COORDINATE))
+        {
+            return Err(err(format!(
+                "vertex {v:?} lies more than {MAX_COORDINATE} m from the origin; is the mesh in another unit? give a scale"
+            )));
+        }
         let n = vertices.len() as u32;
         if let Some(f) = m.faces.iter().find(|f| f.iter().any(|&i| i >= n)) {
             return Err(err(format!(
                 "face {f:?} names a vertex past the {n} vertices"
             )));
         }
+        let triangles: Vec<[u32; 3]> = m
+            .faces
+            .iter()
+            .copied()
+            .filter(|f| has_area(&vertices, f))
+            .collect();
+        if triangles.is_empty() {
+            continue;
+        }
         parts.push(MeshData {
             vertices,
-            triangles: m.faces.clone(),
+            triangles,
         });
     }
     if parts.is_empty() {
-        return Err(err("the file holds no triangles".into()));
+        return Err(err("the file holds no triangles (none with an area)".into()));
     }
     Ok(parts)
+}
+
+/// Whether the triangle `f` of `v` has an area (not a repeated vertex or a line).
+fn has_area(v: &[[f64; 3]], f: &[u32; 3]) -> bool {
+    let [a, b, c] = f.map(|i| v[i as usize]);
+    let e1 = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
+    let e2 = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
+    let n = [
+        e1[1] * e2[2] - e1[2] * e2[1],
+        e1[2] * e2[0] - e1[0] * e2[2],
+        e1[0] * e2[1] - e1[1] * e2[0],
+    ];
+    let area2 = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
+    let scale = (e1.iter().chain(&e2).map(|x| x * x).sum::<f64>()).max(1e-300);
+    area2 > 1e-12 * scale
+}
+
+/// A binary STL is 84 bytes and 50 per triangle its header counts; shorter is truncated.
+/// (An ASCII STL starts with `solid` and does not match that length.)
+fn check_binary_stl_length(path: &Path) -> Result<(), String> {
+    use std::io::Read;
+    let mut head = [0u8; 84];
+    let len = std::fs::metadata(path)
+        .map_err(|e| format!("cannot read it: {e}"))?
+        .len();
+    let mut f = std::fs::File::open(path).map_err(|e| format!("cannot read it: {e}"))?;
+    if len < 84 || f.read_exact(&mut head).is_err() {
+        // Too short to be binary: the reader decides whether it is ASCII.
+        return Ok(());
+    }
+    let count = u64::from(u32::from_le_bytes([head[80], head[81], head[82], head[83]]));
+    let expected = 84 + 50 * count;
+    let ascii = head.starts_with(b"solid") && len != expected;
+    if !ascii && len < expected {
+        return Err(format!(
+            "truncated: a binary STL of {count} triangles (as its header says) has {expected} bytes, this file {len}"
+        ));
+    }
+    Ok(())
 }
 
 /// mesh-loader reads coordinates as `f32`; `0.2` in a file becomes 0.200000003. Widening

@@ -9,6 +9,8 @@ mod pose;
 mod shape;
 
 pub use error::GeometryError;
-pub use mesh::{mesh_shape, mesh_shapes, read_mesh, read_mesh_parts, MeshData, MeshMode};
+pub use mesh::{
+    mesh_shape, mesh_shapes, read_mesh, read_mesh_parts, MeshData, MeshMode, MAX_COORDINATE,
+};
 pub use pose::Pose;
 pub use shape::{from_parry_pose, to_parry_pose, Geometry, Shape};

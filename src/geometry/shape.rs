@@ -134,13 +134,21 @@ impl Geometry {
                     .map(|p| PVec::new(p[0] as f32, p[1] as f32, p[2] as f32))
                     .collect();
                 check_finite_points(&pts, source)?;
-                let hull = SharedShape::convex_hull(&pts).ok_or_else(|| {
+                let degenerate = || {
                     GeometryError::BadShape(format!(
                         "the convex hull of {} points{} is degenerate (flat or a single point); give a solid mesh",
                         pts.len(),
                         describe_source(source)
                     ))
-                })?;
+                };
+                let hull = SharedShape::convex_hull(&pts).ok_or_else(degenerate)?;
+                // parry builds a "hull" of coplanar points too: it has no volume, and a
+                // body of no volume has no inertia.
+                let ext = hull.compute_local_aabb().extents();
+                let size = ext.x.max(ext.y).max(ext.z);
+                if hull.mass_properties(1.0).mass() <= 1e-6 * size * size * size {
+                    return Err(degenerate());
+                }
                 (hull, PPose::IDENTITY)
             }
             Geometry::TriMesh {

@@ -313,6 +313,13 @@ fn urdf_pose(p: &urdf_rs::Pose) -> Result<Pose, String> {
             p.xyz.0, p.rpy.0
         ));
     }
+    let far = crate::geometry::MAX_COORDINATE;
+    if [x, y, z].iter().any(|v| v.abs() > far) {
+        return Err(format!(
+            "origin xyz {:?} lies more than {far} m away; is the file in another unit?",
+            p.xyz.0
+        ));
+    }
     Ok(Pose::from_isometry(nalgebra::Isometry3::from_parts(
         nalgebra::Translation3::new(x, y, z),
         nalgebra::UnitQuaternion::from_euler_angles(roll, pitch, yaw),
