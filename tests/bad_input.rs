@@ -98,6 +98,10 @@ fn every_function_refuses_the_wrong_number_of_arguments_and_names_itself() {
             tried += 1;
         }
     }
+    eprintln!(
+        "{} functions, {tried} calls of the wrong arity",
+        functions.len()
+    );
     assert!(tried > 200, "{tried} calls");
     sane(&mut s);
 }
@@ -129,6 +133,7 @@ fn every_function_refuses_arguments_of_the_wrong_type_and_names_the_value() {
         );
         refused.insert(name);
     }
+    eprintln!("{} functions refused a wrong type", refused.len());
     assert!(refused.len() > 100, "{} functions", refused.len());
     sane(&mut s);
     let same = s.eval("(equal? before (world-snapshot k))").unwrap();
