@@ -278,3 +278,20 @@ fn run_stops_at_its_time_limit_and_says_so() {
         String::from_utf8_lossy(&bad.stderr).contains("--time-limit must be a number of seconds")
     );
 }
+
+#[test]
+fn run_reports_a_panic_inside_steel_and_fails() {
+    // `(assert! #f)` panics Steel 0.8.3's host (../shared/notes/dependencies.md).
+    let f = temp_file(
+        "panics.scm",
+        "(display \"before\")\n(newline)\n(assert! #f)\n",
+    );
+    let out = spatula().arg("run").arg(&f).output().unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stdout).contains("before"));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        stderr.contains("internal error (caught; the session is still usable)"),
+        "{stderr}"
+    );
+}
