@@ -126,7 +126,12 @@ pub fn parse_urdf(
     let text = cleaned.as_str();
     // urdf-rs can panic on input it does not expect; that is a format error, not a crash.
     let robot = std::panic::catch_unwind(|| urdf_rs::read_from_string(text))
-        .map_err(|_| format("the URDF reader failed on this text".into()))?
+        .map_err(|p| {
+            format(format!(
+                "the URDF reader failed on this text: {}",
+                crate::geometry::panic_text(&p)
+            ))
+        })?
         .map_err(|e| format(e.to_string()))?;
 
     let index: HashMap<&str, usize> = robot
