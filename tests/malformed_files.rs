@@ -212,12 +212,17 @@ fn malformed_urdfs_are_errors_naming_the_problem() {
 fn the_collada_file_that_panicked_mesh_loader_is_an_error() {
     // Found by `cargo fuzz run mesh` (FUZZING.md): mesh-loader 0.1.13 panics ("no entry
     // found for key") on this file; spatula catches it and says so.
-    let p = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/fuzz/collada-missing-key.dae");
+    let p = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/data/fuzz/collada-missing-key.dae"
+    );
     for mode in [MeshMode::Convex, MeshMode::Triangles] {
         let e = mesh_shape(std::path::Path::new(p), mode, [1.0; 3]).unwrap_err();
         let msg = e.to_string();
         assert!(
-            msg.contains("the mesh reader failed on this file (malformed?): no entry found for key"),
+            msg.contains(
+                "the mesh reader failed on this file (malformed?): no entry found for key"
+            ),
             "{msg}"
         );
     }
