@@ -41,6 +41,15 @@ pub struct SessionState {
     pub stopped_because: Option<String>,
 }
 
+/// The message of the first of `deadlines` already past, if one is.
+fn passed(deadlines: &[Deadline]) -> Option<String> {
+    let now = Instant::now();
+    deadlines
+        .iter()
+        .find(|d| now >= d.at)
+        .map(Deadline::message)
+}
+
 /// A point in time an evaluation (or part of it) must be done by.
 #[derive(Clone, Debug)]
 pub struct Deadline {
@@ -104,11 +113,7 @@ impl SessionState {
                     .unwrap_or_else(|| "interrupted".to_string()),
             );
         }
-        let now = Instant::now();
-        self.deadlines
-            .iter()
-            .find(|d| now >= d.at)
-            .map(Deadline::message)
+        passed(&self.deadlines)
     }
 
     /// A check that long computations call from any thread: `Some(why)` once they must
@@ -120,11 +125,7 @@ impl SessionState {
             if stop.load(Ordering::Relaxed) {
                 return Some("interrupted".to_string());
             }
-            let now = Instant::now();
-            deadlines
-                .iter()
-                .find(|d| now >= d.at)
-                .map(Deadline::message)
+            passed(&deadlines)
         }
     }
 

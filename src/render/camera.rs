@@ -113,6 +113,11 @@ impl Camera {
     /// Where a world point lands: `(u, v, depth)` with depth along the optical axis, or
     /// `None` when it is not in front of the camera.
     pub fn project(&self, p: [f64; 3]) -> Option<(f64, f64, f64)> {
+        self.project_with(self.intrinsics.focal(), p)
+    }
+
+    /// [`Camera::project`] with the focal length (pixels) already computed.
+    fn project_with(&self, f: f64, p: [f64; 3]) -> Option<(f64, f64, f64)> {
         let local = self
             .pose
             .isometry()
@@ -120,7 +125,6 @@ impl Camera {
         if local.z <= 1e-9 {
             return None;
         }
-        let f = self.intrinsics.focal();
         Some((
             self.intrinsics.width as f64 / 2.0 + f * local.x / local.z,
             self.intrinsics.height as f64 / 2.0 + f * local.y / local.z,
@@ -210,6 +214,8 @@ impl Camera {
         (lo, hi): ([f64; 3], [f64; 3]),
     ) -> Option<((u32, u32, u32, u32), f64)> {
         let (w, h) = (self.intrinsics.width as f64, self.intrinsics.height as f64);
+        // One focal length for the eight corners (`tan` shows in visibility profiles).
+        let f = self.intrinsics.focal();
         let mut umin = f64::INFINITY;
         let mut umax = f64::NEG_INFINITY;
         let mut vmin = f64::INFINITY;
@@ -222,7 +228,7 @@ impl Camera {
                 if k & 2 == 0 { lo[1] } else { hi[1] },
                 if k & 4 == 0 { lo[2] } else { hi[2] },
             ];
-            if let Some((u, v, d)) = self.project(c) {
+            if let Some((u, v, d)) = self.project_with(f, c) {
                 in_front += 1;
                 nearest = nearest.min(d);
                 umin = umin.min(u);
