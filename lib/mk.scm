@@ -38,7 +38,6 @@
 
 ;; Term, Subst -> Term
 (define walk %mk-walk)
-(define walk* %mk-walk*)
 
 ;; Var, Term, Subst -> Boolean
 (define occurs-check %mk-occurs?)

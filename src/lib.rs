@@ -36,6 +36,7 @@ pub mod designators;
 pub mod geometry;
 pub mod lisp_bindings;
 pub mod physics;
+pub mod pictures;
 pub mod predicates;
 pub mod render;
 pub mod robot;

@@ -1,4 +1,4 @@
-//! The `spatula` command: `repl`, `run FILE`, `test [PATH]`, `bench`. A thin layer over
+//! The `spatula` command: `repl`, `run FILE`, `render FILE`, `test [PATH]`, `bench`. A thin layer over
 //! [`spatula::Session`].
 
 use std::path::PathBuf;
@@ -48,6 +48,15 @@ enum Command {
         #[arg(long, value_name = "QUERIES", default_value_t = 0)]
         session: usize,
     },
+    /// Pictures of a scene file: the robot's view, from above, the ID image, and the
+    /// costmap of every designator it resolves.
+    Render {
+        /// The Scheme file, e.g. plans/counter-scene.scm.
+        file: PathBuf,
+        /// The folder the pictures go into (made if missing).
+        #[arg(long, value_name = "DIR", default_value = "spatula-pictures")]
+        out: PathBuf,
+    },
     /// Run Scheme unit tests written with (test name expr expected).
     Test {
         /// A .scm file or a folder searched for .scm files.
@@ -70,6 +79,7 @@ fn main() -> ExitCode {
             render,
             time_limit,
         } => cli::run::main(&file, args.seed, render.as_deref(), time_limit),
+        Command::Render { file, out } => cli::render::main(&file, &out, args.seed),
         Command::Test { path } => cli::test::main(&path, args.seed),
         Command::Bench {
             quick,

@@ -167,15 +167,9 @@ fn every_library_function_has_a_row_in_the_hand_table() {
             .match_indices("(define-syntax ")
             .filter_map(|(i, m)| source[i + m.len()..].split_whitespace().next())
             .collect();
-        // The names each library provides, comments left out.
-        let Some(start) = source.find("(provide ") else {
-            continue;
-        };
-        let end = start + source[start..].find(")\n").expect("a closed provide form");
-        let names: Vec<&str> = source[start + 9..end]
-            .lines()
-            .map(|l| l.split(';').next().unwrap_or(""))
-            .flat_map(str::split_whitespace)
+        // The names each library provides, internal ones and macros left out.
+        let names: Vec<&str> = spatula::lisp_bindings::provided_names(source)
+            .into_iter()
             .filter(|n| !n.starts_with('%') && !macros.contains(n))
             .collect();
         for n in names {

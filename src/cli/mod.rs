@@ -1,6 +1,9 @@
 //! The command-line front ends. Each turns a [`spatula::Session`] into a tool.
 
 pub mod bench;
+pub mod commands;
+pub mod complete;
+pub mod render;
 pub mod repl;
 pub mod run;
 pub mod test;

@@ -2,15 +2,23 @@
 //!
 //! Input continues over several lines while parentheses are open. Ctrl-C at the prompt
 //! clears the input; Ctrl-C during an evaluation interrupts it and keeps the session;
-//! Ctrl-D exits. History is kept in `~/.spatula_history`.
+//! Ctrl-D exits. History is kept in `~/.spatula_history`. Tab completes the vocabulary
+//! and the current world's names; a line starting with `,` is a short command (`,help`).
+//! Results print with floats rounded to four decimals.
 
+use std::cell::RefCell;
 use std::path::PathBuf;
 use std::process::ExitCode;
+use std::rc::Rc;
 
 use anyhow::Result;
 use rustyline::error::ReadlineError;
-use rustyline::DefaultEditor;
+use rustyline::history::DefaultHistory;
+use rustyline::Editor;
 use spatula::{EvalErrorKind, Session};
+
+use super::commands;
+use super::complete::{Names, ReplHelper};
 
 const PROMPT: &str = "spatula> ";
 const CONTINUE: &str = "     ... ";
@@ -63,7 +71,10 @@ pub fn input_complete(text: &str) -> bool {
 /// Runs the REPL until Ctrl-D.
 pub fn main(seed: u64) -> Result<ExitCode> {
     let mut session = Session::with_seed(seed).map_err(|e| anyhow::anyhow!("{e}"))?;
-    let mut editor = DefaultEditor::new()?;
+    let names = Rc::new(RefCell::new(Names::new()));
+    names.borrow_mut().refresh_world(&mut session);
+    let mut editor: Editor<ReplHelper, DefaultHistory> = Editor::new()?;
+    editor.set_helper(Some(ReplHelper(names.clone())));
     // After the editor: rustyline installs a SIGINT handler of its own when it is made.
     // While it reads a line the terminal is raw and Ctrl-C arrives as a key; while an
     // evaluation runs, SIGINT reaches this handler and interrupts it.
@@ -74,14 +85,21 @@ pub fn main(seed: u64) -> Result<ExitCode> {
         let _ = editor.load_history(h);
     }
     println!(
-        "spatula {} (seed {seed}). (current-world) is the kitchen; Ctrl-D exits.",
+        "spatula {} (seed {seed}). (current-world) is the kitchen. Tab completes; (help), ,help; Ctrl-D exits.",
         env!("CARGO_PKG_VERSION")
     );
     let mut buffer = String::new();
+    let mut renders = 0;
     loop {
         let prompt = if buffer.is_empty() { PROMPT } else { CONTINUE };
         match editor.readline(prompt) {
             Ok(line) => {
+                if buffer.is_empty() && line.trim_start().starts_with(',') {
+                    let _ = editor.add_history_entry(line.trim_end());
+                    commands::run(&mut session, &line, &mut renders);
+                    names.borrow_mut().refresh_world(&mut session);
+                    continue;
+                }
                 buffer.push_str(&line);
                 buffer.push('\n');
                 if !input_complete(&buffer) {
@@ -93,6 +111,7 @@ pub fn main(seed: u64) -> Result<ExitCode> {
                 }
                 let _ = editor.add_history_entry(input.trim_end());
                 evaluate(&mut session, &input);
+                names.borrow_mut().refresh_world(&mut session);
             }
             Err(ReadlineError::Interrupted) => {
                 buffer.clear();
@@ -112,7 +131,7 @@ fn evaluate(session: &mut Session, input: &str) {
     match session.eval(input) {
         Ok(values) => {
             for v in values.iter().filter(|v| !v.is_void()) {
-                println!("{v}");
+                println!("{}", v.readable());
             }
         }
         Err(e) if e.kind == EvalErrorKind::Interrupted => println!("interrupted"),

@@ -36,6 +36,11 @@ pub struct ChainState {
     pub tried: u64,
     /// Why candidates of that search were turned down: reason and count, in first-seen order.
     pub rejected: Vec<(String, u64)>,
+    /// The first few candidates turned down for each reason (at most
+    /// [`EXAMPLES_PER_REASON`]), for explanations.
+    pub rejected_examples: Vec<(String, Vec<Pose>)>,
+    /// The candidate drawn last: the one a relational search is checking.
+    pub last_drawn: Option<Pose>,
     /// The last search gave up; this says why.
     pub failure: Option<String>,
 }
@@ -47,12 +52,34 @@ impl Chain {
     }
 }
 
+/// How many rejected candidates a search keeps per reason.
+pub const EXAMPLES_PER_REASON: usize = 3;
+
 impl ChainState {
-    /// Counts one candidate turned down for `reason`.
+    /// Counts the candidate drawn last as turned down for `reason` (the relational search
+    /// checks each candidate as soon as it is drawn).
     pub fn reject(&mut self, reason: &str) {
+        let at = self.last_drawn;
+        self.count_rejection(reason, at);
+    }
+
+    /// Counts candidate `pose` as turned down for `reason`.
+    pub fn reject_at(&mut self, reason: &str, pose: Pose) {
+        self.count_rejection(reason, Some(pose));
+    }
+
+    fn count_rejection(&mut self, reason: &str, pose: Option<Pose>) {
         match self.rejected.iter_mut().find(|(r, _)| r == reason) {
             Some((_, n)) => *n += 1,
             None => self.rejected.push((reason.to_string(), 1)),
+        }
+        let Some(pose) = pose else { return };
+        match self.rejected_examples.iter_mut().find(|(r, _)| r == reason) {
+            Some((_, poses)) if poses.len() < EXAMPLES_PER_REASON => poses.push(pose),
+            Some(_) => {}
+            None => self
+                .rejected_examples
+                .push((reason.to_string(), vec![pose])),
         }
     }
 
@@ -63,6 +90,7 @@ impl ChainState {
             None => self.sampler.as_mut()?.next()?,
         };
         self.tried += 1;
+        self.last_drawn = Some(p);
         Some(p)
     }
 
@@ -85,6 +113,8 @@ impl ChainState {
     pub fn start_search(&mut self) {
         self.tried = 0;
         self.rejected.clear();
+        self.rejected_examples.clear();
+        self.last_drawn = None;
         self.failure = None;
     }
 

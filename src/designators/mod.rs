@@ -6,6 +6,7 @@
 //! | [`description`] | `Designator`, `Kind`, `Value`: what a designator says, checked key by key |
 //! | [`location`] | a location designator compiled into costmap constraints and validators |
 //! | [`chain`] | the solutions a designator shares with its `next-solution` successors |
+//! | [`explain`] | why a designator has its solution, or none |
 //! | [`resolve`] | a location's search in Rust, candidates checked on all cores |
 //!
 //! A location resolves in one of two ways that give the same answers (a test holds them
@@ -17,6 +18,7 @@
 
 pub mod chain;
 pub mod description;
+pub mod explain;
 pub mod location;
 pub mod resolve;
 

@@ -230,7 +230,7 @@ impl Search<'_> {
             let verdicts = check_all(threads, &poses, check);
             for (k, (p, v)) in poses.iter().zip(verdicts).enumerate() {
                 if self.near_earlier(p, &state.solutions) {
-                    state.reject(NEAR_EARLIER);
+                    state.reject_at(NEAR_EARLIER, *p);
                     continue;
                 }
                 match v {
@@ -238,7 +238,7 @@ impl Search<'_> {
                         state.give_back(&drawn[k + 1..]);
                         return Err(e.into());
                     }
-                    Ok(Some(failed)) => state.reject(&self.plan.validators[failed].reason()),
+                    Ok(Some(failed)) => state.reject_at(&self.plan.validators[failed].reason(), *p),
                     Ok(None) => {
                         state.give_back(&drawn[k + 1..]);
                         state.solutions.push(Value::Pose(*p));

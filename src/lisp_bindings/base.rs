@@ -83,7 +83,7 @@ pub fn module() -> BuiltInModule {
     m
 }
 
-fn print_text(text: &str) -> super::convert::SResult<SteelVal> {
+pub(super) fn print_text(text: &str) -> super::convert::SResult<SteelVal> {
     let mut out = std::io::stdout().lock();
     let _ = out.write_all(text.as_bytes());
     let _ = out.flush();

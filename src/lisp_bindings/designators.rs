@@ -349,6 +349,26 @@ pub fn module() -> BuiltInModule {
             }
             state.plan = Some(plan.clone());
         }
+        if let Some(rec) = super::state::current_state()
+            .lock()
+            .recorded_costmaps
+            .as_mut()
+        {
+            // One picture per designator chain and world.
+            let description = d.description();
+            let seen = rec
+                .iter()
+                .any(|r| Arc::ptr_eq(&r.chain, d.chain()) && r.world.similar(&w, 1e-6));
+            if !seen {
+                rec.push(super::state::RecordedCostmap {
+                    description,
+                    world: w.clone(),
+                    map: map.clone(),
+                    solutions: Vec::new(),
+                    chain: d.chain().clone(),
+                });
+            }
+        }
         let validators = plan
             .validators
             .iter()

@@ -287,8 +287,8 @@ pub fn module() -> BuiltInModule {
     scheme_fn!(m, "%mk-walk", "term subst", |a| {
         Ok(walk(a[0].clone(), &intmap("%mk-walk", &a[1])?))
     });
-    scheme_fn!(m, "%mk-walk*", "term subst", |a| {
-        Ok(walk_star(a[0].clone(), &intmap("%mk-walk*", &a[1])?))
+    scheme_fn!(m, "walk*", "term subst", |a| {
+        Ok(walk_star(a[0].clone(), &intmap("walk*", &a[1])?))
     });
     scheme_fn!(m, "%mk-occurs?", "var term subst", |a| {
         let x = key("%mk-occurs?", &a[0])?;

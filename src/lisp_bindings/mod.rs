@@ -12,10 +12,12 @@
 //! | `spatula/sampling` | `sampling.rs` | pose samplers, seeds |
 //! | `spatula/costmap` | `costmap.rs` | constraints, costmaps, their samples and pictures |
 //! | `spatula/designator-core` | `designators.rs` | designator values, location plans, solution chains |
+//! | `spatula/help` | `help.rs` | `help`, `apropos`: the text of [`vocabulary`] |
 //! | `spatula/mk` | `lib/mk.scm` | miniKanren |
 //! | `spatula/relations` | `lib/relations.scm` | goals over worlds (`stableo`, `pose-ono`, ...) |
 //! | `spatula/designators` | `lib/designators.scm` | `a`/`an`, `reference`, `next-solution`, resolution as queries |
 //! | `spatula/plans` | `lib/plans.scm` | the plan language, failures, projection (`perform`) |
+//! | `spatula/explain` | `lib/explain.scm` | `(explain expr)`: why a predicate or designator answered so |
 //! | `spatula/test` | `lib/test.scm` | the `(test name expr expected)` form |
 
 /// Defines a native Scheme function: `scheme_fn!(module, "name", "arg1 arg2", |a| body)`.
@@ -36,6 +38,7 @@ mod base;
 mod convert;
 mod costmap;
 mod designators;
+pub mod help;
 mod logic;
 mod physics;
 mod print;
@@ -47,8 +50,32 @@ pub mod signatures;
 mod state;
 mod world;
 
+/// The Scheme vocabulary, one page per group: the same text `(help 'name)` prints (see
+/// [`help`]). Every Scheme-visible function and form has an entry with its signature,
+/// units and a checked example.
+pub mod vocabulary {
+    #[doc = include_str!("help/world.md")]
+    pub mod world {}
+    #[doc = include_str!("help/base.md")]
+    pub mod physics_and_base {}
+    #[doc = include_str!("help/robot.md")]
+    pub mod robot {}
+    #[doc = include_str!("help/render.md")]
+    pub mod render {}
+    #[doc = include_str!("help/costmap.md")]
+    pub mod costmap {}
+    #[doc = include_str!("help/designators.md")]
+    pub mod designators {}
+    #[doc = include_str!("help/relations.md")]
+    pub mod relations {}
+    #[doc = include_str!("help/plans.md")]
+    pub mod plans_and_tests {}
+    #[doc = include_str!("help/help.md")]
+    pub mod help {}
+}
+
 pub use session::{EvalError, EvalErrorKind, Interrupter, Session, Value};
-pub use state::SessionState;
+pub use state::{RecordedCostmap, SessionState};
 
 /// Embedded Scheme libraries, in load order: (module name, file name, source).
 pub const SCHEME_LIBRARIES: &[(&str, &str, &str)] = &[
@@ -69,11 +96,36 @@ pub const SCHEME_LIBRARIES: &[(&str, &str, &str)] = &[
         include_str!("../../lib/plans.scm"),
     ),
     (
+        "spatula/explain",
+        "lib/explain.scm",
+        include_str!("../../lib/explain.scm"),
+    ),
+    (
         "spatula/test",
         "lib/test.scm",
         include_str!("../../lib/test.scm"),
     ),
 ];
+
+/// The names a Scheme library's `(provide ...)` form lists, comments skipped, in order.
+pub fn provided_names(source: &str) -> Vec<&str> {
+    let Some(start) = source.find("(provide ") else {
+        return Vec::new();
+    };
+    let mut names = Vec::new();
+    for line in source[start + 9..].lines() {
+        let code = line.split(';').next().unwrap_or("");
+        let (words, closed) = match code.find(')') {
+            Some(k) => (&code[..k], true),
+            None => (code, false),
+        };
+        names.extend(words.split_whitespace());
+        if closed {
+            break;
+        }
+    }
+    names
+}
 
 /// Scheme run at the start of every session: brings the whole vocabulary in scope.
 const PRELUDE: &str = "
@@ -86,10 +138,12 @@ const PRELUDE: &str = "
 (require-builtin spatula/render)
 (require-builtin spatula/costmap)
 (require-builtin spatula/designator-core)
+(require-builtin spatula/help)
 (require \"spatula/designators\")
 (require \"spatula/plans\")
 (require \"spatula/mk\")
 (require \"spatula/relations\")
+(require \"spatula/explain\")
 (require \"spatula/test\")
 ";
 
@@ -105,5 +159,6 @@ fn builtin_modules() -> Vec<steel::steel_vm::builtin::BuiltInModule> {
         render::module(),
         costmap::module(),
         designators::module(),
+        help::module(),
     ]
 }

@@ -7,14 +7,40 @@ use steel::rvals::SteelVal;
 /// `write` style: strings quoted, characters as `#\a`.
 pub fn write_value(v: &SteelVal) -> String {
     let mut out = String::new();
-    write_into(&mut out, v, true);
+    write_into(&mut out, v, true, None);
     out
+}
+
+/// `write` style with floats rounded to `digits` decimals, as the REPL prints results:
+/// `((1.2 0.5 0.9) (0.0 0.0 0.2474 0.9689))`. Numbers below 0.001 keep four significant
+/// digits (`1.234e-5`), so nothing small prints as zero.
+pub fn write_readable(v: &SteelVal, digits: usize) -> String {
+    let mut out = String::new();
+    write_into(&mut out, v, true, Some(digits));
+    out
+}
+
+/// `x` rounded to `digits` decimals, trailing zeros dropped (`0.5`, `1.0`, `0.2474`).
+pub fn rounded(x: f64, digits: usize) -> String {
+    if !x.is_finite() || x == 0.0 || x.abs() >= 1e9 {
+        return float(x);
+    }
+    if x.abs() < 1e-3 {
+        return format!("{x:.3e}");
+    }
+    let s = format!("{x:.digits$}");
+    let s = s.trim_end_matches('0');
+    if s.ends_with('.') {
+        format!("{s}0")
+    } else {
+        s.to_string()
+    }
 }
 
 /// `display` style: strings and characters raw.
 pub fn display_value(v: &SteelVal) -> String {
     let mut out = String::new();
-    write_into(&mut out, v, false);
+    write_into(&mut out, v, false, None);
     out
 }
 
@@ -29,11 +55,14 @@ pub fn float(x: f64) -> String {
     }
 }
 
-fn write_into(out: &mut String, v: &SteelVal, quoted: bool) {
+fn write_into(out: &mut String, v: &SteelVal, quoted: bool, digits: Option<usize>) {
     match v {
         SteelVal::BoolV(true) => out.push_str("#t"),
         SteelVal::BoolV(false) => out.push_str("#f"),
-        SteelVal::NumV(x) => out.push_str(&float(*x)),
+        SteelVal::NumV(x) => match digits {
+            Some(d) => out.push_str(&rounded(*x, d)),
+            None => out.push_str(&float(*x)),
+        },
         SteelVal::IntV(i) => out.push_str(&i.to_string()),
         SteelVal::Rational(r) => out.push_str(&format!("{}/{}", r.numer(), r.denom())),
         SteelVal::BigNum(b) => out.push_str(&b.to_string()),
@@ -77,7 +106,7 @@ fn write_into(out: &mut String, v: &SteelVal, quoted: bool) {
                 if k > 0 {
                     out.push(' ');
                 }
-                write_into(out, x, quoted);
+                write_into(out, x, quoted, digits);
             }
             out.push(')');
         }
@@ -92,20 +121,20 @@ fn write_into(out: &mut String, v: &SteelVal, quoted: bool) {
                             out.push(' ');
                         }
                         first = false;
-                        write_into(out, p.car_ref(), quoted);
+                        write_into(out, p.car_ref(), quoted, digits);
                         let next = p.cdr();
                         cur = next;
                     }
                     SteelVal::ListV(l) => {
                         for x in l.iter() {
                             out.push(' ');
-                            write_into(out, x, quoted);
+                            write_into(out, x, quoted, digits);
                         }
                         break;
                     }
                     other => {
                         out.push_str(" . ");
-                        write_into(out, other, quoted);
+                        write_into(out, other, quoted, digits);
                         break;
                     }
                 }
@@ -118,7 +147,7 @@ fn write_into(out: &mut String, v: &SteelVal, quoted: bool) {
                 if k > 0 {
                     out.push(' ');
                 }
-                write_into(out, x, quoted);
+                write_into(out, x, quoted, digits);
             }
             out.push(')');
         }
@@ -145,5 +174,17 @@ mod test {
         assert_eq!(float(0.25), "0.25");
         assert_eq!(float(f64::NAN), "+nan.0");
         assert_eq!(float(f64::NEG_INFINITY), "-inf.0");
+    }
+
+    #[test]
+    fn readable_floats_are_rounded_but_never_hidden() {
+        assert_eq!(rounded(0.24740395925452294, 4), "0.2474");
+        assert_eq!(rounded(1.0, 4), "1.0");
+        assert_eq!(rounded(-2.5, 4), "-2.5");
+        assert_eq!(rounded(0.99999, 4), "1.0");
+        assert_eq!(rounded(1.234e-5, 4), "1.234e-5");
+        assert_eq!(rounded(0.0, 4), "0.0");
+        assert_eq!(rounded(f64::NAN, 4), "+nan.0");
+        assert_eq!(rounded(3e12, 4), "3000000000000.0");
     }
 }

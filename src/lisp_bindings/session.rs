@@ -31,6 +31,7 @@ use steel::steel_vm::ThreadStateController;
 
 use super::convert::{custom, pose};
 use super::print::write_value;
+use super::state::RecordedCostmap;
 use super::state::{enter, Deadline, DeadlineKind, SessionState, Shared};
 use super::{builtin_modules, PRELUDE, SCHEME_LIBRARIES};
 use crate::world::{Pose, World};
@@ -125,6 +126,14 @@ impl Value {
             SteelVal::SymbolV(s) | SteelVal::StringV(s) => Some(s.to_string()),
             _ => None,
         }
+    }
+}
+
+impl Value {
+    /// The value as the REPL prints it: `write` syntax with floats rounded to four
+    /// decimals (`(1.2 0.5 0.9)`); [`Display`](std::fmt::Display) prints them exactly.
+    pub fn readable(&self) -> String {
+        super::print::write_readable(&self.0, 4)
     }
 }
 
@@ -353,6 +362,36 @@ impl Session {
     /// Replaces the belief state.
     pub fn set_current_world(&mut self, world: World) {
         self.state.lock().current_world = world;
+    }
+
+    /// Starts (or stops) keeping the costmap of every location designator's search, for
+    /// pictures of them (`spatula render`).
+    pub fn record_costmaps(&mut self, on: bool) {
+        self.state.lock().recorded_costmaps = on.then(Vec::new);
+    }
+
+    /// The costmaps kept since [`record_costmaps`](Self::record_costmaps), in order, each
+    /// with the solutions its designator has found by now; recording goes on.
+    pub fn recorded_costmaps(&self) -> Vec<RecordedCostmap> {
+        let mut out = self
+            .state
+            .lock()
+            .recorded_costmaps
+            .clone()
+            .unwrap_or_default();
+        for r in &mut out {
+            r.solutions = r
+                .chain
+                .lock()
+                .solutions
+                .iter()
+                .filter_map(|v| match v {
+                    crate::designators::Value::Pose(p) => Some(*p),
+                    _ => None,
+                })
+                .collect();
+        }
+        out
     }
 
     /// The session seed.

@@ -39,6 +39,23 @@ pub struct SessionState {
     pub deadlines: Vec<Deadline>,
     /// Why the watchdog stopped the evaluation, when it did.
     pub stopped_because: Option<String>,
+    /// When recording (`spatula render`), the costmap of every location search, in order.
+    pub recorded_costmaps: Option<Vec<RecordedCostmap>>,
+}
+
+/// The costmap a location designator's search drew its candidates from.
+#[derive(Clone, Debug)]
+pub struct RecordedCostmap {
+    /// The designator, as written.
+    pub description: String,
+    /// The world it was built in.
+    pub world: World,
+    /// The costmap.
+    pub map: Arc<crate::costmap::Costmap>,
+    /// The solutions the designator's chain had when the session was asked for them.
+    pub solutions: Vec<crate::world::Pose>,
+    /// The chain, to read its solutions later.
+    pub(crate) chain: Arc<crate::designators::Chain>,
 }
 
 /// The message of the first of `deadlines` already past, if one is.
@@ -101,6 +118,7 @@ impl SessionState {
             stop: Arc::new(AtomicBool::new(false)),
             deadlines: Vec::new(),
             stopped_because: None,
+            recorded_costmaps: None,
         }
     }
 

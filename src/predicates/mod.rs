@@ -6,6 +6,7 @@
 mod blocking;
 mod contact;
 mod error;
+pub mod explain;
 mod gaze;
 mod reachability;
 mod stability;

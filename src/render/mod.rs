@@ -15,6 +15,7 @@ mod picture;
 mod raster;
 mod raycast;
 mod scene;
+mod views;
 
 pub use backend::{gpu_status, id_image, three_renders, Backend, ThreeRenders};
 pub use camera::{Camera, Intrinsics};
@@ -29,3 +30,4 @@ pub use raycast::{
 };
 pub(crate) use scene::tessellate;
 pub use scene::{palette_color, RenderPart, RenderScene};
+pub use views::{framed_bounds, overhead_camera};

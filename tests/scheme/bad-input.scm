@@ -142,6 +142,16 @@
 (test "the session still answers a query"
   (length (run 1 (q) (fresh (w2) (pose-ono k 'counter 'cup-1 q) (assert-poseo k 'cup-1 q w2) (stableo w2 'cup-1))))
   1)
+;; walk*, help, apropos and explain
+(test-error "walk* of a non-substitution" (walk* 'x 42) "walk*: expected a substitution, got 42")
+(test-error "help of a number" (help 42) "help: expected a quoted name such as 'stable? or a string to search for, got 42")
+(test-error "help of an unknown name" (help 'stabel?) "help: no entry for stabel?; did you mean: stable?")
+(test-error "apropos of a symbol" (apropos 'visib) "apropos: expected a string to search for, got visib")
+(test-error "explain of an unknown object" (explain (stable? k 'nope)) "explain: no object `nope` in the world")
+(test-error "explain of a wrong camera" (explain (visible? k 42 'cup-1)) "explain: the camera must be a camera")
+(test-error "explain of a robot that is not one" (explain (reachable? k 'cup-1 'bowl-1)) "cup-1")
+(test-error "explain with too few arguments" (explain (stable? k)) "explain: (stable? ...) takes 2 arguments here, got 1")
+(test "explain of a plain value returns it" (explain (+ 1 2)) 3)
 (test "no failed call changed the world" (equal? before (world-snapshot k)) #t)
 (test "physics parameters are unchanged by failed calls"
   (cadr (assoc 'dt (physics-parameters))) (/ 1.0 240.0))

@@ -1,0 +1,90 @@
+//! Why a designator has the solution it has, or none: what it asked for, how its last
+//! search went (candidates tried, turned down per check, with examples), and its failure.
+//! Scheme's `(explain d)` prints this.
+
+use super::{Designator, Kind, Validator, Value};
+use crate::world::Pose;
+
+fn pose_text(p: &Pose) -> String {
+    let [x, y, z] = p.xyz();
+    format!("({x:.3} {y:.3} {z:.3}) yaw {:.2}", p.yaw())
+}
+
+fn value_text(v: &Value) -> String {
+    match v {
+        Value::Pose(p) => pose_text(p),
+        other => other.to_string(),
+    }
+}
+
+fn check_text(v: &Validator) -> String {
+    match v {
+        Validator::Stable(o) => format!("{o} stays put"),
+        Validator::Visible(o) => format!("{o} visible"),
+        Validator::Reachable(o) => format!("{o} in reach"),
+        Validator::NotOccluding(o) => format!("{o} not occluded"),
+        Validator::NotBlocking(o) => format!("no grasp of {o} blocked"),
+        Validator::CollisionFree(allowed) if allowed.is_empty() => "touching nothing".into(),
+        Validator::CollisionFree(allowed) => format!("touching nothing but {}", allowed.join(", ")),
+        Validator::Seen(o) => format!("{o} seen when looked at"),
+    }
+}
+
+/// The explanation of `d`: its description, its solution (or that it has none yet), and
+/// its chain's last search.
+pub fn explain(d: &Designator) -> String {
+    let state = d.chain().lock();
+    let mut out = format!("{}\n", d.description());
+    match state.solutions.get(d.index()) {
+        Some(v) => out.push_str(&format!(
+            "Solution {} of {} found so far: {}.\n",
+            d.index() + 1,
+            state.solutions.len(),
+            value_text(v)
+        )),
+        None if state.failure.is_some() => {}
+        None => out.push_str(
+            "Not resolved yet: (reference d) or (next-solution d) searches for its solution.\n",
+        ),
+    }
+    if let Some(why) = &state.failure {
+        out.push_str(&format!("The last search gave up: {why}\n"));
+    }
+    if d.kind() == Kind::Location && state.tried > 0 {
+        let turned: u64 = state.rejected.iter().map(|(_, n)| n).sum();
+        out.push_str(&format!(
+            "The last search drew {} candidate(s) from the costmap and turned down {turned}",
+            state.tried
+        ));
+        if state.rejected.is_empty() {
+            out.push_str(".\n");
+        } else {
+            out.push_str(":\n");
+            let mut rows = state.rejected.clone();
+            rows.sort_by_key(|(_, n)| std::cmp::Reverse(*n));
+            let width = rows.iter().map(|(r, _)| r.len()).max().unwrap_or(0);
+            for (reason, n) in rows {
+                let examples = state
+                    .rejected_examples
+                    .iter()
+                    .find(|(r, _)| *r == reason)
+                    .map(|(_, poses)| {
+                        let list: Vec<String> = poses.iter().map(pose_text).collect();
+                        format!("  e.g. {}", list.join(", "))
+                    })
+                    .unwrap_or_default();
+                out.push_str(&format!("  {n:>5} {reason:width$}{examples}\n"));
+            }
+        }
+        if let Some(plan) = &state.plan {
+            let checks: Vec<String> = plan.validators.iter().map(check_text).collect();
+            if !checks.is_empty() {
+                out.push_str(&format!(
+                    "Checks, in order (a candidate is turned down for the first it fails): {}.\n",
+                    checks.join(", ")
+                ));
+            }
+        }
+    }
+    out
+}
