@@ -36,12 +36,20 @@
 
 ;; Thunk -> (#t . value) | (#f . failure)
 (define (%attempt thunk)
-  (call/cc
-    (lambda (k)
-      (%push-failure-handler! (lambda (f) (%pop-failure-handler!) (k (cons #f f))))
-      (let ((v (thunk)))
-        (%pop-failure-handler!)
-        (cons #t v)))))
+  ;; The handler stack is restored to what it was on every way out: a failure (the
+  ;; handler escapes), a return, and a Scheme error passing through (dynamic-wind's after
+  ;; thunk), else a stale handler would later jump into a dead continuation.
+  (let ((saved (unbox %failure-handlers)))
+    (dynamic-wind
+      (lambda () #f)
+      (lambda ()
+        (call/cc
+          (lambda (k)
+            (%push-failure-handler! (lambda (f) (set-box! %failure-handlers saved) (k (cons #f f))))
+            (let ((v (thunk)))
+              (set-box! %failure-handlers saved)
+              (cons #t v)))))
+      (lambda () (set-box! %failure-handlers saved)))))
 
 (define %handler-exits (box '()))
 
@@ -64,12 +72,17 @@
         (raise-error "return: only inside a with-failure-handling handler"))))
 
 (define (%run-handler h f)
-  (call/cc
-    (lambda (k)
-      (set-box! %handler-exits (cons k (unbox %handler-exits)))
-      (h f)
-      (%pop-exit!)
-      'passed-on)))
+  (let ((saved (unbox %handler-exits)))
+    (dynamic-wind
+      (lambda () #f)
+      (lambda ()
+        (call/cc
+          (lambda (k)
+            (set-box! %handler-exits (cons k saved))
+            (h f)
+            (set-box! %handler-exits saved)
+            'passed-on)))
+      (lambda () (set-box! %handler-exits saved)))))
 
 (define (%find-clause clauses kind)
   (cond ((null? clauses) #f)
@@ -157,16 +170,23 @@
 (define (plan-trace) (reverse (unbox %trace)))
 
 (define (%top-level thunk)
-  (let ((start (current-world)))
+  ;; The belief state is the same afterwards however the plan ends (projection changes
+  ;; only its copy): also when a Scheme error passes through.
+  (let ((start (current-world))
+        (final (box #f)))
     (set-box! %trace '())
     (set-box! %step 0)
     (set-box! %held '())
-    (let* ((outcome (%attempt thunk))
-           (final (current-world)))
-      (set-current-world! start)
-      (set-box! %current-step #f)
+    (let ((outcome
+           (dynamic-wind
+             (lambda () #f)
+             (lambda () (let ((o (%attempt thunk))) (set-box! final (current-world)) o))
+             (lambda ()
+               (set-current-world! start)
+               (set-box! %held '())
+               (set-box! %current-step #f)))))
       (if (car outcome)
-          (list final (plan-trace) (cdr outcome))
+          (list (unbox final) (plan-trace) (cdr outcome))
           (raise-error (string-append "unhandled failure: " (failure->string (cdr outcome))))))))
 
 (define-syntax top-level

@@ -35,6 +35,7 @@ pub mod costmap;
 pub mod designators;
 pub mod geometry;
 pub mod lisp_bindings;
+pub mod panics;
 pub mod physics;
 pub mod pictures;
 pub mod predicates;

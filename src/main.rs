@@ -66,10 +66,12 @@ enum Command {
 }
 
 fn main() -> ExitCode {
-    // A panic inside an evaluation is caught and reported by the session; print one line
-    // here instead of a backtrace.
+    // A panic spatula catches (a reader library's, Steel's) becomes an error message of
+    // its own: say nothing here. Any other is a bug: one line instead of a backtrace.
     std::panic::set_hook(Box::new(|info| {
-        eprintln!("spatula: internal error: {info}");
+        if !spatula::panics::is_caught() {
+            eprintln!("spatula: internal error: {info}");
+        }
     }));
     let args = Args::parse();
     let result = match args.command.unwrap_or(Command::Repl) {

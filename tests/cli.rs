@@ -294,4 +294,22 @@ fn run_reports_a_panic_inside_steel_and_fails() {
         stderr.contains("internal error (caught; the session is still usable)"),
         "{stderr}"
     );
+    // The panic hook says nothing about a panic that becomes an error.
+    assert!(!stderr.contains("panicked at"), "{stderr}");
+}
+
+#[test]
+fn a_reader_panic_is_one_clean_error() {
+    // mesh-loader panics on this file; spatula reports what it said, once.
+    let dae = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/data/fuzz/collada-missing-key.dae"
+    );
+    let f = temp_file("bad-mesh.scm", &format!("(mesh-shape {dae:?})\n"));
+    let out = spatula().arg("run").arg(&f).output().unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(stderr.contains("mesh-shape"), "{stderr}");
+    assert!(!stderr.contains("panicked at"), "{stderr}");
+    assert!(!stderr.contains("internal error"), "{stderr}");
 }

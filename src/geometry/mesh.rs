@@ -87,11 +87,11 @@ pub fn read_mesh_parts(path: &Path, scale: [f64; 3]) -> Result<Vec<MeshData>, Ge
     }
     let loader = mesh_loader::Loader::default();
     // mesh-loader can panic on malformed input; a bad file must be an error, not a crash.
-    let scene = std::panic::catch_unwind(|| loader.load(path))
+    let scene = crate::panics::catch(|| loader.load(path))
         .map_err(|p| {
             err(format!(
                 "the mesh reader failed on this file (malformed?): {}",
-                panic_text(&p)
+                crate::panics::text(&p)
             ))
         })?
         .map_err(|e| err(e.to_string()))?;
@@ -146,14 +146,6 @@ pub fn read_mesh_parts(path: &Path, scale: [f64; 3]) -> Result<Vec<MeshData>, Ge
         return Err(err("the file holds no triangles (none with an area)".into()));
     }
     Ok(parts)
-}
-
-/// What a caught panic said.
-pub(crate) fn panic_text(p: &Box<dyn std::any::Any + Send>) -> String {
-    p.downcast_ref::<&str>()
-        .map(|s| s.to_string())
-        .or_else(|| p.downcast_ref::<String>().cloned())
-        .unwrap_or_else(|| "a panic".to_string())
 }
 
 /// Whether the triangle `f` of `v` has an area (not a repeated vertex or a line).

@@ -9,7 +9,6 @@ mod pose;
 mod shape;
 
 pub use error::GeometryError;
-pub(crate) use mesh::panic_text;
 pub use mesh::{
     mesh_shape, mesh_shapes, read_mesh, read_mesh_parts, MeshData, MeshMode, MAX_COORDINATE,
 };

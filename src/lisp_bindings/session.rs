@@ -18,7 +18,9 @@
 //! in Rust checks them between rounds of candidates, and a watchdog thread interrupts code
 //! that never checks.
 
-use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::panic::AssertUnwindSafe;
+
+use crate::panics::catch as catch_unwind;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, OnceLock};

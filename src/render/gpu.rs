@@ -109,7 +109,7 @@ impl GpuRenderer {
     pub fn shared() -> Result<&'static GpuRenderer, RenderError> {
         SHARED
             .get_or_init(|| {
-                std::panic::catch_unwind(GpuRenderer::new).unwrap_or_else(|_| {
+                crate::panics::catch(GpuRenderer::new).unwrap_or_else(|_| {
                     Err(RenderError::Gpu(
                         "the wgpu driver panicked while starting".into(),
                     ))

@@ -125,11 +125,11 @@ pub fn parse_urdf(
     let (cleaned, notes) = precheck(text, source_name)?;
     let text = cleaned.as_str();
     // urdf-rs can panic on input it does not expect; that is a format error, not a crash.
-    let robot = std::panic::catch_unwind(|| urdf_rs::read_from_string(text))
+    let robot = crate::panics::catch(|| urdf_rs::read_from_string(text))
         .map_err(|p| {
             format(format!(
                 "the URDF reader failed on this text: {}",
-                crate::geometry::panic_text(&p)
+                crate::panics::text(&p)
             ))
         })?
         .map_err(|e| format(e.to_string()))?;

@@ -160,3 +160,24 @@
     (list (< (abs (- (caddr (car before)) (caddr (car after)))) 0.011)
           (contacts (car flipped) 'pancake-1)))
   '(#t (pancake-maker)))
+
+;; A Scheme error passing through the plan language leaves no handler behind (a stale one
+;; made the next unhandled failure jump into a dead continuation: a host panic) and
+;; leaves the belief state as it was.
+(test "a Scheme error through with-failure-handling"
+  (with-handler (lambda (e) 'caught)
+    (with-failure-handling ((failure (f) (return 1))) (car '())))
+  'caught)
+(test "the next unhandled failure is an error, not a crash"
+  (with-handler (lambda (e) (error-object-message e)) (fail-with 'object-not-found #f "x"))
+  "object-not-found: x")
+(define before-error (world-snapshot (current-world)))
+(test "a Scheme error inside top-level"
+  (with-handler (lambda (e) 'caught)
+    (top-level
+      (perform (an action ((type navigating) (target ((1.0 2.0 0.0) (0 0 0 1))))))
+      (car '())))
+  'caught)
+(test "top-level restored the belief state after the error"
+  (equal? before-error (world-snapshot (current-world))) #t)
+(test "and holds nothing" (held-objects) '())
