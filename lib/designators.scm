@@ -65,7 +65,8 @@
   (list (cons 'max-samples (unbox *max-samples*))
         (cons 'min-distance (unbox *min-distance*))
         (cons 'search (unbox *search*))
-        (cons 'threads (unbox *threads*))))
+        (cons 'threads (unbox *threads*))
+        (cons 'trace (%search-trace?))))
 
 (define (%bad-designator-parameter key value what)
   (raise-error (string-append "set-designator-parameter!: " (symbol->string key) " must be "
@@ -89,9 +90,13 @@
      (if (and (integer? value) (> value 0) (<= value 256))
          (begin (set-box! *threads* value) (if #f #f))
          (%bad-designator-parameter key value "an integer from 1 to 256")))
+    ((equal? key 'trace)
+     (if (boolean? value)
+         (%set-search-trace! value)
+         (%bad-designator-parameter key value "#t or #f")))
     (else
      (raise-error (string-append "set-designator-parameter!: unknown parameter "
-                                 (value->string key) "; known: max-samples, min-distance, search, threads")))))
+                                 (value->string key) "; known: max-samples, min-distance, search, threads, trace")))))
 
 ;; ---------------------------------------------------------------------------
 ;; Limits. (with-timeout seconds expr ...) evaluates the body under a deadline: a
@@ -268,7 +273,7 @@
 
 (define (search-location! d w)
   (let* ((plan (location-plan d w)))
-    (%designator-start-search! d)
+    (%designator-start-search! d (unbox *max-samples*))
     (if (not (plan-costmap plan))
         (begin (%designator-fail! d (cadr plan)) #f)
         (search-candidates! d w plan))))

@@ -33,6 +33,14 @@ enum Command {
         /// Stop the run after this many seconds with a timeout error (0: no limit).
         #[arg(long, value_name = "SECONDS", default_value_t = 600.0)]
         time_limit: f64,
+        /// Print every decision of every designator search: each candidate, the check
+        /// that turned it down, each solution and each give-up.
+        #[arg(long)]
+        trace: bool,
+        /// No progress bar (there is one, on standard error, while a designator's search
+        /// takes more than 0.3 s and standard error is a terminal).
+        #[arg(long)]
+        no_progress: bool,
     },
     /// Measure the paper's query on the benchmark scene (../shared/bench/SCENE.md) and the
     /// default kitchen; prints a table and JSON.
@@ -80,7 +88,18 @@ fn main() -> ExitCode {
             file,
             render,
             time_limit,
-        } => cli::run::main(&file, args.seed, render.as_deref(), time_limit),
+            trace,
+            no_progress,
+        } => cli::run::main(
+            &file,
+            args.seed,
+            cli::run::Options {
+                render: render.as_deref(),
+                time_limit,
+                trace,
+                progress: cli::progress::wanted(no_progress),
+            },
+        ),
         Command::Render { file, out } => cli::render::main(&file, &out, args.seed),
         Command::Test { path } => cli::test::main(&path, args.seed),
         Command::Bench {

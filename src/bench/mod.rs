@@ -3,11 +3,13 @@
 //! | module | owns |
 //! |---|---|
 //! | [`numpy`] | `numpy.random.default_rng(seed)`, so candidates and IK starts are everyone's |
+//! | [`progress`] | how far a run got, for a progress bar |
 //! | [`query`] | the query of § 8: candidates, the three conjuncts, short-circuit, runs |
 //! | [`report`] | timings as median [min, max]; the table and the JSON |
 //! | [`suite`] | everything `spatula bench` measures, verdicts at § 10's poses checked |
 
 pub mod numpy;
+pub mod progress;
 pub mod query;
 pub mod report;
 pub mod suite;

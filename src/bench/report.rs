@@ -90,6 +90,7 @@ pub struct Report {
 impl Report {
     /// Starts a section.
     pub fn section(&mut self, title: &str) {
+        super::progress::note(title);
         self.sections.push((title.to_string(), Vec::new()));
     }
 

@@ -590,6 +590,12 @@ fn runs(q: &Query, seeds: u64, n: usize, threads: usize) -> Result<Vec<super::qu
             if r.solutions().len() < n {
                 bail!("seed {seed}: fewer than {n} solutions in 10000 candidates");
             }
+            let [s, v, re] = r.rejected();
+            super::progress::note(&format!(
+                "query, {n} solution(s) on {threads} thread(s): seed {}/{seeds}, {} tried, rejected {s} unstable, {v} not visible, {re} unreachable",
+                seed + 1,
+                r.checked.len()
+            ));
             Ok(r)
         })
         .collect()
@@ -632,6 +638,9 @@ fn long_session(report: &mut Report, n: usize) -> Result<()> {
             .map_err(|e| anyhow::anyhow!("query {i}: {e}"))?;
         if i + 1 == n / 10 {
             at_tenth = rss();
+        }
+        if (i + 1) % 100 == 0 {
+            super::progress::note(&format!("long session: query {}/{n}", i + 1));
         }
     }
     let end = rss();

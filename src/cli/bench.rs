@@ -14,7 +14,25 @@ pub fn main(quick: bool, json: Option<&Path>, session: usize) -> Result<ExitCode
         data_dir: spatula::bench_scene::data_dir(),
         session_queries: session,
     };
-    let (report, mismatches) = run(&options)?;
+    // A spinner with the section and, in the query, the seed with its tries and
+    // rejections; only on a terminal.
+    let bar = std::io::IsTerminal::is_terminal(&std::io::stderr()).then(|| {
+        let b = indicatif::ProgressBar::new_spinner();
+        b.enable_steady_tick(std::time::Duration::from_millis(120));
+        b
+    });
+    if let Some(b) = &bar {
+        let b = b.clone();
+        spatula::bench::progress::set_sink(Some(Box::new(move |line| {
+            b.set_message(line.to_string())
+        })));
+    }
+    let result = run(&options);
+    spatula::bench::progress::set_sink(None);
+    if let Some(b) = bar {
+        b.finish_and_clear();
+    }
+    let (report, mismatches) = result?;
     print!("{}", report.table());
     match json {
         Some(path) => {

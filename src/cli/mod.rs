@@ -3,6 +3,7 @@
 pub mod bench;
 pub mod commands;
 pub mod complete;
+pub mod progress;
 pub mod render;
 pub mod repl;
 pub mod run;

@@ -80,6 +80,9 @@ pub fn main(seed: u64) -> Result<ExitCode> {
     // evaluation runs, SIGINT reaches this handler and interrupts it.
     let interrupter = session.interrupter();
     let _ = ctrlc::set_handler(move || interrupter.interrupt());
+    // A bar while a designator's search takes longer than 0.3 s.
+    let _bar =
+        super::progress::wanted(false).then(|| super::progress::SearchBar::start(&mut session));
     let history = history_file();
     if let Some(h) = &history {
         let _ = editor.load_history(h);

@@ -6,10 +6,26 @@ use std::process::ExitCode;
 use anyhow::{Context, Result};
 use spatula::Session;
 
-/// Evaluates `file`; on error prints the located report and exits with status 1. With
-/// `render`, plans write a picture of the robot's view after each step into that folder.
-/// The run stops after `time_limit` seconds (0: no limit) with a `timeout:` error.
-pub fn main(file: &Path, seed: u64, render: Option<&Path>, time_limit: f64) -> Result<ExitCode> {
+/// How to run a file.
+pub struct Options<'a> {
+    /// Plans write a picture of the robot's view after each step into this folder.
+    pub render: Option<&'a Path>,
+    /// The run stops after this many seconds (0: no limit) with a `timeout:` error.
+    pub time_limit: f64,
+    /// Print every designator search's decisions.
+    pub trace: bool,
+    /// Show a progress bar while designators search.
+    pub progress: bool,
+}
+
+/// Evaluates `file`; on error prints the located report and exits with status 1.
+pub fn main(file: &Path, seed: u64, options: Options) -> Result<ExitCode> {
+    let Options {
+        render,
+        time_limit,
+        trace,
+        progress,
+    } = options;
     anyhow::ensure!(
         time_limit.is_finite() && time_limit >= 0.0,
         "--time-limit must be a number of seconds >= 0 (0: none), got {time_limit}"
@@ -30,6 +46,12 @@ pub fn main(file: &Path, seed: u64, render: Option<&Path>, time_limit: f64) -> R
             .eval(&format!("(set-render-dir! {dir:?})"))
             .map_err(|e| anyhow::anyhow!("{e}"))?;
     }
+    if trace {
+        session
+            .eval("(set-designator-parameter! 'trace #t)")
+            .map_err(|e| anyhow::anyhow!("{e}"))?;
+    }
+    let _bar = progress.then(|| super::progress::SearchBar::start(&mut session));
     match session.eval_file(file) {
         Ok(_) => Ok(ExitCode::SUCCESS),
         Err(e) => {

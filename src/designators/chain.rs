@@ -2,12 +2,48 @@
 //! order, with the generator they came from and why candidates were turned down.
 
 use std::collections::VecDeque;
-use std::sync::{Mutex, MutexGuard};
+use std::sync::{Arc, Mutex, MutexGuard};
 
 use super::description::Value;
 use super::location::LocationPlan;
 use crate::costmap::CostmapSampler;
 use crate::world::{Pose, World};
+
+/// How far the search under way has got, for a progress display polling it from another
+/// thread (the chain itself stays locked while a parallel search runs).
+#[derive(Clone, Debug, Default)]
+pub struct SearchProgress {
+    /// The designator, as written.
+    pub description: String,
+    /// Candidates drawn so far.
+    pub tried: u64,
+    /// The most it will draw.
+    pub max_samples: u64,
+    /// Turned down, per reason, in first-seen order.
+    pub rejected: Vec<(String, u64)>,
+    /// Whether a search is under way.
+    pub active: bool,
+    /// Searches started in this session.
+    pub searches: u64,
+}
+
+impl SearchProgress {
+    /// "312 unstable, 140 hid mondamin", most frequent first.
+    pub fn summary(&self) -> String {
+        let mut r = self.rejected.clone();
+        r.sort_by_key(|(_, n)| std::cmp::Reverse(*n));
+        r.iter()
+            .map(|(why, n)| format!("{n} {why}"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    }
+}
+
+fn with_progress(p: &Option<Arc<Mutex<SearchProgress>>>, f: impl FnOnce(&mut SearchProgress)) {
+    if let Some(p) = p {
+        f(&mut p.lock().unwrap_or_else(|e| e.into_inner()));
+    }
+}
 
 /// A designator's chain of solutions (shared by `Arc` between the designators of one chain).
 #[derive(Debug, Default)]
@@ -41,6 +77,10 @@ pub struct ChainState {
     pub rejected_examples: Vec<(String, Vec<Pose>)>,
     /// The candidate drawn last: the one a relational search is checking.
     pub last_drawn: Option<Pose>,
+    /// Print each decision of the search to standard output (`spatula run --trace`).
+    pub trace: bool,
+    /// Where the search reports how far it got (a progress bar reads it).
+    pub progress: Option<Arc<Mutex<SearchProgress>>>,
     /// The last search gave up; this says why.
     pub failure: Option<String>,
 }
@@ -50,6 +90,23 @@ impl Chain {
     pub fn lock(&self) -> MutexGuard<'_, ChainState> {
         self.state.lock().unwrap_or_else(|p| p.into_inner())
     }
+}
+
+fn pose_or_dash(p: Option<Pose>) -> String {
+    match p {
+        Some(p) => {
+            let [x, y, z] = p.xyz();
+            format!("({x:.3} {y:.3} {z:.3}) yaw {:.2}", p.yaw())
+        }
+        None => "-".to_string(),
+    }
+}
+
+fn trace_line(line: &str) {
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    let _ = writeln!(out, "{line}");
+    let _ = out.flush();
 }
 
 /// How many rejected candidates a search keeps per reason.
@@ -69,10 +126,15 @@ impl ChainState {
     }
 
     fn count_rejection(&mut self, reason: &str, pose: Option<Pose>) {
+        if self.trace {
+            trace_line(&format!("  {}  turned down: {reason}", pose_or_dash(pose)));
+        }
         match self.rejected.iter_mut().find(|(r, _)| r == reason) {
             Some((_, n)) => *n += 1,
             None => self.rejected.push((reason.to_string(), 1)),
         }
+        let rejected = &self.rejected;
+        with_progress(&self.progress, |pr| pr.rejected.clone_from(rejected));
         let Some(pose) = pose else { return };
         match self.rejected_examples.iter_mut().find(|(r, _)| r == reason) {
             Some((_, poses)) if poses.len() < EXAMPLES_PER_REASON => poses.push(pose),
@@ -91,6 +153,8 @@ impl ChainState {
         };
         self.tried += 1;
         self.last_drawn = Some(p);
+        let tried = self.tried;
+        with_progress(&self.progress, |pr| pr.tried = tried);
         Some(p)
     }
 
@@ -100,6 +164,8 @@ impl ChainState {
             self.pending.push_front(*p);
         }
         self.tried -= poses.len() as u64;
+        let tried = self.tried;
+        with_progress(&self.progress, |pr| pr.tried = tried);
     }
 
     /// A new candidate stream.
@@ -107,6 +173,32 @@ impl ChainState {
         self.sampler = Some(sampler);
         self.pending.clear();
         self.world = Some(world);
+    }
+
+    /// Records a solution (printed when tracing).
+    pub fn add_solution(&mut self, v: Value) {
+        if self.trace {
+            let text = match &v {
+                Value::Pose(p) => pose_or_dash(Some(*p)),
+                other => other.to_string(),
+            };
+            trace_line(&format!(
+                "  {text}  solution {} (after {} candidate(s))",
+                self.solutions.len() + 1,
+                self.tried
+            ));
+        }
+        self.solutions.push(v);
+        with_progress(&self.progress, |pr| pr.active = false);
+    }
+
+    /// Records that the search gave up (printed when tracing).
+    pub fn fail(&mut self, why: String) {
+        if self.trace {
+            trace_line(&format!("  gave up: {why}"));
+        }
+        self.failure = Some(why);
+        with_progress(&self.progress, |pr| pr.active = false);
     }
 
     /// Starts counting a new search.

@@ -22,7 +22,7 @@ pub mod explain;
 pub mod location;
 pub mod resolve;
 
-pub use chain::{Chain, ChainState};
+pub use chain::{Chain, ChainState, SearchProgress};
 pub use description::{Designator, Expect, Kind, Property, Value};
 pub use location::{camera_link, nested, plan, LocationPlan, Validator};
 

@@ -241,7 +241,7 @@ impl Search<'_> {
                     Ok(Some(failed)) => state.reject_at(&self.plan.validators[failed].reason(), *p),
                     Ok(None) => {
                         state.give_back(&drawn[k + 1..]);
-                        state.solutions.push(Value::Pose(*p));
+                        state.add_solution(Value::Pose(*p));
                         return Ok(Some(*p));
                     }
                 }

@@ -449,18 +449,62 @@ pub fn module() -> BuiltInModule {
         d.chain().lock().reject(&why);
         Ok(SteelVal::Void)
     });
-    scheme_fn!(m, "%designator-start-search!", "designator", |a| {
-        designator_arg("%designator-start-search!", &a[0])?
-            .chain()
-            .lock()
-            .start_search();
-        Ok(SteelVal::Void)
-    });
+    scheme_fn!(
+        m,
+        "%designator-start-search!",
+        "designator max-samples",
+        |a| {
+            let d = designator_arg("%designator-start-search!", &a[0])?;
+            let max_samples = count("%designator-start-search!", "max-samples", &a[1])?;
+            let (trace, progress) = {
+                let s = super::state::current_state();
+                let s = s.lock();
+                (s.trace_search, s.progress.clone())
+            };
+            if let Some(p) = &progress {
+                let mut p = p.lock().unwrap_or_else(|e| e.into_inner());
+                *p = designators::SearchProgress {
+                    description: d.description(),
+                    max_samples,
+                    active: true,
+                    searches: p.searches + 1,
+                    ..Default::default()
+                };
+            }
+            let mut state = d.chain().lock();
+            state.start_search();
+            state.trace = trace;
+            state.progress = progress;
+            if trace {
+                println!(
+                    "search: {} for solution {}",
+                    d.description(),
+                    state.solutions.len() + 1
+                );
+            }
+            Ok(SteelVal::Void)
+        }
+    );
     scheme_fn!(m, "%designator-fail!", "designator message", |a| {
         let d = designator_arg("%designator-fail!", &a[0])?;
         let why = string("%designator-fail!", "the message", &a[1])?;
-        d.chain().lock().failure = Some(why);
+        d.chain().lock().fail(why);
         Ok(SteelVal::Void)
+    });
+    scheme_fn!(m, "%set-search-trace!", "on?", |a| {
+        let SteelVal::BoolV(on) = a[0] else {
+            return Err(error(format!(
+                "set-designator-parameter!: trace must be #t or #f, got {}",
+                show(&a[0])
+            )));
+        };
+        super::state::current_state().lock().trace_search = on;
+        Ok(SteelVal::Void)
+    });
+    scheme_fn!(m, "%search-trace?", "", |_a| {
+        Ok(SteelVal::BoolV(
+            super::state::current_state().lock().trace_search,
+        ))
     });
     scheme_fn!(m, "%designator-summary", "designator", |a| {
         let d = designator_arg("%designator-summary", &a[0])?;
@@ -480,7 +524,7 @@ pub fn module() -> BuiltInModule {
     scheme_fn!(m, "%designator-add-solution!", "designator value", |a| {
         let d = designator_arg("%designator-add-solution!", &a[0])?;
         let v = value_of("%designator-add-solution!", &a[1])?;
-        d.chain().lock().solutions.push(v);
+        d.chain().lock().add_solution(v);
         Ok(SteelVal::Void)
     });
     scheme_fn!(m, "%designator-candidates", "designator", |a| {

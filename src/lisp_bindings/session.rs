@@ -396,6 +396,13 @@ impl Session {
         out
     }
 
+    /// From now on, designator searches report how far they got here (what a progress
+    /// bar polls from another thread).
+    pub fn search_progress(&mut self) -> Arc<std::sync::Mutex<crate::designators::SearchProgress>> {
+        let mut s = self.state.lock();
+        s.progress.get_or_insert_with(Default::default).clone()
+    }
+
     /// The session seed.
     pub fn seed(&self) -> u64 {
         self.state.lock().seed

@@ -39,6 +39,10 @@ pub struct SessionState {
     pub deadlines: Vec<Deadline>,
     /// Why the watchdog stopped the evaluation, when it did.
     pub stopped_because: Option<String>,
+    /// Print each decision of every designator search (`spatula run --trace`).
+    pub trace_search: bool,
+    /// Where designator searches report how far they got, when something displays it.
+    pub progress: Option<Arc<Mutex<crate::designators::SearchProgress>>>,
     /// When recording (`spatula render`), the costmap of every location search, in order.
     pub recorded_costmaps: Option<Vec<RecordedCostmap>>,
 }
@@ -119,6 +123,8 @@ impl SessionState {
             deadlines: Vec::new(),
             stopped_because: None,
             recorded_costmaps: None,
+            trace_search: false,
+            progress: None,
         }
     }
 
