@@ -146,11 +146,103 @@ fn the_repl_survives_errors_and_reads_multi_line_input() {
     assert!(stdout.contains("bowl"), "{stdout}");
 }
 
+fn repl(input: &str) -> (String, String) {
+    let mut child = spatula()
+        .arg("repl")
+        .env("SPATULA_HISTORY", temp_file("history", "").as_os_str())
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(input.as_bytes())
+        .unwrap();
+    let out = child.wait_with_output().unwrap();
+    let stdout = String::from_utf8_lossy(&out.stdout).to_string();
+    let stderr = String::from_utf8_lossy(&out.stderr).to_string();
+    assert!(out.status.success(), "{stdout}\n{stderr}");
+    (stdout, stderr)
+}
+
+#[test]
+fn the_repl_helps_explains_and_has_short_commands() {
+    let dir = std::env::temp_dir().join(format!("spatula-cli-render-{}", std::process::id()));
+    let (stdout, stderr) = repl(&format!(
+        "(help 'stable?)\n(help \"occlu\")\n(explain (reachable? (kitchen-world) 'pr2 'plate-1))\n,scene\n,render {}\n(make-pose 1 2 3 0.5)\n,nope\n",
+        dir.display()
+    ));
+    // help: the entry's signature and example; apropos: names with a summary.
+    assert!(stdout.contains("(stable? world object)"), "{stdout}");
+    assert!(stdout.contains("occluders "), "{stdout}");
+    // explain: the verdict's numbers, then the value.
+    assert!(
+        stdout.contains("plate-1 is out of reach of pr2"),
+        "{stdout}"
+    );
+    assert!(stdout.contains("position error"), "{stdout}");
+    // ,scene: one line per object with its type and position.
+    let cup = stdout
+        .lines()
+        .find(|l| l.starts_with("cup-1 "))
+        .expect("cup-1 listed");
+    assert!(cup.contains(" cup ") && cup.contains("1.300"), "{cup}");
+    // ,render: the pictures exist where it says.
+    for f in ["world-1-robot.png", "world-1-above.png", "world-1-ids.png"] {
+        assert!(stdout.contains(f), "{stdout}");
+        assert!(dir.join(f).is_file(), "{f}");
+    }
+    // Results print rounded.
+    assert!(
+        stdout.contains("((1.0 2.0 3.0) (0.0 0.0 0.2474 0.9689))"),
+        "{stdout}"
+    );
+    assert!(stderr.contains("unknown command ,nope"), "{stderr}");
+}
+
+#[test]
+fn run_trace_prints_each_search_decision() {
+    let f = temp_file(
+        "trace.scm",
+        "(set-designator-parameter! 'max-samples 4)
+         (define d (a location ((on counter) (for bowl-1) (in-reach plate-1))))
+         (with-handler (lambda (e) 'gave-up) (reference d))
+         (reference (a location ((on counter) (for cup-1))))\n",
+    );
+    let out = spatula().args(["run", "--trace"]).arg(&f).output().unwrap();
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(out.status.success(), "{stdout}");
+    assert!(
+        stdout.contains(
+            "search: (a location ((on counter) (for bowl-1) (in-reach plate-1))) for solution 1"
+        ),
+        "{stdout}"
+    );
+    assert_eq!(
+        stdout
+            .matches("turned down: left plate-1 out of reach")
+            .count(),
+        4,
+        "{stdout}"
+    );
+    assert!(stdout.contains("gave up: no pose in 4 samples"), "{stdout}");
+    assert!(
+        stdout.contains("solution 1 (after 1 candidate(s))"),
+        "{stdout}"
+    );
+    // Without --trace, nothing of it.
+    let quiet = spatula().arg("run").arg(&f).output().unwrap();
+    assert!(!String::from_utf8_lossy(&quiet.stdout).contains("search:"));
+}
+
 #[test]
 fn help_lists_the_commands() {
     let out = spatula().arg("--help").output().unwrap();
     let stdout = String::from_utf8_lossy(&out.stdout);
-    for c in ["repl", "run", "test", "--seed"] {
+    for c in ["repl", "run", "render", "test", "bench", "--seed"] {
         assert!(stdout.contains(c), "{stdout}");
     }
     assert!(Path::new(env!("CARGO_BIN_EXE_spatula")).exists());

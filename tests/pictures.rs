@@ -123,3 +123,43 @@ fn gpu_pictures_match_the_same_goldens() {
     compare(&s, "scene-cpu.png", 4.0, 0.03);
     compare(&i, "ids-cpu.png", 4.0, 0.03);
 }
+
+#[test]
+fn the_render_command_draws_what_a_scene_file_builds_and_asks() {
+    // The robot's view, the view from above, the ID image and one costmap per designator
+    // the file resolves: each as it looked when blessed (CPU backend, seed 0).
+    let out = std::env::temp_dir().join(format!("spatula-render-cmd-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&out);
+    let scene = concat!(env!("CARGO_MANIFEST_DIR"), "/plans/breakfast-scene.scm");
+    let run = std::process::Command::new(env!("CARGO_BIN_EXE_spatula"))
+        .args(["render", scene, "--out"])
+        .arg(&out)
+        .env("SPATULA_RENDER_BACKEND", "cpu")
+        .output()
+        .unwrap();
+    let stdout = String::from_utf8_lossy(&run.stdout);
+    assert!(
+        run.status.success(),
+        "{stdout}{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let files = [
+        "scene-robot.png",
+        "scene-above.png",
+        "scene-ids.png",
+        "costmap-1.png",
+        "costmap-2.png",
+    ];
+    for f in files {
+        assert!(stdout.contains(f), "{f} not reported:\n{stdout}");
+        compare(&out.join(f), &format!("render-{f}"), 1.5, 0.01);
+    }
+    assert!(
+        stdout.contains("the costmap of (a location ((on counter) (for cup-1)"),
+        "{stdout}"
+    );
+    assert!(
+        !out.join("costmap-3.png").exists(),
+        "two designators, two costmaps"
+    );
+}

@@ -169,8 +169,8 @@
   "search must be parallel or relational, got fast")
 (test-error "threads are counted" (set-designator-parameter! 'threads 0)
   "threads must be an integer from 1 to 256, got 0")
-(test "the parameters list search and threads"
-  (map car (designator-parameters)) '(max-samples min-distance search threads))
+(test "the parameters list search, threads and trace"
+  (map car (designator-parameters)) '(max-samples min-distance search threads trace))
 
 (test-error "not-occluding is about what is placed"
   (reference (a location ((on counter) (not-occluding mondamin))) k) "add (for name)")
@@ -218,3 +218,6 @@
 (test "an action's parameters, designators resolved"
   (reference (an action ((type picking-up) (object (an object ((type cup)))) (arm left))) k)
   '((type picking-up) (object cup-1) (arm left)))
+
+(test "trace is off by default" (cdr (assoc 'trace (designator-parameters))) #f)
+(test-error "trace takes a boolean" (set-designator-parameter! 'trace 1) "trace must be #t or #f, got 1")
