@@ -33,6 +33,7 @@ pub mod bench;
 pub mod bench_scene;
 pub mod costmap;
 pub mod designators;
+pub mod examples;
 pub mod geometry;
 pub mod lisp_bindings;
 pub mod panics;

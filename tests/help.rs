@@ -6,6 +6,7 @@
 
 use std::collections::{BTreeMap, BTreeSet};
 
+use spatula::examples::{run_block, Printing};
 use spatula::lisp_bindings::help::{self, HelpEntry};
 use spatula::lisp_bindings::{provided_names, signatures, SCHEME_LIBRARIES};
 use spatula::Session;
@@ -106,123 +107,23 @@ fn help_prints_every_entry_and_apropos_finds_it() {
     assert!(e.message.starts_with("apropos:"), "{}", e.message);
 }
 
-/// Top-level forms of `text` (comments skipped, quote marks kept with their datum).
-fn forms(text: &str) -> Vec<String> {
-    let chars: Vec<char> = text.chars().collect();
-    let mut out: Vec<String> = Vec::new();
-    let (mut depth, mut start, mut i) = (0i32, None::<usize>, 0);
-    let mut in_string = false;
-    while i < chars.len() {
-        let c = chars[i];
-        if in_string {
-            if c == '\\' {
-                i += 1;
-            } else if c == '"' {
-                in_string = false;
-            }
-        } else if c == ';' {
-            while i < chars.len() && chars[i] != '\n' {
-                i += 1;
-            }
-            continue;
-        } else if c == '"' {
-            in_string = true;
-            start.get_or_insert(i);
-        } else if c == '(' || c == '[' {
-            start.get_or_insert(i);
-            depth += 1;
-        } else if c == ')' || c == ']' {
-            depth -= 1;
-            if depth == 0 {
-                if let Some(s) = start.take() {
-                    out.push(chars[s..=i].iter().collect::<String>());
-                }
-            }
-        } else if c.is_whitespace() {
-            if depth == 0 {
-                if let Some(s) = start.take() {
-                    out.push(chars[s..i].iter().collect::<String>());
-                }
-            }
-        } else if c == '#' && chars.get(i + 1) == Some(&'\\') {
-            start.get_or_insert(i);
-            i += 2;
-        } else {
-            start.get_or_insert(i);
-        }
-        i += 1;
-    }
-    if let Some(s) = start {
-        out.push(chars[s..].iter().collect::<String>());
-    }
-    // A lone quote mark belongs to the datum after it.
-    let mut merged: Vec<String> = Vec::new();
-    let mut pending = String::new();
-    for f in out {
-        if f.as_str() == "'" || f.as_str() == "`" || f.as_str() == "," {
-            pending.push_str(&f);
-        } else {
-            merged.push(format!("{pending}{f}"));
-            pending.clear();
-        }
-    }
-    merged
-}
-
 /// Runs an entry's examples in `s`; returns what went wrong.
 fn run_examples(s: &mut Session, e: &HelpEntry) -> Vec<String> {
     let mut problems = Vec::new();
     for block in e.examples() {
-        let mut chunk = String::new();
-        for line in block.lines() {
-            let t = line.trim_start();
-            let check = t
-                .strip_prefix(";; =>")
-                .map(|w| (true, w.trim()))
-                .or_else(|| t.strip_prefix(";; error:").map(|w| (false, w.trim())));
-            let Some((value_check, want)) = check else {
-                chunk.push_str(line);
-                chunk.push('\n');
+        for o in run_block(s, block, Printing::Exact) {
+            if o.ok {
                 continue;
-            };
-            let fs = forms(&std::mem::take(&mut chunk));
-            let Some((last, before)) = fs.split_last() else {
-                problems.push(format!("{}: a check with no form before it", e.name));
-                continue;
-            };
-            for f in before {
-                if let Err(err) = s.eval(f) {
-                    problems.push(format!("{}: {f} failed: {}", e.name, err.message));
-                }
             }
-            match (s.eval(last), value_check) {
-                (Ok(v), true) => {
-                    let got = v.last().map(|v| v.to_string()).unwrap_or_default();
-                    if got != want {
-                        problems.push(format!("{}: {last}\n  want {want}\n  got  {got}", e.name));
-                    }
+            let got = match &o.got {
+                Ok(v) => format!("gave {v}"),
+                Err(m) => format!("failed: {m}"),
+            };
+            match &o.stated {
+                Some(want) => {
+                    problems.push(format!("{}: {}\n  want {want}\n  {got}", e.name, o.form))
                 }
-                (Err(err), true) => {
-                    problems.push(format!("{}: {last} failed: {}", e.name, err.message))
-                }
-                (Ok(v), false) => problems.push(format!(
-                    "{}: {last} should fail with {want:?}, gave {}",
-                    e.name,
-                    v.last().map(|v| v.to_string()).unwrap_or_default()
-                )),
-                (Err(err), false) => {
-                    if !err.message.contains(want) {
-                        problems.push(format!(
-                            "{}: {last}: the error {:?} does not contain {want:?}",
-                            e.name, err.message
-                        ));
-                    }
-                }
-            }
-        }
-        for f in forms(&chunk) {
-            if let Err(err) = s.eval(&f) {
-                problems.push(format!("{}: {f} failed: {}", e.name, err.message));
+                None => problems.push(format!("{}: {} {got}", e.name, o.form)),
             }
         }
     }
@@ -249,12 +150,4 @@ fn every_example_gives_what_its_entry_says() {
         problems.join("\n")
     );
     assert!(checked > 200, "{checked} entries");
-}
-
-#[test]
-fn the_form_splitter_keeps_quotes_strings_and_comments_apart() {
-    assert_eq!(
-        forms("(a 1) ; (not this)\n'(b \"c)\" ) sym #\\( 'x"),
-        vec!["(a 1)", "'(b \"c)\" )", "sym", "#\\(", "'x"]
-    );
 }

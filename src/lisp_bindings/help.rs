@@ -74,15 +74,7 @@ impl HelpEntry {
 
     /// The example blocks' source, as written (checks included).
     pub fn examples(&self) -> Vec<&str> {
-        let mut out = Vec::new();
-        let mut rest = self.body.as_str();
-        while let Some(start) = rest.find("```scheme\n") {
-            let after = &rest[start + 10..];
-            let Some(end) = after.find("```") else { break };
-            out.push(&after[..end]);
-            rest = &after[end + 3..];
-        }
-        out
+        crate::examples::scheme_blocks(&self.body)
     }
 
     /// The entry as the REPL prints it: the body with the Markdown marks a terminal does
