@@ -3,7 +3,7 @@
 use std::path::PathBuf;
 
 use spatula::render::Backend;
-use spatula::world::Entity;
+use spatula::world::{Entity, Pose};
 use spatula::Session;
 
 /// The commands, as completion offers them.
@@ -51,8 +51,22 @@ pub fn scene(session: &Session) -> String {
     let w = session.current_world();
     let names = w.names();
     let width = names.iter().map(|n| n.len()).max().unwrap_or(4);
+    let rows: Vec<(String, String, Pose)> = names
+        .iter()
+        .enumerate()
+        .filter_map(|(i, n)| {
+            let o = w.object(n).ok()?;
+            let kind = if o.articulation().is_some() {
+                format!("{} (urdf)", o.type_name())
+            } else {
+                o.type_name().to_string()
+            };
+            Some((n.clone(), kind, w.entity_pose(Entity::Object(i))))
+        })
+        .collect();
+    let kw = rows.iter().map(|(_, k, _)| k.len()).max().unwrap_or(4);
     let mut out = format!(
-        "{} objects in (current-world):\n{:width$}  {:14} {:>7} {:>7} {:>7} {:>6}\n",
+        "{} objects in (current-world):\n{:width$}  {:kw$} {:>7} {:>7} {:>7} {:>6}\n",
         names.len(),
         "name",
         "type",
@@ -61,17 +75,10 @@ pub fn scene(session: &Session) -> String {
         "z",
         "yaw"
     );
-    for (i, n) in names.iter().enumerate() {
-        let Ok(o) = w.object(n) else { continue };
-        let p = w.entity_pose(Entity::Object(i));
+    for (n, kind, p) in rows {
         let [x, y, z] = p.xyz();
-        let kind = if o.articulation().is_some() {
-            format!("{} (urdf)", o.type_name())
-        } else {
-            o.type_name().to_string()
-        };
         out.push_str(&format!(
-            "{n:width$}  {kind:14} {x:7.3} {y:7.3} {z:7.3} {:6.2}\n",
+            "{n:width$}  {kind:kw$} {x:7.3} {y:7.3} {z:7.3} {:6.2}\n",
             p.yaw()
         ));
     }
