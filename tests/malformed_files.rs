@@ -227,3 +227,24 @@ fn the_collada_file_that_panicked_mesh_loader_is_an_error() {
         );
     }
 }
+
+#[test]
+fn a_urdf_reader_panic_found_by_fuzzing_is_an_error() {
+    // urdf-rs 0.10 (RustyXML) panics with "No namespace prefix bound" while formatting
+    // this garbled file's elements for an error message; spatula catches it and says so.
+    let p = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/data/fuzz/urdf-unbound-namespace.urdf"
+    );
+    let text = std::fs::read_to_string(p).unwrap();
+    let e = spatula::robot::parse_urdf(
+        &text,
+        None,
+        "urdf-unbound-namespace.urdf",
+        &spatula::robot::UrdfOptions::default(),
+    )
+    .unwrap_err();
+    let msg = e.to_string();
+    assert!(msg.contains("urdf-unbound-namespace.urdf"), "{msg}");
+    assert!(msg.contains("No namespace prefix bound"), "{msg}");
+}
