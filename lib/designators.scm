@@ -468,7 +468,8 @@
                              (append acc (filter (lambda (p) (= (%property-rank p) r)) props)))))
 
 ;; o touches s and stands on it: its lowest point within 1 cm of s's top and above s's
-;; own lowest point (an object beside a thin tray does not stand on it).
+;; own lowest point (an object beside a thin tray does not stand on it), its centre over
+;; s. (contacto first: it enumerates; stands-on? checks contact again, cheaply.)
 (define (on-topo w o s)
   (fresh ()
     (contacto w o s)
@@ -480,7 +481,16 @@
                                 (value->string w))))
   (let ((ob (object-bounds w o)) (sb (object-bounds w s)))
     (and (>= (caddr (car ob)) (- (caddr (cadr sb)) 0.01))
-         (> (caddr (car ob)) (+ (caddr (car sb)) 0.001)))))
+         (> (caddr (car ob)) (+ (caddr (car sb)) 0.001))
+         (%centre-over? ob sb)
+         (contact? w o s))))
+
+;; The centre of box ob (x, y) lies within box sb's x, y extent.
+(define (%centre-over? ob sb)
+  (let ((cx (/ (+ (car (car ob)) (car (cadr ob))) 2))
+        (cy (/ (+ (cadr (car ob)) (cadr (cadr ob))) 2)))
+    (and (<= (car (car sb)) cx (car (cadr sb)))
+         (<= (cadr (car sb)) cy (cadr (cadr sb))))))
 
 ;; The matches are listed once per world; solutions already given are not given again.
 (define (search-object! d w)

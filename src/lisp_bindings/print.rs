@@ -155,6 +155,24 @@ fn write_into(out: &mut String, v: &SteelVal, quoted: bool, digits: Option<usize
             Ok(s) => out.push_str(&s),
             Err(_) => out.push_str("#<custom>"),
         },
+        // The plan language's failures (lib/designators.scm's `%failure` struct: kind,
+        // designator, message, step) print as what they say.
+        SteelVal::CustomStruct(s) if s.name().resolve() == "%failure" => {
+            out.push_str("#<failure ");
+            if let Some(kind) = s.get_index(0) {
+                write_into(out, kind, false, digits);
+            }
+            if let Some(SteelVal::StringV(m)) = s.get_index(2) {
+                out.push_str(": ");
+                out.push_str(m);
+            }
+            out.push('>');
+        }
+        SteelVal::CustomStruct(s) => {
+            out.push_str("#<");
+            out.push_str(s.name().resolve());
+            out.push('>');
+        }
         SteelVal::Closure(_)
         | SteelVal::FuncV(_)
         | SteelVal::BoxedFunction(_)

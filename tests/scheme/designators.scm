@@ -221,3 +221,10 @@
 
 (test "trace is off by default" (cdr (assoc 'trace (designator-parameters))) #f)
 (test-error "trace takes a boolean" (set-designator-parameter! 'trace 1) "trace must be #t or #f, got 1")
+
+;; stands-on? asks for contact and the centre over the support, not heights alone: the
+;; cup on the counter is as high as the table's top is low enough to pass a height test.
+(test "the cup stands on the counter" (stands-on? k 'cup-1 'counter) #t)
+(test "and not on the table across the room" (stands-on? k 'cup-1 'table) #f)
+(test "a cup lifted off the counter stands on nothing"
+  (stands-on? (assert-pose k 'cup-1 (make-pose 1.3 0.55 0.95)) 'cup-1 'counter) #f)

@@ -181,3 +181,6 @@
 (test "top-level restored the belief state after the error"
   (equal? before-error (world-snapshot (current-world))) #t)
 (test "and holds nothing" (held-objects) '())
+(test "a failure prints as what it says"
+  (value->string (make-failure 'location-not-found #f "no pose in 3 samples"))
+  "#<failure location-not-found: no pose in 3 samples>")
