@@ -452,16 +452,18 @@ pub fn module() -> BuiltInModule {
                 Err(error(format!("{F}: {what} must be positive, got {v}")))
             }
         };
+        let at_least_one = |what: &str| -> SResult<usize> {
+            match count(F, what, &a[1])? {
+                0 => Err(error(format!("{F}: {what} must be at least 1, got 0"))),
+                n => Ok(n as usize),
+            }
+        };
         match key.as_str() {
             "torso" => p.include_torso = boolean(F, "'torso", &a[1])?,
             "check-pre-grasp" => p.grasp.check_pre_grasp = boolean(F, "'check-pre-grasp", &a[1])?,
-            "max-iterations" => {
-                p.ik.max_iterations = count(F, "'max-iterations", &a[1])?.max(1) as usize
-            }
+            "max-iterations" => p.ik.max_iterations = at_least_one("'max-iterations")?,
             "restarts" => p.ik.restarts = count(F, "'restarts", &a[1])? as usize,
-            "blocking-solutions" => {
-                solutions = count(F, "'blocking-solutions", &a[1])?.max(1) as usize
-            }
+            "blocking-solutions" => solutions = at_least_one("'blocking-solutions")?,
             k => {
                 let v = finite(F, "the value", &a[1])?;
                 match k {

@@ -122,13 +122,15 @@ impl StabilityParams {
         }
         for (name, v, ok) in checks {
             if !(v.is_finite() && ok) {
-                return Err(format!(
-                    "stability parameter {name} is {v}; it must be a finite positive number{}",
-                    if name == "dt" {
-                        " no larger than the duration"
-                    } else {
-                        ""
+                let accepted = match name {
+                    "dt" => "a finite positive number no larger than the duration",
+                    "placement-gap" | "neighbourhood" | "contact-distance" => {
+                        "a finite number >= 0"
                     }
+                    _ => "a finite positive number",
+                };
+                return Err(format!(
+                    "stability parameter {name} is {v}; it must be {accepted}"
                 ));
             }
         }

@@ -152,6 +152,9 @@
 (test-error "explain of a robot that is not one" (explain (reachable? k 'cup-1 'bowl-1)) "cup-1")
 (test-error "explain with too few arguments" (explain (stable? k)) "explain: (stable? ...) takes 2 arguments here, got 1")
 (test "explain of a plain value returns it" (explain (+ 1 2)) 3)
+(test-error "max-iterations of zero" (set-reach-parameter! 'max-iterations 0) "set-reach-parameter!: 'max-iterations must be at least 1, got 0")
+(test-error "blocking-solutions of zero" (set-reach-parameter! 'blocking-solutions 0) "'blocking-solutions must be at least 1, got 0")
+(test-error "a negative placement gap" (set-physics-parameter! 'placement-gap -1) "placement-gap is -1; it must be a finite number >= 0")
 (test "no failed call changed the world" (equal? before (world-snapshot k)) #t)
 (test "physics parameters are unchanged by failed calls"
   (cadr (assoc 'dt (physics-parameters))) (/ 1.0 240.0))
