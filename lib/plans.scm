@@ -358,9 +358,10 @@
          (robot (robot-of w action))
          (p (location-of action 'location))
          (w2 (move-robot w robot p)))
-    (when (pair? (filter (lambda (x) (not (equal? x 'floor))) (contacts w2 robot)))
-      (signal-failure 'navigation-failure action
-        (string-append "the robot would collide with " (value->string (contacts w2 robot)))))
+    (let ((hit (filter (lambda (x) (not (equal? x 'floor))) (contacts w2 robot))))
+      (when (pair? hit)
+        (signal-failure 'navigation-failure action
+          (string-append "the robot would collide with " (value->string hit)))))
     (set-current-world! w2)
     (trace! "    " robot " at " (describe-pose p))
     p))
