@@ -146,6 +146,7 @@ pub fn module() -> BuiltInModule {
         let art = o
             .articulation()
             .ok_or_else(|| error(format!("{F}: `{r}` is a `{}`, not a robot", o.type_name())))?;
+        super::convert::calling_robot(art.model().name(), &r);
         let l = art.model().link(&link).map_err(fail(F))?;
         let p = w.entity_pose(Entity::Link(i, l));
         camera_value(Camera::new(p, intrinsics_with(F, &a[3..])?).map_err(fail(F))?)

@@ -31,6 +31,7 @@ fn robot_arg(
             robots_of(&w)
         ))
     })?;
+    super::convert::calling_robot(art.model().name(), &r);
     Ok((w, r, art))
 }
 

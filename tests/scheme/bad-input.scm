@@ -155,6 +155,10 @@
 (test-error "max-iterations of zero" (set-reach-parameter! 'max-iterations 0) "set-reach-parameter!: 'max-iterations must be at least 1, got 0")
 (test-error "blocking-solutions of zero" (set-reach-parameter! 'blocking-solutions 0) "'blocking-solutions must be at least 1, got 0")
 (test-error "a negative placement gap" (set-physics-parameter! 'placement-gap -1) "placement-gap is -1; it must be a finite number >= 0")
+(test-error "a robot's unknown link names the robot, not its model"
+  (link-pose k 'pr2 'nope) "link-pose: robot `pr2` has no link `nope`")
+(test-error "a robot's unknown arm names the robot"
+  (reachable? k 'pr2 'cup-1 'middle) "reachable?: robot `pr2` has no arm `middle`; arms: left, right")
 (test "no failed call changed the world" (equal? before (world-snapshot k)) #t)
 (test "physics parameters are unchanged by failed calls"
   (cadr (assoc 'dt (physics-parameters))) (/ 1.0 240.0))
