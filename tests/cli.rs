@@ -121,31 +121,15 @@ fn test_runs_the_projects_own_scheme_suite() {
 
 #[test]
 fn the_repl_survives_errors_and_reads_multi_line_input() {
-    let mut child = spatula()
-        .arg("repl")
-        .env("SPATULA_HISTORY", temp_file("history", "").as_os_str())
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
-    child
-        .stdin
-        .take()
-        .unwrap()
-        .write_all(
-            b"(define w (kitchen-world))\n(stable? w 'mgu)\n(stable? w\n  'cup-1)\n(object-type w 'bowl-1)\n",
-        )
-        .unwrap();
-    let out = child.wait_with_output().unwrap();
-    let stdout = String::from_utf8_lossy(&out.stdout);
-    let stderr = String::from_utf8_lossy(&out.stderr);
-    assert!(out.status.success(), "{stdout}\n{stderr}");
+    let (stdout, stderr) = repl(
+        "(define w (kitchen-world))\n(stable? w 'mgu)\n(stable? w\n  'cup-1)\n(object-type w 'bowl-1)\n",
+    );
     assert!(stderr.contains("no object `mgu`"), "{stderr}");
     assert!(stdout.contains("#t"), "{stdout}");
     assert!(stdout.contains("bowl"), "{stdout}");
 }
 
+/// Runs the REPL on `input` (standard input, not a terminal); it must exit 0.
 fn repl(input: &str) -> (String, String) {
     let mut child = spatula()
         .arg("repl")

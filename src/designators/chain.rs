@@ -30,13 +30,18 @@ pub struct SearchProgress {
 impl SearchProgress {
     /// "312 unstable, 140 hid mondamin", most frequent first.
     pub fn summary(&self) -> String {
-        let mut r = self.rejected.clone();
-        r.sort_by_key(|(_, n)| std::cmp::Reverse(*n));
-        r.iter()
-            .map(|(why, n)| format!("{n} {why}"))
-            .collect::<Vec<_>>()
-            .join(", ")
+        rejection_summary(&self.rejected)
     }
+}
+
+/// Reasons with their counts, most frequent first: "312 unstable, 140 hid mondamin".
+fn rejection_summary(rejected: &[(String, u64)]) -> String {
+    let mut r = rejected.to_vec();
+    r.sort_by_key(|(_, n)| std::cmp::Reverse(*n));
+    r.iter()
+        .map(|(why, n)| format!("{n} {why}"))
+        .collect::<Vec<_>>()
+        .join(", ")
 }
 
 fn with_progress(p: &Option<Arc<Mutex<SearchProgress>>>, f: impl FnOnce(&mut SearchProgress)) {
@@ -212,14 +217,9 @@ impl ChainState {
 
     /// "312 unstable, 140 hid mondamin, 48 unreachable": the reasons, most frequent first.
     pub fn summary(&self) -> String {
-        let mut r = self.rejected.clone();
-        r.sort_by_key(|(_, n)| std::cmp::Reverse(*n));
-        if r.is_empty() {
+        if self.rejected.is_empty() {
             return "none turned down".to_string();
         }
-        r.iter()
-            .map(|(why, n)| format!("{n} {why}"))
-            .collect::<Vec<_>>()
-            .join(", ")
+        rejection_summary(&self.rejected)
     }
 }

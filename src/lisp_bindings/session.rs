@@ -293,6 +293,10 @@ impl Session {
         let stopped = {
             let mut s = self.state.lock();
             s.deadlines.clear();
+            // A search an error ended is not under way any more (its bar goes away).
+            if let Some(p) = &s.progress {
+                p.lock().unwrap_or_else(|e| e.into_inner()).active = false;
+            }
             let was = s.stop.swap(false, Ordering::Relaxed);
             let why = s.stopped_because.take();
             was.then_some(why)
