@@ -176,27 +176,7 @@ impl PoseOnSampler {
         options: PoseOnOptions,
     ) -> Result<Self, PredicateError> {
         let obj = world.object(object)?;
-        if world.resolve(support)? == world.resolve(object)? {
-            return Err(PredicateError::BadParameter(format!(
-                "cannot place `{object}` on itself; name another object as the support"
-            )));
-        }
-        if !(options.gap.is_finite() && options.gap >= 0.0) {
-            return Err(PredicateError::BadParameter(format!(
-                "gap is {}; it must be a finite number of metres >= 0",
-                options.gap
-            )));
-        }
-        if !(options.surface_tolerance.is_finite() && options.surface_tolerance >= 0.0) {
-            return Err(PredicateError::BadParameter(format!(
-                "surface tolerance is {}; it must be a finite number of metres >= 0",
-                options.surface_tolerance
-            )));
-        }
-        options
-            .yaw
-            .validate()
-            .map_err(PredicateError::BadParameter)?;
+        check_request(world, support, object, &options)?;
         let surface = TopSurface::of(world, support)?;
         let base_rotation = obj.pose().isometry().rotation;
         let fixed_base = base_height(obj, upright_part(options.yaw, base_rotation));
@@ -274,6 +254,38 @@ pub(crate) fn base_height(
     object.aabb_at(&oriented).0[2]
 }
 
+/// The checks a sampler and [`is_pose_on`] make of what they are asked: another object
+/// as the support, a gap and a tolerance of metres >= 0, a valid yaw mode.
+fn check_request(
+    world: &World,
+    support: &str,
+    object: &str,
+    options: &PoseOnOptions,
+) -> Result<(), PredicateError> {
+    if world.resolve(support)? == world.resolve(object)? {
+        return Err(PredicateError::BadParameter(format!(
+            "cannot place `{object}` on itself; name another object as the support"
+        )));
+    }
+    if !(options.gap.is_finite() && options.gap >= 0.0) {
+        return Err(PredicateError::BadParameter(format!(
+            "gap is {}; it must be a finite number of metres >= 0",
+            options.gap
+        )));
+    }
+    if !(options.surface_tolerance.is_finite() && options.surface_tolerance >= 0.0) {
+        return Err(PredicateError::BadParameter(format!(
+            "surface tolerance is {}; it must be a finite number of metres >= 0",
+            options.surface_tolerance
+        )));
+    }
+    options
+        .yaw
+        .validate()
+        .map_err(PredicateError::BadParameter)?;
+    Ok(())
+}
+
 /// Is `pose` a pose the sampler could have drawn for `object` on `support`: above the top
 /// surface, with the object's lowest point within `options.surface_tolerance` of
 /// `top + gap`? (Orientation is not checked.)
@@ -285,6 +297,7 @@ pub fn is_pose_on(
     options: &PoseOnOptions,
 ) -> Result<bool, PredicateError> {
     let obj = world.object(object)?;
+    check_request(world, support, object, options)?;
     let surface = TopSurface::of(world, support)?;
     let [x, y, _] = pose.xyz();
     if surface

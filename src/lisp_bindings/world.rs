@@ -132,6 +132,12 @@ pub fn module() -> BuiltInModule {
             Some(v) => finite(F, "tolerance (metres and radians)", v)?,
             None => 1e-6,
         };
+        if tol < 0.0 {
+            return Err(error(format!(
+                "{F}: the tolerance must be >= 0 (metres and radians), got {}",
+                show(&a[2])
+            )));
+        }
         Ok(SteelVal::BoolV(w1.similar(&w2, tol)))
     });
     scheme_fn!(m, "assert-object", "world type name pose . options", |a| {

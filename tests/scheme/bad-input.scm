@@ -159,6 +159,9 @@
   (link-pose k 'pr2 'nope) "link-pose: robot `pr2` has no link `nope`")
 (test-error "a robot's unknown arm names the robot"
   (reachable? k 'pr2 'cup-1 'middle) "reachable?: robot `pr2` has no arm `middle`; arms: left, right")
+(test-error "similar-world? with a negative tolerance" (similar-world? k k -1) "similar-world?: the tolerance must be >= 0 (metres and radians), got -1")
+(test-error "pose-on? with a negative tolerance" (pose-on? k 'counter 'cup-1 (pose k 'cup-1) 'tolerance -1) "pose-on?: surface tolerance is -1")
+(test-error "pose-on? of an object on itself" (pose-on? k 'cup-1 'cup-1 (pose k 'cup-1)) "cannot place `cup-1` on itself")
 (test "no failed call changed the world" (equal? before (world-snapshot k)) #t)
 (test "physics parameters are unchanged by failed calls"
   (cadr (assoc 'dt (physics-parameters))) (/ 1.0 240.0))
