@@ -131,3 +131,26 @@ fn an_interrupt_stops_a_search_running_in_rust() {
         "#t"
     );
 }
+
+#[test]
+fn a_long_and_compiles_in_linear_time() {
+    // Steel 0.8.3's compiler visits an `if`'s then-branch twice: Steel's own `and` of 40
+    // clauses would compile for hours, before any time limit can act. spatula's `and`
+    // (the session prelude) nests in the else-branch. A liveness check: the answer within
+    // a minute (the exponential one would not end), not a speed target.
+    let clauses = vec!["(= a 1)"; 60].join(" ");
+    let (tx, rx) = std::sync::mpsc::channel();
+    std::thread::spawn(move || {
+        let mut s = Session::new().unwrap();
+        let v = s
+            .eval(&format!(
+                "(define a 1) (list (and {clauses}) (and) (and 1 2) (and 1 #f (car '())))"
+            ))
+            .map(|v| v.last().unwrap().to_string());
+        let _ = tx.send(v);
+    });
+    let got = rx
+        .recv_timeout(std::time::Duration::from_secs(60))
+        .expect("a 60-clause `and` still compiling after a minute");
+    assert_eq!(got.unwrap(), "(#t #t 2 #f)");
+}

@@ -11,7 +11,10 @@
 #![no_main]
 
 use std::cell::RefCell;
+use std::collections::VecDeque;
+use std::io::Write;
 use std::mem::ManuallyDrop;
+use std::sync::Mutex;
 use std::time::Duration;
 
 use libfuzzer_sys::fuzz_target;
@@ -111,6 +114,11 @@ impl Vocabulary {
             .collect();
         for (_, _, source) in SCHEME_LIBRARIES {
             for name in provided_names(source) {
+                // `defrel` defines a top-level name: it could redefine the harness's own
+                // (`(defrel (world-copy w) 0)` did), which is Scheme, not a fault.
+                if name == "defrel" {
+                    continue;
+                }
                 if !functions.iter().any(|(n, _, _)| n == name) {
                     functions.push((name.to_string(), 0, Some(4)));
                 }
@@ -186,6 +194,40 @@ const RESET: &str = "
 (define v0 #f) (define v1 #f) (define v2 #f) (define v3 #f)
 ";
 
+/// The last inputs' programs: a crash may need the session state earlier inputs left, so
+/// an abort writes them (oldest first) to `calls-abort-PID.scm` in the working folder.
+static HISTORY: Mutex<VecDeque<Vec<String>>> = Mutex::new(VecDeque::new());
+const HISTORY_LEN: usize = 2000;
+
+/// A panic spatula does not catch (or one that cannot unwind, which aborts) is written
+/// down with the history before libFuzzer reports the abort; caught ones stay quiet.
+fn hook(info: &std::panic::PanicHookInfo) {
+    if spatula::panics::is_caught() && !format!("{info}").contains("cannot unwind") {
+        // Caught panics are errors; but a second panic while unwinding aborts: keep a
+        // note of every caught panic's message in case the next one is that.
+        if let Ok(mut f) = std::fs::OpenOptions::new()
+            .create(true)
+            .append(true)
+            .open(format!("calls-panics-{}.txt", std::process::id()))
+        {
+            let _ = writeln!(f, "{info}");
+        }
+        return;
+    }
+    let Ok(mut f) = std::fs::File::create(format!("calls-abort-{}.scm", std::process::id())) else {
+        return;
+    };
+    let _ = writeln!(f, ";; {info}");
+    if let Ok(h) = HISTORY.try_lock() {
+        for (k, forms) in h.iter().enumerate() {
+            let _ = writeln!(f, ";; input {k}");
+            for form in forms {
+                let _ = writeln!(f, "{form}");
+            }
+        }
+    }
+}
+
 thread_local! {
     // Never dropped: a Steel engine dropped while the thread's locals are torn down panics
     // (Steel's own thread-locals are gone by then), which is not an input's fault.
@@ -197,7 +239,7 @@ fuzz_target!(|data: &[u8]| {
     STATE.with(|cell| {
         let mut cell = cell.borrow_mut();
         let (s, vocabulary) = cell.get_or_insert_with(|| {
-            std::panic::set_hook(Box::new(|_| {}));
+            std::panic::set_hook(Box::new(hook));
             let mut s = Session::new().expect("a session");
             s.set_time_limit(Some(Duration::from_secs(2)));
             s.eval(SETUP).expect("the setup runs");
@@ -208,6 +250,12 @@ fuzz_target!(|data: &[u8]| {
             for f in &forms {
                 eprintln!("{f}");
             }
+        }
+        if let Ok(mut h) = HISTORY.lock() {
+            if h.len() == HISTORY_LEN {
+                h.pop_front();
+            }
+            h.push_back(forms.clone());
         }
         s.eval(RESET).expect("the reset runs");
         for form in &forms {

@@ -130,7 +130,13 @@ pub fn provided_names(source: &str) -> Vec<&str> {
     names
 }
 
-/// Scheme run at the start of every session: brings the whole vocabulary in scope.
+/// Scheme run at the start of every session: brings the whole vocabulary in scope, and
+/// replaces Steel's `and` with one whose nesting the compiler does not revisit. Steel
+/// 0.8.3's `FlipNotCondition` pass (compiler/passes/opt.rs) visits an `if`'s then-branch
+/// twice and its else-branch never, so the 28 nested then-branches of a 28-clause `and`
+/// took 6 s to compile, 40 clauses hours, and no time limit stops a compiler. This `and`
+/// nests in the else-branch: the same values, short-circuit and tail position, compiled
+/// in linear time (`tests/limits.rs`).
 const PRELUDE: &str = "
 (require-builtin spatula/base)
 (require-builtin spatula/logic)
@@ -148,6 +154,11 @@ const PRELUDE: &str = "
 (require \"spatula/relations\")
 (require \"spatula/explain\")
 (require \"spatula/test\")
+(define-syntax and
+  (syntax-rules ()
+    ((_) #t)
+    ((_ e) e)
+    ((_ e1 e2 ...) (if (eq? e1 #f) #f (and e2 ...)))))
 ";
 
 /// Names of the Rust modules and how to build them for a session.
