@@ -13,8 +13,10 @@
 //! under-counts (by 40 % at 27°) and a quarter of an object could be hidden with the ratio
 //! still at 1. spatula therefore scales render (1)'s count by 1/cos³θ of the object's
 //! centre before dividing ([`VisibilityParams::perspective_correction`], on by default;
-//! off gives the paper's plain ratio). For an object near the image centre, as in the
-//! paper's and the benchmark's camera aimed at it, the two agree.
+//! off gives the paper's plain ratio), θ capped at the image corner's angle (a large
+//! object whose centre is outside the picture is not magnified without bound). For an
+//! object near the image centre, as in the paper's and the benchmark's camera aimed at
+//! it, the two agree.
 
 use super::PredicateError;
 use crate::render::{three_renders, Backend, Camera, RenderScene};
@@ -130,7 +132,8 @@ pub fn visibility_report(
 }
 
 /// 1/cos³θ for the angle θ between the optical axis and the direction to the centre of
-/// the entity's visual bounds (1 when it is behind the camera: the ratio is 0 then).
+/// the entity's visual bounds, θ at most the image corner's (1 when it is behind the
+/// camera: the ratio is 0 then).
 fn off_axis_magnification(scene: &RenderScene, e: &Entity, camera: &Camera) -> f64 {
     let Some((lo, hi)) = scene.bounds_of(&scene.entity_parts(*e)) else {
         return 1.0;
@@ -144,10 +147,16 @@ fn off_axis_magnification(scene: &RenderScene, e: &Entity, camera: &Camera) -> f
     let axis = camera.pose.isometry().rotation * nalgebra::Vector3::z();
     let cos = d.normalize().dot(&axis);
     if cos <= 1e-6 || !cos.is_finite() {
-        1.0
-    } else {
-        1.0 / (cos * cos * cos)
+        return 1.0;
     }
+    // No pixel of the image is farther off the axis than its corners: a large object
+    // whose centre lies outside the picture (a floor, a counter seen from close by) is
+    // magnified at most as much as a corner pixel, not without bound.
+    let i = &camera.intrinsics;
+    let half_diagonal = (f64::from(i.width).powi(2) + f64::from(i.height).powi(2)).sqrt() / 2.0;
+    let corner_cos = i.focal() / (i.focal().powi(2) + half_diagonal.powi(2)).sqrt();
+    let cos = cos.max(corner_cos);
+    1.0 / (cos * cos * cos)
 }
 
 /// Is `o` visible from `camera` (ratio at least the threshold)?

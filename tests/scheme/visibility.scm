@@ -81,3 +81,16 @@
 (test-error "an unknown backend" (set-render-backend! 'vulkan) "unknown backend 'vulkan; known: 'auto 'cpu 'gpu")
 (test-error "a threshold out of range" (set-visibility-threshold! 1.5) "0 to 1")
 (test-error "a pixel outside the depth image" (depth-image-ref depth 200 10) "outside the 160x120 image")
+
+;; The perspective correction magnifies an object by 1/cos³ of its centre's angle off the
+;; axis, but never beyond the image corner's (1.80 for 58° and 160 × 120): the floor's
+;; centre is far outside the picture, and its ratio was 1e-6 of the uncorrected one.
+(define kw (kitchen-world))
+(define head (robot-camera kw 'pr2))
+(set-perspective-correction! #f)
+(define floor-plain (visibility kw head 'floor))
+(set-perspective-correction! #t)
+(define floor-corrected (visibility kw head 'floor))
+(test "the floor is corrected at most as much as a corner pixel"
+  (and (> floor-plain 0.1) (>= (* floor-corrected 1.81) floor-plain)) #t)
+(test "and still less than not at all" (<= floor-corrected floor-plain) #t)
