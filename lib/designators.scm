@@ -271,6 +271,10 @@
 (define (location-plan d w)
   (%location-plan d w (map (lambda (n) (reference n w)) (%designator-nested d))))
 
+;; The plan alone, for printing: the chain's candidate stream and the seeds stay as they were.
+(define (location-plan-only d w)
+  (%location-plan d w (map (lambda (n) (reference n w)) (%designator-nested d)) #f))
+
 (define (search-location! d w)
   (let* ((plan (location-plan d w)))
     (%designator-start-search! d (unbox *max-samples*))
@@ -408,7 +412,7 @@
       (else `(perform ,d)))))
 
 (define (location-query d w)
-  (let ((plan (location-plan d w)))
+  (let ((plan (location-plan-only d w)))
     (if (plan-costmap plan)
         (location-query-of plan)
         `(fail ,(cadr plan)))))

@@ -85,6 +85,15 @@ pub fn next_costmap_sample(v: &SteelVal) -> Option<SteelVal> {
 /// A costmap value for Scheme, with its own sample stream seeded from the session.
 pub(super) fn costmap_value(map: Arc<Costmap>, world: World) -> SResult<SteelVal> {
     let seed = current_state().lock().next_seed();
+    costmap_value_seeded(map, world, seed)
+}
+
+/// A costmap value whose sample stream starts from `seed` (the session's seeds untouched).
+pub(super) fn costmap_value_seeded(
+    map: Arc<Costmap>,
+    world: World,
+    seed: u64,
+) -> SResult<SteelVal> {
     let stream = map.sampler(seed);
     CostmapValue { map, world, stream }.into_steelval()
 }

@@ -309,79 +309,89 @@ pub fn module() -> BuiltInModule {
         d.chain().lock().world = Some(w);
         Ok(SteelVal::Void)
     });
-    scheme_fn!(m, "%location-plan", "designator world names", |a| {
-        const F: &str = "reference";
-        let d = designator_arg(F, &a[0])?;
-        let w: World = world(F, &a[1])?;
-        let names = list(F, "the nested names", &a[2])?
-            .iter()
-            .map(|n| name(F, "a nested designator's object", n))
-            .collect::<SResult<Vec<_>>>()?;
-        let plan = designators::plan(&d, &w, &names)
-            .map_err(|e| error(format!("{F}: {}: {e}", d.description())))?;
-        let map = match Costmap::build(&w, &plan.constraints, &CostmapOptions::default()) {
-            Ok(m) => Arc::new(m),
-            // No place satisfies the constraints: the designator has no solution, which a
-            // plan may recover from; anything else is a mistake in the designator.
-            Err(
-                e @ (CostmapError::ZeroProduct { .. }
-                | CostmapError::EmptyRegion(_)
-                | CostmapError::NoSurface(_)),
-            ) => {
-                return Ok(make_list(vec![
-                    SteelVal::BoolV(false),
-                    e.to_string().into_steelval()?,
-                ]))
-            }
-            Err(e) => return Err(error(format!("{F}: {}: {e}", d.description()))),
-        };
-        {
-            // The candidate stream continues across next-solution while the world stays
-            // the same; in a changed world it starts over from that world's costmap.
-            let mut state = d.chain().lock();
-            let same = state
-                .world
-                .as_ref()
-                .is_some_and(|old| old.similar(&w, 1e-6));
-            if state.sampler.is_none() || !same {
-                let seed = super::state::current_state().lock().next_seed();
-                state.set_sampler(map.sampler(seed), w.clone());
-            }
-            state.plan = Some(plan.clone());
-        }
-        if let Some(rec) = super::state::current_state()
-            .lock()
-            .recorded_costmaps
-            .as_mut()
-        {
-            // One picture per designator chain and world.
-            let description = d.description();
-            let seen = rec
+    // With `search?` #f (designator->query), the plan is made without touching the chain:
+    // no seed drawn, no candidate stream started over, nothing recorded.
+    scheme_fn!(
+        m,
+        "%location-plan",
+        "designator world names [search?]",
+        |a| {
+            const F: &str = "reference";
+            let d = designator_arg(F, &a[0])?;
+            let w: World = world(F, &a[1])?;
+            let names = list(F, "the nested names", &a[2])?
                 .iter()
-                .any(|r| Arc::ptr_eq(&r.chain, d.chain()) && r.world.similar(&w, 1e-6));
-            if !seen {
-                rec.push(super::state::RecordedCostmap {
-                    description,
-                    world: w.clone(),
-                    map: map.clone(),
-                    solutions: Vec::new(),
-                    chain: d.chain().clone(),
-                });
+                .map(|n| name(F, "a nested designator's object", n))
+                .collect::<SResult<Vec<_>>>()?;
+            let plan = designators::plan(&d, &w, &names)
+                .map_err(|e| error(format!("{F}: {}: {e}", d.description())))?;
+            let map = match Costmap::build(&w, &plan.constraints, &CostmapOptions::default()) {
+                Ok(m) => Arc::new(m),
+                // No place satisfies the constraints: the designator has no solution, which a
+                // plan may recover from; anything else is a mistake in the designator.
+                Err(
+                    e @ (CostmapError::ZeroProduct { .. }
+                    | CostmapError::EmptyRegion(_)
+                    | CostmapError::NoSurface(_)),
+                ) => {
+                    return Ok(make_list(vec![
+                        SteelVal::BoolV(false),
+                        e.to_string().into_steelval()?,
+                    ]))
+                }
+                Err(e) => return Err(error(format!("{F}: {}: {e}", d.description()))),
+            };
+            let search = !matches!(a.get(3), Some(SteelVal::BoolV(false)));
+            if search {
+                // The candidate stream continues across next-solution while the world stays
+                // the same; in a changed world it starts over from that world's costmap.
+                let mut state = d.chain().lock();
+                let same = state
+                    .world
+                    .as_ref()
+                    .is_some_and(|old| old.similar(&w, 1e-6));
+                if state.sampler.is_none() || !same {
+                    let seed = super::state::current_state().lock().next_seed();
+                    state.set_sampler(map.sampler(seed), w.clone());
+                }
+                state.plan = Some(plan.clone());
             }
+            let shared = super::state::current_state();
+            if let Some(rec) = shared.lock().recorded_costmaps.as_mut().filter(|_| search) {
+                // One picture per designator chain and world.
+                let description = d.description();
+                let seen = rec
+                    .iter()
+                    .any(|r| Arc::ptr_eq(&r.chain, d.chain()) && r.world.similar(&w, 1e-6));
+                if !seen {
+                    rec.push(super::state::RecordedCostmap {
+                        description,
+                        world: w.clone(),
+                        map: map.clone(),
+                        solutions: Vec::new(),
+                        chain: d.chain().clone(),
+                    });
+                }
+            }
+            let validators = plan
+                .validators
+                .iter()
+                .map(validator_value)
+                .collect::<SResult<Vec<_>>>()?;
+            let costmap = if search {
+                costmap_value(map, w)?
+            } else {
+                super::costmap::costmap_value_seeded(map, w, 0)?
+            };
+            Ok(make_list(vec![
+                costmap,
+                opt_symbol(&plan.placed),
+                opt_symbol(&plan.robot),
+                opt_symbol(&plan.camera_link),
+                make_list(validators),
+            ]))
         }
-        let validators = plan
-            .validators
-            .iter()
-            .map(validator_value)
-            .collect::<SResult<Vec<_>>>()?;
-        Ok(make_list(vec![
-            costmap_value(map, w)?,
-            opt_symbol(&plan.placed),
-            opt_symbol(&plan.robot),
-            opt_symbol(&plan.camera_link),
-            make_list(validators),
-        ]))
-    });
+    );
     scheme_fn!(m, "%designator-draw!", "designator", |a| {
         let d = designator_arg("%designator-draw!", &a[0])?;
         // The relational search asks for one candidate at a time: the place to stop it.

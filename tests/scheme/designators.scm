@@ -228,3 +228,12 @@
 (test "and not on the table across the room" (stands-on? k 'cup-1 'table) #f)
 (test "a cup lifted off the counter stands on nothing"
   (stands-on? (assert-pose k 'cup-1 (make-pose 1.3 0.55 0.95)) 'cup-1 'counter) #f)
+
+;; Printing a designator's query changes nothing about its search: the same solution
+;; with and without asking for the query first (seeds and candidate stream untouched).
+(set-seed! 11)
+(define quiet (reference (a location ((on counter) (for cup-1) (visible mondamin)))))
+(set-seed! 11)
+(define asked (a location ((on counter) (for cup-1) (visible mondamin))))
+(define asked-query (designator->query asked))
+(test "designator->query leaves the search as it was" (reference asked) quiet)
