@@ -52,7 +52,14 @@
            (let ((result (box #f)))
              (dynamic-wind
               (lambda () #f)
-              (lambda () (let ((v (value))) (set-box! result v) v))
+              ;; The arguments already evaluated: (value) would make a second designator
+              ;; from an inline (a location ...) and resolve that one instead.
+              (lambda ()
+                (let ((v (if (equal? name 'reference)
+                             (apply reference as)
+                             (apply next-solution as))))
+                  (set-box! result v)
+                  v))
               (lambda ()
                 (let ((v (unbox result)))
                   (display (%explain-designator (if (designator? v) v (car as))))))))

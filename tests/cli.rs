@@ -389,3 +389,16 @@ fn a_reader_panic_is_one_clean_error() {
     assert!(!stderr.contains("panicked at"), "{stderr}");
     assert!(!stderr.contains("internal error"), "{stderr}");
 }
+
+#[test]
+fn explain_of_an_inline_designator_explains_the_one_it_resolved() {
+    let f = temp_file(
+        "explain-inline.scm",
+        "(explain (reference (a location ((on counter) (for cup-1)))))\n",
+    );
+    let out = spatula().arg("run").arg(&f).output().unwrap();
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(out.status.success(), "{stdout}");
+    assert!(stdout.contains("Solution 1 of 1 found so far"), "{stdout}");
+    assert!(!stdout.contains("Not resolved yet"), "{stdout}");
+}
