@@ -97,16 +97,6 @@ impl Chain {
     }
 }
 
-fn pose_or_dash(p: Option<Pose>) -> String {
-    match p {
-        Some(p) => {
-            let [x, y, z] = p.xyz();
-            format!("({x:.3} {y:.3} {z:.3}) yaw {:.2}", p.yaw())
-        }
-        None => "-".to_string(),
-    }
-}
-
 fn trace_line(line: &str) {
     use std::io::Write;
     let mut out = std::io::stdout().lock();
@@ -132,7 +122,10 @@ impl ChainState {
 
     fn count_rejection(&mut self, reason: &str, pose: Option<Pose>) {
         if self.trace {
-            trace_line(&format!("  {}  turned down: {reason}", pose_or_dash(pose)));
+            trace_line(&format!(
+                "  {}  turned down: {reason}",
+                pose.map_or("-".to_string(), |p| p.short())
+            ));
         }
         match self.rejected.iter_mut().find(|(r, _)| r == reason) {
             Some((_, n)) => *n += 1,
@@ -183,12 +176,9 @@ impl ChainState {
     /// Records a solution (printed when tracing).
     pub fn add_solution(&mut self, v: Value) {
         if self.trace {
-            let text = match &v {
-                Value::Pose(p) => pose_or_dash(Some(*p)),
-                other => other.to_string(),
-            };
             trace_line(&format!(
-                "  {text}  solution {} (after {} candidate(s))",
+                "  {}  solution {} (after {} candidate(s))",
+                v.short(),
                 self.solutions.len() + 1,
                 self.tried
             ));

@@ -168,6 +168,15 @@ impl fmt::Display for Value {
 }
 
 impl Value {
+    /// The value as a solution prints: a pose by [`Pose::short`], anything else as
+    /// written.
+    pub fn short(&self) -> String {
+        match self {
+            Value::Pose(p) => p.short(),
+            other => other.to_string(),
+        }
+    }
+
     /// The symbol's name, if it is one.
     pub fn symbol(&self) -> Option<&str> {
         match self {

@@ -2,20 +2,8 @@
 //! search went (candidates tried, turned down per check, with examples), and its failure.
 //! Scheme's `(explain d)` prints this.
 
-use super::{Designator, Kind, Validator, Value};
+use super::{Designator, Kind, Validator};
 use crate::world::Pose;
-
-fn pose_text(p: &Pose) -> String {
-    let [x, y, z] = p.xyz();
-    format!("({x:.3} {y:.3} {z:.3}) yaw {:.2}", p.yaw())
-}
-
-fn value_text(v: &Value) -> String {
-    match v {
-        Value::Pose(p) => pose_text(p),
-        other => other.to_string(),
-    }
-}
 
 fn check_text(v: &Validator) -> String {
     match v {
@@ -40,7 +28,7 @@ pub fn explain(d: &Designator) -> String {
             "Solution {} of {} found so far: {}.\n",
             d.index() + 1,
             state.solutions.len(),
-            value_text(v)
+            v.short()
         )),
         None if state.failure.is_some() => {}
         None => out.push_str(
@@ -69,7 +57,7 @@ pub fn explain(d: &Designator) -> String {
                     .iter()
                     .find(|(r, _)| *r == reason)
                     .map(|(_, poses)| {
-                        let list: Vec<String> = poses.iter().map(pose_text).collect();
+                        let list: Vec<String> = poses.iter().map(Pose::short).collect();
                         format!("  e.g. {}", list.join(", "))
                     })
                     .unwrap_or_default();

@@ -99,6 +99,13 @@ impl Pose {
         [q.i, q.j, q.k, q.w]
     }
 
+    /// `(1.193 1.089 0.900) yaw 0.00`: the position to the millimetre and the yaw, as
+    /// designators, explanations and traces print a candidate.
+    pub fn short(&self) -> String {
+        let [x, y, z] = self.xyz();
+        format!("({x:.3} {y:.3} {z:.3}) yaw {:.2}", self.yaw())
+    }
+
     /// Rotation about world z (radians), of the rotation's yaw-pitch-roll decomposition.
     pub fn yaw(&self) -> f64 {
         self.iso.rotation.euler_angles().2

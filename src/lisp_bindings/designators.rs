@@ -26,7 +26,7 @@ impl Custom for DesignatorValue {
         let d = &self.0;
         let state = d.chain().lock();
         let what = match state.solutions.get(d.index()) {
-            Some(v) => format!(" = {}", short(v)),
+            Some(v) => format!(" = {}", v.short()),
             None if state.failure.is_some() && state.solutions.len() == d.index() => {
                 " (no solution)".to_string()
             }
@@ -47,17 +47,6 @@ impl Custom for DesignatorValue {
             .is_some_and(|o| {
                 Arc::ptr_eq(o.0.chain(), self.0.chain()) && o.0.index() == self.0.index()
             })
-    }
-}
-
-/// A solution as it prints inside `#<designator ...>`: poses rounded to the millimetre.
-fn short(v: &Value) -> String {
-    match v {
-        Value::Pose(p) => {
-            let [x, y, z] = p.xyz();
-            format!("({x:.3} {y:.3} {z:.3}) yaw {:.2}", p.yaw())
-        }
-        other => other.to_string(),
     }
 }
 
