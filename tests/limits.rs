@@ -154,3 +154,27 @@ fn a_long_and_compiles_in_linear_time() {
         .expect("a 60-clause `and` still compiling after a minute");
     assert_eq!(got.unwrap(), "(#t #t 2 #f)");
 }
+
+#[test]
+fn the_fuzzer_input_that_compiled_for_minutes_is_stopped_by_the_time_limit() {
+    // A mutated test file whose unterminated string made one long `and` (FUZZING.md):
+    // with Steel's own `and` it compiled for minutes, past any time limit. Now it fails
+    // or stops within its 2 s limit; a minute is the liveness bound, not a speed target.
+    let src = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/data/fuzz/steel-long-and.scm"
+    ))
+    .unwrap();
+    let (tx, rx) = std::sync::mpsc::channel();
+    std::thread::spawn(move || {
+        let mut s = Session::new().unwrap();
+        s.set_time_limit(Some(Duration::from_secs(2)));
+        let _ = s.eval(&src);
+        let v = s.eval("(+ 1 2)").map(|v| v.last().unwrap().to_string());
+        let _ = tx.send(v);
+    });
+    let got = rx
+        .recv_timeout(Duration::from_secs(60))
+        .expect("the fuzzer's input still running after a minute");
+    assert_eq!(got.unwrap(), "3");
+}

@@ -1,0 +1,136 @@
+;; Designators: writing them, resolving them through the relational layer, next-solution,
+;; failures with reasons. Every solution is checked by calling the predicates on the world
+;; it describes, independently of the resolution that found it.
+
+(define k (kitchen-world))
+(define cam (camera-at-link k 'pr2 'wide_stereo_optical_frame))
+(define (all? pred xs) (if (null? xs) #t (and (pred (car xs)) (all? pred (cdr xs)))))
+(define (z-of p) (caddr (car p)))
+(define (xy-distance p q)
+  (let ((dx (- (car (car p)) (car (car q)))) (dy (- (cadr (car p)) (cadr (car q)))))
+    (sqrt (+ (* dx dx) (* dy dy)))))
+
+;; ---------------------------------------------------------------------------
+;; Writing them
+
+(define fig7 (a location ((on counter) (for cup-1) (visible mondamin) (in-reach cup-1))))
+
+(test "a designator" (designator? fig7) #t)
+(test "its kind" (designator-kind fig7) 'location)
+(test "it reads back as written" (designator-description fig7)
+  "(a location ((on counter) (for cup-1) (visible mondamin) (in-reach cup-1)))")
+(test "its properties" (designator-properties fig7)
+  '((on counter) (for cup-1) (visible mondamin) (in-reach cup-1)))
+(test "one property" (designator-get fig7 'for) 'cup-1)
+(test "an absent one" (designator-get fig7 'near) #f)
+(test "the paper's form with (on plane) (name ...)"
+  (designator-get (a location ((on plane) (name counter) (for cup-1))) 'name) 'counter)
+(define mix 'mondamin)
+(test "values are quasi-quoted: ,x puts a value in"
+  (designator-get (a location ((on counter) (visible ,mix))) 'visible) 'mondamin)
+(test "nested designators are designators"
+  (designator? (designator-get (a location ((on (an object ((type counter)))) (for cup-1))) 'on)) #t)
+(test-error "an unknown key lists the known ones"
+  (a location ((on counter) (colour red))) "no key `colour`; known: on, name, for")
+(test-error "a missing value" (a location ((on))) "`(on)` has no value")
+(test-error "a value of the wrong kind" (a location ((for 3))) "for takes an object")
+(test-error "two values" (a location ((for cup-1 bowl-1))) "it takes one")
+(test-error "a key given twice" (a location ((for cup-1) (for bowl-1))) "given twice")
+(test-error "an unknown kind" (a place ((on counter))) "unknown designator kind `place`")
+(test-error "a description that is not a list of properties" (a location (on counter))
+  "a list of (key value) properties")
+(uest-error "an action needs a type" (an action ((object cup-1))) "needs a type")
+(test-error "(to ...) takes reach or see" (a location ((to fly) (obj cup-1))) "reach or see")
+
+;; ---------------------------------------------------------------------------
+;; The paper's Fig. 7 query: the cup on the counter, the pancake mix visible, the cup
+;; reachable.
+
+(define p1 (reference fig7 k))
+(define w1 (assert-pose k 'cup-1 p1))
+(test "the solution is a pose" (pose? p1) #t)
+(test "on the counter, 0.1 mm above its top" (< (abs (- (z-of p1) 0.9001)) 1e-9) #t)
+(test "the cup touches the counter there" (contact? w1 'cup-1 'counter) #t)
+(test "it is stable there" (stable? w1 'cup-1) #t)
+(test "the mix stays visible" (visible? w1 cam 'mondamin) #t)
+(test "the cup is reachable there" (reachable? w1 'pr2 'cup-1) #t)
+(test "a reference is cached" (equal? (reference fig7) p1) #t)
+(test "the world it was resolved in is unchanged" (similar-world? k (kitchen-world)) #t)
+(test "samples were drawn" (> (designator-tried fig7) 0) #t)
+
+(define fig7-2 (next-solution fig7))
+(define p2 (reference fig7-2))
+(define w2 (assert-pose k 'cup-1 p2))
+(test "next-solution is a designator" (designator? fig7-2) #t)
+(test "for solution 2" (designator-index fig7-2) 1)
+(test "the next solution satisfies every constraint too"
+  (and nce is cached" (equal? (reference fig7) p1) #t)
+(test "the world it was resolved in is unchanged" (similar-world? k (kitchen-world)) #t)
+(test "samples were drawn" (> (designator-tried fig7) 0) #t)
+
+(define fig7-2 (next-solution fig7))
+(define p2 (reference fig7-2))
+(define w2 (assert-pose k 'cup-1 p2))
+(test "next-solution is a designator" (designator? fig7-2) #t)
+(test "for solution 2" (designator-index fig7-2) 1)
+(test "the next solution satisfies every constraint too"
+  (and (stable? w2 'cup-1) (visible? w2 cam 'mondamin) (reachable? w2 'pr2 'cup-1)
+       (contact? w2 'cup-1 'counter))
+  #t)
+(test "at least min-distance from the first"
+  (>= (xy-distance p1 p2) (cdr (assq 'min-distance (designator-parameters)))) #t)
+(test "the first designator keeps its solution" (equal? (reference fig7) p1) #t)
+
+;; A flat crate (low enough to hide nothing of the mix) where the second solution is, then
+;; the third searched in that world.
+(define crated (assert-object k 'box 'crate p2 'static #t
+                 'shapes (list (shape-at (box-shape 0.3 0.3 0.02) (make-pose 0 0 0.01)))))
+(define fig7-3 (next-solution fig7-2 crated))
+(define p-crated (reference fig7-3))
+(test "a new search in a changed world samples that world's costmap"
+  (< (designator-tried fig7-3) 500) #t)
+(test "a next solution searched in a changed world is checked there: clear of the crate"
+  (contacts (assert-pose crated 'cup-1 p-crated) 'cup-1) '(counter))
+
+(define five (designator-solutions fig7 5))
+(test "five solutions" (length five) 5)
+(test "they start with the first two" (and (equal? (car five) p1) (equal? (cadr five) p2)) #t)
+(test "the crated solution is the third" (equal? (caddr five) p-crated) #t)
+(test "each satisfies every constraint"
+  (all? (lambda (p)
+          (let ((w (assert-pose k 'cup-1 p)))
+            (and (stable? w 'cup-1) (visible? w cam 'mondamin) (reachable? w 'pr2 'cup-1))))
+        five)
+  #t)
+(test "no two closer than min-distance"
+  (let loop ((ps five))
+    (or (null? ps)
+        (and (all? (lambda (q) (>= (xy-distance (car ps) q) 0.05)) (cdr ps)) (loop (cdr ps)))))
+  #t)
+
+(test "the query it was resolved by"
+  (let ((q (designator->query fig7)))
+    (list (car q) (cadr q) (car (cadddr q)) (map car (cddr (cadddr q)))))
+  '(run 1 fresh (costmap-poseo assert-poseo reachableo visibleo stableo)))
+
+;; ---------------------------------------------------------------------------
+;; More constraints, and failures that say why.
+
+(define beside (a location ((on counter) (for cup-1) (left-of mondamin) (not-occluding mondamin)
+                            (not-blocking spatula-1))))
+(define pb (reference beside k))
+(define wb (assert-pose k 'cup-1 pb))
+(test "left of the mix, seen from the robot (its +y)"
+  (> (cadr (car pb)) (cadr (car (pose k 'mondamin)))) #t)
+(test "the cup hides nothing of the mix" (member 'cup-1 (occluders wb cam 'mondamin)) #f)
+(test "and designator-solutions (an object ((reachable-by pr2) (visible-from pr2))) 10)
+  '(mondamin cup-1 spatula-1))
+(test-error "no object of that type is an object-not-found failure"
+  (reference (an object ((type pizza))) k) "object-not-found")
+(test-error "a name not in the world is named"
+  (reference (an object ((name mgu))) k) "no object `mgu` in the world")
+(test "next-solution walks the matches"
+  (reference (next-solution (an object ((on counter))))) 'cup-2)
+(test "an #action's parameters, designators resolved"
+  (reference (an action ((type picking-up) (object (an object ((type cup)))) (arm left))) k)
+  '((type picking-up) (object cup-1) (arm left)))
