@@ -23,7 +23,7 @@
 (require-builtin spatula/designator-core)
 
 (provide a an %description reference next-solution designator-solutions designator->query
-         designator-parameters set-designator-parameter! robot-camera
+         designator-parameters set-designator-parameter!
          make-failure failure? failure-kind failure-designator failure-message
          failure-step failure->string signal-failure signal %current-step %push-failure-handler! %pop-failure-handler!
          %failure-handlers stands-on? with-timeout %call-with-timeout)
@@ -176,12 +176,6 @@
     (if (pair? hs)
         ((car hs) f)
         (raise-error (failure->string f)))))
-
-;; ---------------------------------------------------------------------------
-;; The robot's camera in a world: its optical frame, with the session's intrinsics.
-
-(define (robot-camera w robot)
-  (camera-at-link w robot (robot-camera-link w robot)))
 
 (define (%need-designator fname d)
   (when (not (designator? d))
@@ -375,17 +369,16 @@
   (let ((kind (car spec))
         (o (if (pair? (cdr spec)) (cadr spec) #f))
         (placed (plan-placed plan))
-        (robot (plan-robot plan))
-        (cam (plan-camera plan)))
+        (robot (plan-robot plan)))
     (cond
       ((equal? kind 'stable) (stableo w2 o))
       ((equal? kind 'reachable) (reachableo w2 robot o))
       ((equal? kind 'visible)
-       (project (w2) (visibleo w2 (camera-at-link w2 robot cam) o)))
+       (project (w2) (visibleo w2 (robot-camera w2 robot) o)))
       ((equal? kind 'seen)
-       (project (w2) (let ((w3 (look-at w2 robot o cam))) (visibleo w3 (camera-at-link w3 robot cam) o))))
+       (project (w2) (let ((w3 (turned-to w2 robot o))) (visibleo w3 (robot-camera w3 robot) o))))
       ((equal? kind 'not-occluding)
-       (project (w2) (check-goal (not (member placed (occluders w2 (camera-at-link w2 robot cam) o))))))
+       (project (w2) (check-goal (not (member placed (occluders w2 (robot-camera w2 robot) o))))))
       ((equal? kind 'not-blocking)
        (project (w2) (check-goal (not (member placed (blocking w2 robot o))))))
       ((equal? kind 'collision-free)
@@ -420,7 +413,6 @@
 (define (location-query-of plan)
   (let* ((placed (plan-placed plan))
          (robot (plan-robot plan))
-         (cam (plan-camera plan))
          (world (if placed 'w2 'w))
          (checks
           (map (lambda (v)
@@ -428,11 +420,11 @@
                    (cond
                      ((equal? kind 'stable) `(stableo ,world ',o))
                      ((equal? kind 'reachable) `(reachableo ,world ',robot ',o))
-                     ((equal? kind 'visible) `(visibleo ,world (camera-at-link ,world ',robot ',cam) ',o))
+                     ((equal? kind 'visible) `(visibleo ,world (robot-camera ,world ',robot) ',o))
                      ((equal? kind 'seen)
-                      `(visibleo (look-at ,world ',robot ',o) (camera-at-link (look-at ,world ',robot ',o) ',robot ',cam) ',o))
+                      `(visibleo (turned-to ,world ',robot ',o) (robot-camera (turned-to ,world ',robot ',o) ',robot) ',o))
                      ((equal? kind 'not-occluding)
-                      `(not (occludingo ,world (camera-at-link ,world ',robot ',cam) ',o ',placed)))
+                      `(not (occludingo ,world (robot-camera ,world ',robot) ',o ',placed)))
                      ((equal? kind 'not-blocking) `(not (member ',placed (blocking ,world ',robot ',o))))
                      ((equal? kind 'collision-free) `(only-touches ,world ',placed ',(cdr spec)))
                      (else spec))))

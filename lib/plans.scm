@@ -209,9 +209,6 @@
                 (fail-with 'plan-failure action "no robot with arms in the world; add one with assert-urdf")
                 (car rs))))))
 
-;; What the robot sees now: its camera where its head points.
-(define (robot-view w robot) (robot-camera w robot))
-
 (define (param action key)
   (let ((v (designator-get action key)))
     (if (designator? v) (reference v (current-world)) v)))
@@ -337,7 +334,7 @@
              (robot (robot-of w action))
              (n (unbox %step))
              (file (string-append dir "/step-" (if (< n 10) "0" "") (number->string n) ".png")))
-        (render-png w (camera-at-link w robot (robot-camera-link w robot) 'width 320 'height 240) file)
+        (render-png w (robot-camera w robot 'width 320 'height 240) file)
         (trace! "    picture: " file)))))
 
 (define (perform-action action)
@@ -390,7 +387,7 @@
     (when (holding? o)
       (signal-failure 'manipulation-failure action (string-append "already holding " (value->string o))))
     ;; What stands on it (a tray's load) does not hide it from the robot.
-    (when (not (visible? (without w (load-of w o)) (robot-view w robot) o))
+    (when (not (visible? (without w (load-of w o)) (robot-camera w robot) o))
       (signal-failure 'object-not-visible (if (designator? d) d action)
         (string-append (value->string o) " is not visible from " (value->string robot) "'s camera"
                        "; look at it first")))

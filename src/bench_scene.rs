@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 use anyhow::{Context, Result};
 
 use crate::render::{Camera, Intrinsics};
-use crate::robot::{load_urdf, Model, UrdfOptions, PARK};
+use crate::robot::{load_urdf, Description, Model, UrdfOptions};
 use crate::world::{mesh_shape, Articulation, MeshMode, ObjectOptions, Pose, World};
 
 /// The cup's pose where it is stable, visible-keeping, reachable and blocks nothing.
@@ -30,16 +30,17 @@ pub fn data_dir() -> Option<PathBuf> {
     dir.is_dir().then_some(dir)
 }
 
-/// The joint state of SCENE.md § 5: arms parked, torso down, head turned to the counter.
+/// The joint state of SCENE.md § 5: arms parked (the PR2's described park state), torso
+/// down, head turned to the counter.
 pub fn robot_state(m: &Model) -> Result<Vec<f64>> {
     let mut s = m.zero_state();
-    for (j, v) in PARK
-        .iter()
-        .chain(&[("head_pan_joint", 0.160), ("head_tilt_joint", 0.299)])
-    {
+    for (k, v) in Description::for_model(m).park {
+        s[k] = v;
+    }
+    for (j, v) in [("head_pan_joint", 0.160), ("head_tilt_joint", 0.299)] {
         let k = m.joint(j)?;
-        m.check_value(k, *v)?;
-        s[k] = *v;
+        m.check_value(k, v)?;
+        s[k] = v;
     }
     m.resolve_mimics(&mut s);
     Ok(s)

@@ -1,4 +1,5 @@
-//! The `spatula` command: `repl`, `run FILE`, `render FILE`, `test [PATH]`, `bench`. A thin layer over
+//! The `spatula` command: `repl`, `run FILE`, `render FILE`, `test [PATH]`, `bench`,
+//! `check-urdf PATH...`. A thin layer over
 //! [`spatula::Session`].
 
 use std::path::PathBuf;
@@ -65,6 +66,16 @@ enum Command {
         #[arg(long, value_name = "DIR", default_value = "spatula-pictures")]
         out: PathBuf,
     },
+    /// Load every URDF under the paths (files or folders) and print one line per file:
+    /// ok, warn (what was tolerated) or error (why it was refused), then a total.
+    CheckUrdf {
+        /// URDF files or folders searched for them.
+        #[arg(required = true)]
+        paths: Vec<PathBuf>,
+        /// Print every warning of a file, not just the first.
+        #[arg(long)]
+        warnings: bool,
+    },
     /// Run Scheme unit tests written with (test name expr expected).
     Test {
         /// A .scm file or a folder searched for .scm files.
@@ -102,6 +113,7 @@ fn main() -> ExitCode {
         ),
         Command::Render { file, out } => cli::render::main(&file, &out, args.seed),
         Command::Test { path } => cli::test::main(&path, args.seed),
+        Command::CheckUrdf { paths, warnings } => cli::check_urdf::main(&paths, warnings),
         Command::Bench {
             quick,
             json,

@@ -1,4 +1,4 @@
-//! Panics spatula catches: a reader library's (mesh-loader, urdf-rs) or one of Steel's
+//! Panics spatula catches: a reader library's (mesh-loader) or one of Steel's
 //! known host panics is turned into an error at the boundary where it is caught. While a
 //! thread is inside such a boundary, [`is_caught`] says so, so that a program's panic
 //! hook can stay quiet about panics that become errors (the `spatula` command's does).

@@ -20,13 +20,15 @@ pub fn picture_intrinsics() -> Intrinsics {
     }
 }
 
-/// The first robot of `w` with a camera (a link named like `*_optical_frame`) and the
-/// camera it sees through.
+/// The first robot of `w` with a camera (its description names one) and the camera it sees
+/// through, at the resolution of `intrinsics` (and the field of view the description gives,
+/// else that of `intrinsics`).
 pub fn robot_camera(w: &World, intrinsics: Intrinsics) -> Option<(String, Camera)> {
     w.names().into_iter().find_map(|name| {
         w.object(&name).ok()?.articulation()?;
-        let link = crate::designators::camera_link(w, &name).ok()?;
-        let camera = crate::predicates::link_camera(w, &name, &link, intrinsics).ok()?;
+        let mut camera = crate::predicates::robot_camera(w, &name, intrinsics).ok()?;
+        camera.intrinsics.width = intrinsics.width;
+        camera.intrinsics.height = intrinsics.height;
         Some((name, camera))
     })
 }

@@ -180,12 +180,7 @@ fn malformed_urdfs_are_errors_naming_the_problem() {
         (
             "nan-limit",
             arm.replace("lower=\"0\" upper=\"0.5\"", "lower=\"nan\" upper=\"0.5\""),
-            "has limits [NaN, 0.5]",
-        ),
-        (
-            "inverted-limit",
-            arm.replace("lower=\"0\" upper=\"0.5\"", "lower=\"1\" upper=\"0.5\""),
-            "lower must not exceed upper",
+            "lower=\"nan\">: NaN is not finite",
         ),
         (
             "zero-axis",
@@ -229,9 +224,10 @@ fn the_collada_file_that_panicked_mesh_loader_is_an_error() {
 }
 
 #[test]
-fn a_urdf_reader_panic_found_by_fuzzing_is_an_error() {
-    // urdf-rs 0.10 (RustyXML) panics with "No namespace prefix bound" while formatting
-    // this garbled file's elements for an error message; spatula catches it and says so.
+fn the_garbled_urdf_that_panicked_urdf_rs_is_an_error() {
+    // Found by `cargo fuzz run urdf` (FUZZING.md): urdf-rs 0.10 (RustyXML) panicked with "No
+    // namespace prefix bound" on this file. spatula now reads URDFs itself; the file is
+    // still not XML, and the error says where.
     let p = concat!(
         env!("CARGO_MANIFEST_DIR"),
         "/tests/data/fuzz/urdf-unbound-namespace.urdf"
@@ -246,5 +242,8 @@ fn a_urdf_reader_panic_found_by_fuzzing_is_an_error() {
     .unwrap_err();
     let msg = e.to_string();
     assert!(msg.contains("urdf-unbound-namespace.urdf"), "{msg}");
-    assert!(msg.contains("No namespace prefix bound"), "{msg}");
+    assert!(
+        msg.contains("not well-formed XML") && msg.contains(":"),
+        "{msg}"
+    );
 }

@@ -15,7 +15,7 @@ fn robot_state_of(m: &Model) -> Vec<f64> {
 }
 
 use spatula::geometry::Pose;
-use spatula::robot::{discover_arms, load_urdf, JointKind, Model, UrdfOptions};
+use spatula::robot::{description::suggest, load_urdf, Description, JointKind, Model, UrdfOptions};
 
 fn close(p: &Pose, xyz: [f64; 3], q: Option<[f64; 4]>, what: &str) {
     let a = p.xyz();
@@ -49,12 +49,14 @@ fn the_pr2_loads_with_every_link_joint_and_mesh() {
         with_collision >= 40,
         "{with_collision} links with collision shapes"
     );
-    let arms = discover_arms(&m);
-    let names: Vec<&str> = arms.iter().map(|a| a.name.as_str()).collect();
-    assert_eq!(names, vec!["left", "right"]);
-    for a in &arms {
-        assert_eq!(a.joints.len(), 7, "{}", a.name);
-        assert_eq!(m.links()[a.base].name, "torso_lift_link");
+    // Both the shipped description and the one suggested from the URDF alone find the arms.
+    for d in [Description::for_model(&m), suggest(&m)] {
+        let names: Vec<&str> = d.arms.iter().map(|a| a.name.as_str()).collect();
+        assert_eq!(names, vec!["left", "right"]);
+        for a in &d.arms {
+            assert_eq!(a.joints.len(), 7, "{}", a.name);
+            assert_eq!(m.links()[a.base].name, "torso_lift_link");
+        }
     }
 }
 

@@ -7,14 +7,14 @@ use spatula::physics::ContactParams;
 use spatula::predicates::{
     blocking, contacts, reach_pose, reachable, reachable_arms, BlockingParams, ReachParams,
 };
-use spatula::robot::{parse_urdf, spatula_pr2, UrdfOptions, PARK};
+use spatula::robot::{parse_urdf, spatula_pr2, UrdfOptions};
 use spatula::world::{
     kitchen_world, Articulation, Geometry, ObjectOptions, Pose, Shape, World, WorldError,
 };
 
 /// The robot alone at the origin, arms parked, with a table in front of it.
 fn robot_and_table() -> World {
-    let robot = Articulation::new(spatula_pr2()).with_joints(PARK).unwrap();
+    let robot = Articulation::new(spatula_pr2()).parked().unwrap();
     World::new()
         .assert_articulated("pr2", robot, Pose::identity())
         .unwrap()

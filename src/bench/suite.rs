@@ -184,13 +184,11 @@ fn default_scene(report: &mut Report, o: &Options) -> Result<()> {
 
 /// The default robot's head camera, with the session's default intrinsics.
 fn head_camera(w: &World) -> Result<Camera> {
-    let link = crate::designators::camera_link(w, "pr2")?;
-    let o = w.object("pr2")?;
-    let a = o.articulation().context("pr2 is a robot")?;
-    let pose = o
-        .link_pose(a.model().link(&link)?)
-        .context("the camera link has a pose")?;
-    Ok(Camera::new(pose, Intrinsics::default())?)
+    Ok(crate::predicates::robot_camera(
+        w,
+        "pr2",
+        Intrinsics::default(),
+    )?)
 }
 
 fn bench_scene(

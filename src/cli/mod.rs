@@ -1,6 +1,7 @@
 //! The command-line front ends. Each turns a [`spatula::Session`] into a tool.
 
 pub mod bench;
+pub mod check_urdf;
 pub mod commands;
 pub mod complete;
 pub mod progress;

@@ -16,6 +16,7 @@ pub fn main(file: &Path, out: &Path, seed: u64) -> Result<ExitCode> {
     std::fs::create_dir_all(out)
         .with_context(|| format!("cannot make the picture folder {}", out.display()))?;
     let mut session = Session::with_seed(seed).map_err(|e| anyhow::anyhow!("{e}"))?;
+    session.print_notices(true);
     let interrupter = session.interrupter();
     let _ = ctrlc::set_handler(move || interrupter.interrupt());
     session.record_costmaps(true);

@@ -71,6 +71,7 @@ pub fn input_complete(text: &str) -> bool {
 /// Runs the REPL until Ctrl-D.
 pub fn main(seed: u64) -> Result<ExitCode> {
     let mut session = Session::with_seed(seed).map_err(|e| anyhow::anyhow!("{e}"))?;
+    session.print_notices(true);
     let names = Rc::new(RefCell::new(Names::new()));
     names.borrow_mut().refresh_world(&mut session);
     let mut editor: Editor<ReplHelper, DefaultHistory> = Editor::new()?;

@@ -31,6 +31,7 @@ pub fn main(file: &Path, seed: u64, options: Options) -> Result<ExitCode> {
         "--time-limit must be a number of seconds >= 0 (0: none), got {time_limit}"
     );
     let mut session = Session::with_seed(seed).map_err(|e| anyhow::anyhow!("{e}"))?;
+    session.print_notices(true);
     if time_limit > 0.0 {
         session.set_time_limit(Some(std::time::Duration::from_secs_f64(time_limit)));
     }

@@ -51,38 +51,16 @@ pub struct LocationPlan {
     pub placed: Option<String>,
     /// The robot the plan is for.
     pub robot: Option<String>,
-    /// The robot's camera link, for visibility checks.
-    pub camera_link: Option<String>,
+    /// Whether the checks look through the robot's camera (its description says which).
+    pub camera: bool,
     /// The checks, cheapest first (a candidate is turned down for the first that fails).
     pub validators: Vec<Validator>,
 }
 
-/// Optical frames tried, in order, for a robot's camera.
-const CAMERA_LINKS: &[&str] = &[
-    "head_mount_kinect_rgb_optical_frame",
-    "wide_stereo_optical_frame",
-    "narrow_stereo_optical_frame",
-];
-
-/// The link a robot sees through: a known optical frame, else the first link whose name
-/// ends in `optical_frame`.
-pub fn camera_link(w: &World, robot: &str) -> Result<String, DesignatorError> {
-    let (_, _, a) = predicates::robot(w, robot)?;
-    let links = a.model().links();
-    for name in CAMERA_LINKS {
-        if links.iter().any(|l| l.name == *name) {
-            return Ok(name.to_string());
-        }
-    }
-    links
-        .iter()
-        .find(|l| l.name.ends_with("optical_frame"))
-        .map(|l| l.name.clone())
-        .ok_or_else(|| {
-            DesignatorError::Unresolvable(format!(
-                "`{robot}` has no camera: no link named like `*_optical_frame`"
-            ))
-        })
+/// Checks that `robot` has a camera to look through (its description names one).
+fn need_camera(w: &World, robot: &str) -> Result<bool, DesignatorError> {
+    predicates::robot_camera(w, robot, Default::default())?;
+    Ok(true)
 }
 
 /// Takes the nested designators' names, in the order [`nested`] lists them.
@@ -172,12 +150,18 @@ pub fn plan(d: &Designator, w: &World, names: &[String]) -> Result<LocationPlan,
     };
     let mut constraints = Vec::new();
     let mut validators = Vec::new();
-    let mut camera = None;
+    let mut camera = false;
     let purpose = d.get("to").and_then(|v| v.symbol()).map(str::to_string);
     let placed;
     if let Some(purpose) = purpose {
         // Where the robot should stand: around the object, facing it, its base clear.
         let r = need_robot(&format!("(to {purpose})"))?;
+        let (_, _, art) = predicates::robot(w, &r)?;
+        if art.description().base == crate::robot::Base::Fixed {
+            return Err(DesignatorError::Unresolvable(format!(
+                "(to {purpose}) is where `{r}` should stand, and `{r}` has a fixed base: it works from where it is; ask (a location ((on ...) (for ...) (in-reach ...))) for where to put things instead"
+            )));
+        }
         let obj = get("obj").ok_or_else(|| {
             DesignatorError::Malformed(format!("(to {purpose}) needs the object: add (obj name)"))
         })?;
@@ -216,7 +200,7 @@ pub fn plan(d: &Designator, w: &World, names: &[String]) -> Result<LocationPlan,
         if purpose == "reach" {
             validators.push(Validator::Reachable(obj));
         } else {
-            camera = Some(camera_link(w, &r)?);
+            camera = need_camera(w, &r)?;
             validators.push(Validator::Seen(obj));
         }
         placed = Some(r);
@@ -283,7 +267,7 @@ pub fn plan(d: &Designator, w: &World, names: &[String]) -> Result<LocationPlan,
         }
         for x in every("visible") {
             let r = need_robot("visible")?;
-            camera = Some(camera_link(w, &r)?);
+            camera = need_camera(w, &r)?;
             validators.push(Validator::Visible(x));
         }
         for (key, make) in [
@@ -301,7 +285,7 @@ pub fn plan(d: &Designator, w: &World, names: &[String]) -> Result<LocationPlan,
                 }
                 let r = need_robot(key)?;
                 if key == "not-occluding" {
-                    camera = Some(camera_link(w, &r)?);
+                    camera = need_camera(w, &r)?;
                 }
                 validators.push(make(x));
             }
@@ -331,7 +315,7 @@ pub fn plan(d: &Designator, w: &World, names: &[String]) -> Result<LocationPlan,
         constraints,
         placed,
         robot,
-        camera_link: camera,
+        camera,
         validators,
     })
 }
@@ -387,7 +371,7 @@ mod test {
         let p = plan(&d, &kitchen_world(), &[]).unwrap();
         assert_eq!(p.placed.as_deref(), Some("cup-1"));
         assert_eq!(p.robot.as_deref(), Some("pr2"));
-        assert_eq!(p.camera_link.as_deref(), Some("wide_stereo_optical_frame"));
+        assert!(p.camera);
         assert_eq!(
             p.validators,
             vec![

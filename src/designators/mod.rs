@@ -24,7 +24,7 @@ pub mod resolve;
 
 pub use chain::{Chain, ChainState, SearchProgress};
 pub use description::{Designator, Expect, Kind, Property, Value};
-pub use location::{camera_link, nested, plan, LocationPlan, Validator};
+pub use location::{nested, plan, LocationPlan, Validator};
 
 use thiserror::Error;
 

@@ -144,10 +144,12 @@ impl Search<'_> {
     }
 
     fn camera(&self, w: &World) -> Result<Camera, PredicateError> {
-        let link = self.plan.camera_link.as_deref().ok_or_else(|| {
-            PredicateError::BadParameter("the designator's checks need a robot camera".into())
-        })?;
-        predicates::link_camera(w, self.robot()?, link, self.checks.camera)
+        if !self.plan.camera {
+            return Err(PredicateError::BadParameter(
+                "the designator's checks need a robot camera".into(),
+            ));
+        }
+        predicates::robot_camera(w, self.robot()?, self.checks.camera)
     }
 
     fn passes(&self, w: &World, v: &Validator) -> Result<bool, PredicateError> {
@@ -157,9 +159,13 @@ impl Search<'_> {
             Validator::Reachable(o) => predicates::reachable(w, self.robot()?, o, None, &c.reach)?,
             Validator::Visible(o) => predicates::visible(w, &self.camera(w)?, o, &c.visibility)?,
             Validator::Seen(o) => {
-                let link = self.plan.camera_link.as_deref().unwrap_or_default();
-                let target = predicates::target_point(w, o)?;
-                let turned = predicates::look_at(w, self.robot()?, target, link)?;
+                // Turned towards it when the robot has a head to turn.
+                let robot = self.robot()?;
+                let turned = if predicates::can_aim(w, robot)? {
+                    predicates::look_at(w, robot, predicates::target_point(w, o)?, None)?
+                } else {
+                    w.clone()
+                };
                 predicates::visible(&turned, &self.camera(&turned)?, o, &c.visibility)?
             }
             Validator::NotOccluding(o) => {

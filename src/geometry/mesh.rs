@@ -87,29 +87,38 @@ pub fn read_mesh_parts(path: &Path, scale: [f64; 3]) -> Result<Vec<MeshData>, Ge
     }
     let loader = mesh_loader::Loader::default();
     // mesh-loader can panic on malformed input; a bad file must be an error, not a crash.
-    let scene = crate::panics::catch(|| loader.load(path))
+    let loaded = crate::panics::catch(|| loader.load(path))
         .map_err(|p| {
             err(format!(
                 "the mesh reader failed on this file (malformed?): {}",
                 crate::panics::text(&p)
             ))
         })?
-        .map_err(|e| err(e.to_string()))?;
+        .map(|scene| {
+            scene
+                .meshes
+                .iter()
+                .map(|m| {
+                    let v = m.vertices.iter().map(|v| v.map(widen)).collect();
+                    (v, m.faces.clone())
+                })
+                .collect::<Vec<_>>()
+        });
+    // mesh-loader refuses OBJ faces that name texture or normal indices a file does not
+    // have; the geometry is still there, and PyBullet reads it.
+    let meshes = match loaded {
+        Ok(m) => m,
+        Err(e) if ext == "obj" => obj_geometry(path).map_err(|_| err(e.to_string()))?,
+        Err(e) => return Err(err(e.to_string())),
+    };
     let mut parts = Vec::new();
-    for m in &scene.meshes {
-        if m.faces.is_empty() || m.vertices.is_empty() {
+    for (raw, faces) in &meshes {
+        if faces.is_empty() || raw.is_empty() {
             continue;
         }
-        let vertices: Vec<[f64; 3]> = m
-            .vertices
+        let vertices: Vec<[f64; 3]> = raw
             .iter()
-            .map(|v| {
-                [
-                    widen(v[0]) * scale[0],
-                    widen(v[1]) * scale[1],
-                    widen(v[2]) * scale[2],
-                ]
-            })
+            .map(|v| [v[0] * scale[0], v[1] * scale[1], v[2] * scale[2]])
             .collect();
         if let Some(v) = vertices.iter().find(|v| v.iter().any(|c| !c.is_finite())) {
             return Err(err(format!("vertex {v:?} is not finite")));
@@ -123,13 +132,12 @@ pub fn read_mesh_parts(path: &Path, scale: [f64; 3]) -> Result<Vec<MeshData>, Ge
             )));
         }
         let n = vertices.len() as u32;
-        if let Some(f) = m.faces.iter().find(|f| f.iter().any(|&i| i >= n)) {
+        if let Some(f) = faces.iter().find(|f| f.iter().any(|&i| i >= n)) {
             return Err(err(format!(
                 "face {f:?} names a vertex past the {n} vertices"
             )));
         }
-        let triangles: Vec<[u32; 3]> = m
-            .faces
+        let triangles: Vec<[u32; 3]> = faces
             .iter()
             .copied()
             .filter(|f| has_area(&vertices, f))
@@ -146,6 +154,74 @@ pub fn read_mesh_parts(path: &Path, scale: [f64; 3]) -> Result<Vec<MeshData>, Ge
         return Err(err("the file holds no triangles (none with an area)".into()));
     }
     Ok(parts)
+}
+
+/// The vertices and faces of an OBJ file, one part per `o` object: `v` lines and the vertex
+/// indices of `f` lines (1-based or negative, `v/vt/vn` forms), polygons split into fans.
+/// Everything else (texture coordinates, normals, materials, groups) is ignored.
+type Part = (Vec<[f64; 3]>, Vec<[u32; 3]>);
+
+fn obj_geometry(path: &Path) -> Result<Vec<Part>, String> {
+    let text = std::fs::read_to_string(path).map_err(|e| e.to_string())?;
+    let mut all: Vec<[f64; 3]> = Vec::new();
+    let mut parts: Vec<Vec<[usize; 3]>> = vec![Vec::new()];
+    for (n, line) in text.lines().enumerate() {
+        let mut words = line.split_whitespace();
+        match words.next() {
+            Some("v") => {
+                let c: Vec<f64> = words
+                    .take(3)
+                    .map(|w| w.parse::<f64>())
+                    .collect::<Result<_, _>>()
+                    .map_err(|_| format!("line {}: a vertex that is not three numbers", n + 1))?;
+                if c.len() != 3 {
+                    return Err(format!(
+                        "line {}: a vertex that is not three numbers",
+                        n + 1
+                    ));
+                }
+                all.push([c[0], c[1], c[2]]);
+            }
+            Some("f") => {
+                let mut ids = Vec::new();
+                for w in words {
+                    let i: i64 = w
+                        .split('/')
+                        .next()
+                        .and_then(|x| x.parse().ok())
+                        .ok_or_else(|| format!("line {}: face index `{w}`", n + 1))?;
+                    let k = if i < 0 { all.len() as i64 + i } else { i - 1 };
+                    if k < 0 || k >= all.len() as i64 {
+                        return Err(format!("line {}: face index {i} past the vertices", n + 1));
+                    }
+                    ids.push(k as usize);
+                }
+                let part = parts.last_mut().expect("one part at least");
+                for t in 1..ids.len().saturating_sub(1) {
+                    part.push([ids[0], ids[t], ids[t + 1]]);
+                }
+            }
+            Some("o") if parts.last().is_some_and(|p| !p.is_empty()) => parts.push(Vec::new()),
+            _ => {}
+        }
+    }
+    // Each part keeps the vertices its faces use, renumbered.
+    Ok(parts
+        .into_iter()
+        .filter(|p| !p.is_empty())
+        .map(|faces| {
+            let mut index = std::collections::HashMap::new();
+            let mut vertices = Vec::new();
+            let mut id = |k: usize| {
+                *index.entry(k).or_insert_with(|| {
+                    vertices.push(all[k]);
+                    (vertices.len() - 1) as u32
+                })
+            };
+            let triangles = faces.iter().map(|f| f.map(&mut id)).collect();
+            (vertices, triangles)
+        })
+        .collect())
 }
 
 /// Whether the triangle `f` of `v` has an area (not a repeated vertex or a line).

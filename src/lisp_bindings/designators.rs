@@ -266,12 +266,6 @@ pub fn module() -> BuiltInModule {
             _ => Ok(SteelVal::BoolV(false)),
         }
     });
-    scheme_fn!(m, "robot-camera-link", "world robot", |a| {
-        const F: &str = "robot-camera-link";
-        let w = world(F, &a[0])?;
-        let r = name(F, "the robot", &a[1])?;
-        Ok(symbol(&designators::camera_link(&w, &r).map_err(fail(F))?))
-    });
     // The chain's internals, for lib/designators.scm.
     scheme_fn!(m, "%designator-next", "designator", |a| {
         designator_value(designator_arg("%designator-next", &a[0])?.next())
@@ -376,7 +370,7 @@ pub fn module() -> BuiltInModule {
                 costmap,
                 opt_symbol(&plan.placed),
                 opt_symbol(&plan.robot),
-                opt_symbol(&plan.camera_link),
+                SteelVal::BoolV(plan.camera),
                 make_list(validators),
             ]))
         }

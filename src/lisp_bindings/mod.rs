@@ -40,6 +40,7 @@ macro_rules! scheme_fn {
 mod base;
 mod convert;
 mod costmap;
+mod description;
 mod designators;
 pub mod help;
 mod logic;

@@ -57,7 +57,7 @@ impl Custom for DepthValue {
     }
 }
 
-const CAMERA_KEYS: &[&str] = &["hfov", "width", "height", "near", "far"];
+pub(super) const CAMERA_KEYS: &[&str] = &["hfov", "width", "height", "near", "far"];
 
 fn intrinsics_with(fname: &str, rest: &[SteelVal]) -> SResult<Intrinsics> {
     let mut i = current_state().lock().camera;
@@ -68,7 +68,12 @@ fn intrinsics_with(fname: &str, rest: &[SteelVal]) -> SResult<Intrinsics> {
     Ok(i)
 }
 
-fn set_intrinsic(fname: &str, i: &mut Intrinsics, key: &str, v: &SteelVal) -> SResult<()> {
+pub(super) fn set_intrinsic(
+    fname: &str,
+    i: &mut Intrinsics,
+    key: &str,
+    v: &SteelVal,
+) -> SResult<()> {
     match key {
         "hfov" => i.hfov = finite(fname, "'hfov (radians)", v)?,
         "width" => i.width = count(fname, "'width (pixels)", v)?.min(u32::MAX as u64) as u32,
@@ -99,7 +104,7 @@ pub(super) fn camera_arg(fname: &str, v: &SteelVal) -> SResult<Camera> {
     Camera::new(p, i).map_err(fail(fname))
 }
 
-fn camera_value(c: Camera) -> SResult<SteelVal> {
+pub(super) fn camera_value(c: Camera) -> SResult<SteelVal> {
     CameraValue(c).into_steelval()
 }
 

@@ -14,10 +14,10 @@ use super::state::current_state;
 use super::world::world_value;
 use crate::predicates::{self, BlockingParams, ReachParams};
 use crate::robot::{load_urdf, spatula_pr2, Arm, CollisionMode, UrdfOptions};
-use crate::world::{Articulation, Entity, World};
+use crate::world::{Articulation, Entity, Motion, Object, World};
 
 /// The articulation of the robot named by `a[1]` in the world `a[0]`.
-fn robot_arg(
+pub(super) fn robot_arg(
     fname: &str,
     a: &[SteelVal],
 ) -> SResult<(World, String, std::sync::Arc<Articulation>)> {
@@ -104,50 +104,152 @@ fn arm_value(model: &crate::robot::Model, arm: &Arm) -> SteelVal {
     ])
 }
 
-/// The `spatula/robot` module.
-pub fn module() -> BuiltInModule {
-    let mut m = BuiltInModule::new("spatula/robot");
-
-    scheme_fn!(m, "assert-urdf", "world name path pose . options", |a| {
-        const F: &str = "assert-urdf";
-        let w = world(F, &a[0])?;
-        let n = name(F, "the name", &a[1])?;
-        let p = pose(F, "the base pose", &a[3])?;
-        let mut urdf = UrdfOptions {
-            package_path: current_state().lock().package_path.clone(),
-            ..UrdfOptions::default()
-        };
-        let mut joints = Vec::new();
-        for (k, v) in options(F, &a[4..], &["collision", "joints"])? {
-            match k.as_str() {
-                "collision" => {
-                    urdf.collision = match name(F, "'collision", &v)?.as_str() {
-                        "auto" => CollisionMode::Auto,
-                        "convex" => CollisionMode::Convex,
-                        "triangles" => CollisionMode::Triangles,
-                        other => {
-                            return Err(error(format!(
-                                "{F}: 'collision must be 'auto, 'convex or 'triangles, got '{other}"
-                            )))
-                        }
+/// `(assert-urdf world name path pose . options)`: a robot, an environment or an object
+/// read from a URDF. A URDF whose joints are all fixed and whose links weigh something is a
+/// rigid object physics moves (a mug); `'static #t` keeps it fixed, `'static #f` makes any
+/// all-fixed URDF move (with `'mass` when its links weigh nothing).
+fn assert_urdf(a: &[SteelVal]) -> SResult<SteelVal> {
+    const F: &str = "assert-urdf";
+    let w = world(F, &a[0])?;
+    let n = name(F, "the name", &a[1])?;
+    let p = pose(F, "the base pose", &a[3])?;
+    let mut urdf = UrdfOptions {
+        package_path: current_state().lock().package_path.clone(),
+        ..UrdfOptions::default()
+    };
+    let mut joints = Vec::new();
+    let (mut fixed, mut mass, mut type_name) = (None, None, None);
+    for (k, v) in options(
+        F,
+        &a[4..],
+        &["collision", "joints", "static", "mass", "type"],
+    )? {
+        match k.as_str() {
+            "collision" => {
+                urdf.collision = match name(F, "'collision", &v)?.as_str() {
+                    "auto" => CollisionMode::Auto,
+                    "convex" => CollisionMode::Convex,
+                    "triangles" => CollisionMode::Triangles,
+                    other => {
+                        return Err(error(format!(
+                            "{F}: 'collision must be 'auto, 'convex or 'triangles, got '{other}"
+                        )))
                     }
                 }
-                _ => joints = joint_values(F, &v)?,
             }
+            "static" => fixed = Some(boolean(F, "'static", &v)?),
+            "mass" => {
+                let m = finite(F, "'mass (kilograms)", &v)?;
+                if m <= 0.0 {
+                    return Err(error(format!(
+                        "{F}: 'mass must be a positive number of kilograms, got {m}"
+                    )));
+                }
+                mass = Some(m)
+            }
+            "type" => type_name = Some(name(F, "'type", &v)?),
+            _ => joints = joint_values(F, &v)?,
         }
-        let model = match &a[2] {
-            SteelVal::SymbolV(s) if s.as_str() == "spatula-pr2" => spatula_pr2(),
-            v => load_urdf(
-                Path::new(&string(F, "the path (or 'spatula-pr2)", v)?),
-                &urdf,
-            )
-            .map_err(fail(F))?,
-        };
+    }
+    let (model, path) = match &a[2] {
+        SteelVal::SymbolV(s) if s.as_str() == "spatula-pr2" => (spatula_pr2(), None),
+        v => {
+            let path = PathBuf::from(string(F, "the path (or 'spatula-pr2)", v)?);
+            (load_urdf(&path, &urdf).map_err(fail(F))?, Some(path))
+        }
+    };
+    let rigid = !model.joints().iter().any(|j| j.kind.is_movable());
+    let moves = match fixed {
+        Some(s) => !s,
+        None => rigid && model.moves_as_object(),
+    };
+    if moves && !rigid {
+        return Err(error(format!(
+            "{F}: `{}` has movable joints: a robot or an articulated model, which spatula holds fixed; 'static #f is for URDFs whose joints are all fixed",
+            model.name()
+        )));
+    }
+    let model = if moves && urdf.collision == CollisionMode::Auto && !model.moves_as_object() {
+        // Read for a static object (exact triangles); a moving one needs hulls.
+        let path = path.as_ref().expect("the shipped robot has movable joints");
+        load_urdf(
+            path,
+            &UrdfOptions {
+                collision: CollisionMode::Convex,
+                ..urdf.clone()
+            },
+        )
+        .map_err(fail(F))?
+    } else {
+        model
+    };
+    if let Some(path) = &path {
+        report_warnings(path, &model);
+    }
+    let out = if moves {
+        if !joints.is_empty() {
+            return Err(error(format!(
+                "{F}: `{}` has no movable joints to set with 'joints",
+                model.name()
+            )));
+        }
+        let stem = path
+            .as_ref()
+            .and_then(|p| p.file_stem())
+            .map(|s| s.to_string_lossy().to_string())
+            .unwrap_or_else(|| model.name().to_string());
+        let t = type_name.unwrap_or(stem);
+        let o = Object::from_model(&n, &t, model, p, mass, Motion::Dynamic).map_err(fail(F))?;
+        w.insert(o).map_err(fail(F))?
+    } else {
+        if type_name.is_some() || mass.is_some() {
+            return Err(error(format!(
+                "{F}: 'type and 'mass are for objects physics moves; `{}` is held fixed (a robot or an environment is typed by its URDF name)",
+                model.name()
+            )));
+        }
         let set: Vec<(&str, f64)> = joints.iter().map(|(j, v)| (j.as_str(), *v)).collect();
         let art = Articulation::new(model)
             .with_joints(&set)
             .map_err(fail(F))?;
-        world_value(w.assert_articulated(&n, art, p).map_err(fail(F))?)
+        w.assert_articulated(&n, art, p).map_err(fail(F))?
+    };
+    world_value(out)
+}
+
+/// Queues the warnings of a URDF file the first time this session loads it.
+fn report_warnings(path: &Path, model: &crate::robot::Model) {
+    if model.warnings().is_empty() {
+        return;
+    }
+    let state = current_state();
+    let mut s = state.lock();
+    let key = path.canonicalize().unwrap_or_else(|_| path.to_path_buf());
+    if s.urdfs_reported.insert(key) {
+        let n = model.warnings().len();
+        let mut lines = vec![format!(
+            "{}: {n} warning{} (the file loads; (urdf-warnings w name) lists them):",
+            path.display(),
+            if n == 1 { "" } else { "s" }
+        )];
+        lines.extend(model.warnings().iter().map(|x| format!("  {x}")));
+        if s.notices_to_stderr {
+            for l in lines {
+                eprintln!("{l}");
+            }
+        } else {
+            s.notices.extend(lines);
+        }
+    }
+}
+
+/// The `spatula/robot` module.
+pub fn module() -> BuiltInModule {
+    let mut m = BuiltInModule::new("spatula/robot");
+    super::description::register(&mut m);
+
+    scheme_fn!(m, "assert-urdf", "world name path pose . options", |a| {
+        assert_urdf(a)
     });
     scheme_fn!(m, "robot?", "world name", |a| {
         let w = world("robot?", &a[0])?;
@@ -224,11 +326,11 @@ pub fn module() -> BuiltInModule {
                 predicates::target_point(&w, &n).map_err(fail(F))?
             }
         };
-        let link = match a.get(3) {
-            Some(v) => name(F, "the camera link", v)?,
-            None => crate::designators::camera_link(&w, &r).map_err(fail(F))?,
-        };
-        world_value(predicates::look_at(&w, &r, target, &link).map_err(fail(F))?)
+        let link = a
+            .get(3)
+            .map(|v| name(F, "the camera link", v))
+            .transpose()?;
+        world_value(predicates::look_at(&w, &r, target, link.as_deref()).map_err(fail(F))?)
     });
     scheme_fn!(m, "link-pose", "world robot link", |a| {
         const F: &str = "link-pose";

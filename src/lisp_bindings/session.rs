@@ -376,6 +376,20 @@ impl Session {
         self.state.lock().recorded_costmaps = on.then(Vec::new);
     }
 
+    /// Print notices (see [`Session::take_notices`]) on standard error as they arise, as the
+    /// REPL and `spatula run` do, instead of keeping them.
+    pub fn print_notices(&mut self, on: bool) {
+        self.state.lock().notices_to_stderr = on;
+    }
+
+    /// What the session has to tell its user and has not yet told: the warnings of each
+    /// URDF file `assert-urdf` loaded, the first time it loaded it (a line naming the file,
+    /// then one line per warning). The REPL and `spatula run` print these after every
+    /// evaluation; an embedding program may show or ignore them.
+    pub fn take_notices(&mut self) -> Vec<String> {
+        std::mem::take(&mut self.state.lock().notices)
+    }
+
     /// The costmaps kept since [`record_costmaps`](Self::record_costmaps), in order, each
     /// with the solutions its designator has found by now; recording goes on.
     pub fn recorded_costmaps(&self) -> Vec<RecordedCostmap> {

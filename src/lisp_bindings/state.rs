@@ -45,6 +45,14 @@ pub struct SessionState {
     pub progress: Option<Arc<Mutex<crate::designators::SearchProgress>>>,
     /// When recording (`spatula render`), the costmap of every location search, in order.
     pub recorded_costmaps: Option<Vec<RecordedCostmap>>,
+    /// URDF files whose warnings were already reported in this session.
+    pub urdfs_reported: std::collections::HashSet<std::path::PathBuf>,
+    /// Warnings not yet shown: one line per file (`FILE: N warnings`) and its warnings,
+    /// taken by the REPL and `spatula run` after each evaluation ([`super::Session::take_notices`]).
+    pub notices: Vec<String>,
+    /// Print notices on standard error as they arise instead of keeping them (the REPL,
+    /// `spatula run`).
+    pub notices_to_stderr: bool,
 }
 
 /// The costmap a location designator's search drew its candidates from.
@@ -125,6 +133,9 @@ impl SessionState {
             recorded_costmaps: None,
             trace_search: false,
             progress: None,
+            urdfs_reported: Default::default(),
+            notices: Vec::new(),
+            notices_to_stderr: false,
         }
     }
 

@@ -51,9 +51,9 @@ pub fn blocking(
     supports.extend(parts_below(&scene, &target_parts));
     let skip =
         |q: usize| scene.part_object(q) == ri || target_parts.contains(&q) || supports.contains(&q);
-    let grasps = grasps_of(w, robot_name, object, &params.reach.grasp)?;
     let mut hits: Vec<usize> = Vec::new();
     for arm in a.arms() {
+        let grasps = grasps_of(w, robot_name, object, arm, &params.reach.grasp)?;
         let (chain, base) = arm_chain(o, a, arm, params.reach.include_torso)?;
         // Links the arm moves: the subtree below its first joint.
         let first = model.joints()[chain.joints[0]].child;
@@ -62,6 +62,7 @@ pub fn blocking(
             .collect();
         let start: Vec<f64> = chain.joints.iter().map(|&k| a.state()[k]).collect();
         for (_, grasp, _) in &grasps {
+            let grasp = &arm.tool_target(grasp);
             if base.distance(grasp) > chain.max_reach(model) + params.reach.ik.position_tolerance {
                 continue;
             }

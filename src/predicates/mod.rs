@@ -15,7 +15,7 @@ mod visibility;
 pub use blocking::{blocking, BlockingParams};
 pub use contact::{contact, contact_pairs, contact_point, contacts};
 pub use error::PredicateError;
-pub use gaze::{link_camera, look_at, target_point};
+pub use gaze::{can_aim, link_camera, look_at, robot_camera, target_point};
 pub use reachability::{
     arm_chain, grasps_of, reach_attempts, reach_pose, reachable, reachable_arms, robot,
     ReachAttempt, ReachParams,

@@ -1,6 +1,7 @@
 //! `reachable(W, R, O)` and `reachable(W, R, O, S)` (paper III-C): can an arm of robot R
-//! take object O with the side or the top grasp? Approximate, as in the paper: IK only, no
-//! collisions (see `blocking` for those).
+//! take object O with one of the grasps the arm offers (the paper's side and top grasps for
+//! a PR2; see `robot::grasp`)? Approximate, as in the paper: IK only, no collisions (see
+//! `blocking` for those).
 
 use super::PredicateError;
 use crate::geometry::Pose;
@@ -63,7 +64,7 @@ pub fn arm_chain(
     Ok((chain, base))
 }
 
-/// IK for `arm` of `robot` to put its tool frame at `target` (world frame).
+/// IK for `arm` of `robot` to put its tool centre point at `target` (world frame).
 pub fn reach_pose(
     w: &World,
     robot_name: &str,
@@ -88,6 +89,8 @@ fn attempt(
     let model = a.model();
     let (chain, base) = arm_chain(o, a, arm, params.include_torso)?;
     let start: Vec<f64> = chain.joints.iter().map(|&k| a.state()[k]).collect();
+    // IK moves the tool link; the target is the tool centre point's.
+    let target = &arm.tool_target(target);
     // Out of reach whatever the joints: no need to iterate.
     if base.distance(target) > chain.max_reach(model) + params.ik.position_tolerance {
         let tip = chain.tip_pose(model, &base, &start, a.state());
@@ -115,21 +118,32 @@ fn attempt(
     })
 }
 
-/// The grasp poses (grasp, pre-grasp) of `object` for `robot`.
+/// The grasps `arm` of `robot` offers for `object`, in order: each kind with the tool centre
+/// point's grasp and pre-grasp poses.
 pub fn grasps_of(
     w: &World,
     robot_name: &str,
     object: &str,
+    arm: &Arm,
     params: &GraspParams,
 ) -> Result<Vec<(GraspKind, Pose, Pose)>, PredicateError> {
     params.validate().map_err(PredicateError::BadParameter)?;
     let (_, o, _) = robot(w, robot_name)?;
     let target = w.resolve(object)?;
     let bounds = w.entity_aabb(target);
-    Ok(GraspKind::ALL
+    let turned = w.entity_pose(target).isometry().rotation;
+    Ok(arm
+        .grasps
         .iter()
         .map(|&g| {
-            let (grasp, pre) = grasp_poses(g, bounds, o.pose().xyz(), params);
+            let (grasp, pre) = grasp_poses(
+                g,
+                bounds,
+                o.pose().xyz(),
+                &turned,
+                (arm.approach, arm.up),
+                params,
+            );
             (g, grasp, pre)
         })
         .collect())
@@ -155,10 +169,9 @@ pub fn reach_attempts(
             "robot `{robot_name}` has no arms; configure one with set-robot-arm"
         )));
     }
-    let grasps = grasps_of(w, robot_name, object, &params.grasp)?;
     let mut out = Vec::new();
     for arm in &arms {
-        for (g, grasp, pre) in &grasps {
+        for (g, grasp, pre) in &grasps_of(w, robot_name, object, arm, &params.grasp)? {
             let mut at = attempt(o, a, arm, Some(*g), grasp, params, params.ik.seed)?;
             if at.result.success && params.grasp.check_pre_grasp {
                 let p = attempt(o, a, arm, Some(*g), pre, params, params.ik.seed)?;
@@ -174,7 +187,7 @@ pub fn reach_attempts(
     Ok(out)
 }
 
-/// Can any arm of `robot` (or `arm`) take `object` with either grasp?
+/// Can any arm of `robot` (or `arm`) take `object` with one of the grasps it offers?
 pub fn reachable(
     w: &World,
     robot_name: &str,

@@ -1,5 +1,6 @@
-//! Pointing a frame at a point: the joint values that turn a camera's optical axis (its z)
-//! towards a target, as a robot looks at something with its head.
+//! Pointing a frame at a point: the joint values that turn a camera's forward axis (an
+//! optical frame's z, a body frame's x) towards a target, as a robot looks at something with
+//! its head.
 //!
 //! The joints moved are the revolute and continuous ones on the path from the root to the
 //! frame that are not part of an arm (for a PR2: `head_pan_joint`, `head_tilt_joint`),
@@ -29,8 +30,14 @@ pub fn aiming_joints(model: &Model, link: usize, exclude: &[usize]) -> Vec<usize
     out
 }
 
-/// The angle between `link`'s z axis and the direction from its origin to `target`.
-fn off_axis(model: &Model, state: &[f64], base: &Pose, link: usize, target: [f64; 3]) -> f64 {
+/// The angle between `link`'s `forward` axis and the direction from its origin to `target`.
+fn off_axis(
+    model: &Model,
+    state: &[f64],
+    base: &Pose,
+    (link, forward): (usize, [f64; 3]),
+    target: [f64; 3],
+) -> f64 {
     let p = base.compose(&model.link_poses(state)[link]);
     let [ox, oy, oz] = p.xyz();
     let d = [target[0] - ox, target[1] - oy, target[2] - oz];
@@ -38,22 +45,24 @@ fn off_axis(model: &Model, state: &[f64], base: &Pose, link: usize, target: [f64
     if n < 1e-9 {
         return 0.0;
     }
-    let z = p.isometry().rotation * nalgebra::Vector3::z();
+    let z = p.isometry().rotation * nalgebra::Vector3::from(forward);
     ((z.x * d[0] + z.y * d[1] + z.z * d[2]) / n)
         .clamp(-1.0, 1.0)
         .acos()
 }
 
-/// A state with `joints` set so `link`'s z axis points at `target` (world frame; the model
-/// stands at `base`), as closely as their limits allow, and the angle left over (radians).
+/// A state with `joints` set so the axis `forward` of `link` (in the link's frame) points at
+/// `target` (world frame; the model stands at `base`), as closely as their limits allow, and
+/// the angle left over (radians).
 pub fn aim(
     model: &Model,
     state: &[f64],
     base: &Pose,
-    link: usize,
+    (link, forward): (usize, [f64; 3]),
     joints: &[usize],
     target: [f64; 3],
 ) -> Result<(Vec<f64>, f64), RobotError> {
+    let link = (link, forward);
     if target.iter().any(|c| !c.is_finite()) {
         return Err(RobotError::BadRequest(format!(
             "the point to look at must be finite, got {target:?}"
@@ -114,21 +123,23 @@ pub fn aim(
 #[cfg(test)]
 mod test {
     use super::*;
-    use crate::robot::{discover_arms, spatula_pr2, PARK};
+    use crate::robot::{spatula_pr2, Description};
 
     #[test]
     fn the_head_turns_the_camera_onto_the_target() {
         let m = spatula_pr2();
+        let d = Description::for_model(&m);
         let mut s = m.zero_state();
-        for (name, v) in PARK {
-            s[m.joint(name).unwrap()] = *v;
+        for &(k, v) in &d.park {
+            s[k] = v;
         }
-        let cam = m.link("wide_stereo_optical_frame").unwrap();
-        let arms: Vec<usize> = discover_arms(&m)
-            .iter()
-            .flat_map(|a| a.joints.clone())
-            .collect();
-        let joints = aiming_joints(&m, cam, &arms);
+        let cam = (
+            m.link("wide_stereo_optical_frame").unwrap(),
+            [0.0, 0.0, 1.0],
+        );
+        let arms: Vec<usize> = d.arms.iter().flat_map(|a| a.joints.clone()).collect();
+        let joints = aiming_joints(&m, cam.0, &arms);
+        assert_eq!(joints, d.head);
         let names: Vec<&str> = joints
             .iter()
             .map(|&k| m.joints()[k].name.as_str())

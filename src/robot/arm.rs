@@ -1,44 +1,120 @@
-//! Arms: chains from a base link to a tool frame, discovered from a model or configured.
+//! Arms: chains from a base link to a tool frame, with what grasping needs to know about the
+//! hand at the end: which way it approaches, which way is "up" for it, its gripper joints
+//! and the grasps it offers.
 
 use super::error::RobotError;
+use super::grasp::GraspKind;
 use super::kinematics::Chain;
 use super::model::Model;
+use crate::geometry::Pose;
+
+/// A unit axis in a link's frame.
+pub type Axis = [f64; 3];
+
+/// One joint of a gripper and its open and closed values (radians or metres).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GripperJoint {
+    /// The joint's index in the model.
+    pub joint: usize,
+    /// Its value with the gripper open.
+    pub open: f64,
+    /// Its value with the gripper closed.
+    pub closed: f64,
+}
 
 /// An arm of a robot.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Arm {
-    /// Its name: `left`/`right` for `l_`/`r_` tool frames, else the tool frame's name.
+    /// Its name (`left`, `right`, `arm`, ...).
     pub name: String,
     /// Link the arm is mounted on (the chain's base).
     pub base: usize,
-    /// The tool frame (the chain's tip).
+    /// The tool link (the chain's tip): the point between the fingertips, or the flange.
     pub tool: usize,
+    /// The tool centre point in the tool link's frame (identity when the tool link is the
+    /// point between the fingertips). Grasps place this frame; IK moves the tool link.
+    pub tcp: Pose,
     /// Its free movable joints, base first.
     pub joints: Vec<usize>,
+    /// The tool centre point's axis that points out of the hand towards what it grasps (+x
+    /// for a PR2 gripper, +z for a Panda hand).
+    pub approach: Axis,
+    /// The tool centre point's axis that points up in a side grasp (across the fingers' closing
+    /// direction: +z for a PR2 gripper, +x for a Panda hand).
+    pub up: Axis,
+    /// The gripper's joints (empty for a flange).
+    pub gripper: Vec<GripperJoint>,
+    /// The grasps it offers, in the order they are tried.
+    pub grasps: Vec<GraspKind>,
 }
 
-/// A branch with this many free joints is another arm.
-const ARM_JOINTS: usize = 4;
-
-/// Words that mark a tool frame in link names.
-const TOOL_MARKS: &[&str] = &["tool_frame", "tool0", "ee_link", "end_effector", "tcp"];
+/// Axes this close to parallel are not two directions, radians.
+const PARALLEL: f64 = 1e-3;
 
 impl Arm {
-    /// The arm from `base` to `tool` (link names), named `name`.
+    /// The arm from `base` to `tool` (link names), named `name`, with a PR2-like hand:
+    /// approach +x, up +z, no gripper joints, the side and top grasps.
     pub fn new(model: &Model, name: &str, base: &str, tool: &str) -> Result<Arm, RobotError> {
         let (b, t) = (model.link(base)?, model.link(tool)?);
-        let chain = Chain::new(model, b, t)?;
+        Arm::between(model, name, b, t)
+    }
+
+    /// As [`Arm::new`], with link indices.
+    pub fn between(model: &Model, name: &str, base: usize, tool: usize) -> Result<Arm, RobotError> {
+        let chain = Chain::new(model, base, tool).map_err(|_| {
+            RobotError::BadRequest(format!(
+                "arm `{name}`: the tool frame `{}` is not below the base `{}`; the base is a link on the path from the root to the tool",
+                model.links()[tool].name,
+                model.links()[base].name
+            ))
+        })?;
         if chain.is_empty() {
             return Err(RobotError::BadRequest(format!(
-                "no movable joint between `{base}` and `{tool}`: that is not an arm"
+                "arm `{name}`: no movable joint between `{}` and `{}`: that is not an arm",
+                model.links()[base].name,
+                model.links()[tool].name
             )));
         }
         Ok(Arm {
             name: name.to_string(),
-            base: b,
-            tool: t,
+            base,
+            tool,
+            tcp: Pose::identity(),
             joints: chain.joints,
+            approach: [1.0, 0.0, 0.0],
+            up: [0.0, 0.0, 1.0],
+            gripper: Vec::new(),
+            grasps: GraspKind::DEFAULT.to_vec(),
         })
+    }
+
+    /// The same arm with other tool axes; they must be unit length (they are normalised) and
+    /// not parallel.
+    pub fn with_axes(mut self, approach: Axis, up: Axis) -> Result<Arm, RobotError> {
+        let unit = |a: Axis, what: &str| {
+            let n = (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt();
+            if !(n.is_finite() && n > 1e-9) {
+                return Err(RobotError::BadRequest(format!(
+                    "arm `{}`: the {what} axis {a:?} is not a direction",
+                    self.name
+                )));
+            }
+            Ok(a.map(|v| v / n))
+        };
+        let (a, u) = (unit(approach, "approach")?, unit(up, "up")?);
+        let cos = a[0] * u[0] + a[1] * u[1] + a[2] * u[2];
+        if cos.abs().min(1.0).acos() < PARALLEL {
+            return Err(RobotError::BadRequest(format!(
+                "arm `{}`: the approach axis {a:?} and the up axis {u:?} are parallel; up must point across the approach",
+                self.name
+            )));
+        }
+        // Up is kept across the approach: its part along the approach is dropped.
+        let along = [a[0] * cos, a[1] * cos, a[2] * cos];
+        let across = [u[0] - along[0], u[1] - along[1], u[2] - along[2]];
+        self.approach = a;
+        self.up = unit(across, "up")?;
+        Ok(self)
     }
 
     /// The arm's kinematic chain.
@@ -46,71 +122,17 @@ impl Arm {
         Chain::new(model, self.base, self.tool)
             .expect("an arm's chain was checked when it was made")
     }
-}
 
-/// The arms of a model: one per tool frame (a link whose name contains `tool_frame`,
-/// `tool0`, `ee_link`, `end_effector` or `tcp`). Each arm runs from the tool frame up to
-/// the first link where the tree branches into another moving part (a torso carrying two
-/// arms and a head) or to the root, and must have at least one movable joint. Sorted by
-/// name.
-pub fn discover_arms(model: &Model) -> Vec<Arm> {
-    let n = model.links().len();
-    let free = |k: usize| {
-        let j = &model.joints()[k];
-        usize::from(j.kind.is_movable() && j.mimic.is_none())
-    };
-    // Free joints (movable, not mimic) in each link's subtree, bottom-up (links are
-    // parent-first), and each link's child joints.
-    let mut free_below = vec![0usize; n];
-    let mut children: Vec<Vec<usize>> = vec![Vec::new(); n];
-    for i in (1..n).rev() {
-        if let Some(k) = model.links()[i].parent_joint {
-            let p = model.joints()[k].parent;
-            free_below[p] += free_below[i] + free(k);
-            children[p].push(k);
-        }
+    /// Where the tool link must be for the tool centre point to be at `tcp_target`.
+    pub fn tool_target(&self, tcp_target: &Pose) -> Pose {
+        tcp_target.compose(&Pose::from_isometry(self.tcp.isometry().inverse()))
     }
-    let branch = |k: usize| free_below[model.joints()[k].child] + free(k);
-    let mut arms = Vec::new();
-    for (tool, link) in model.links().iter().enumerate() {
-        if !TOOL_MARKS.iter().any(|m| link.name.contains(m)) {
-            continue;
-        }
-        // Walk up until the parent carries another branch with at least ARM_JOINTS free
-        // joints (another arm), or to the root. Fingers, heads and casters have fewer.
-        let mut cur = tool;
-        let mut base = 0;
-        while let Some(k) = model.links()[cur].parent_joint {
-            let p = model.joints()[k].parent;
-            if children[p]
-                .iter()
-                .any(|&o| o != k && branch(o) >= ARM_JOINTS)
-            {
-                base = p;
-                break;
-            }
-            cur = p;
-            base = cur;
-        }
-        if let Ok(chain) = Chain::new(model, base, tool) {
-            if chain.is_empty() {
-                continue;
-            }
-            let name = if link.name.starts_with("l_") {
-                "left".to_string()
-            } else if link.name.starts_with("r_") {
-                "right".to_string()
-            } else {
-                link.name.clone()
-            };
-            arms.push(Arm {
-                name,
-                base,
-                tool,
-                joints: chain.joints,
-            });
-        }
+
+    /// The gripper's joint values, open or closed.
+    pub fn gripper_values(&self, open: bool) -> Vec<(usize, f64)> {
+        self.gripper
+            .iter()
+            .map(|g| (g.joint, if open { g.open } else { g.closed }))
+            .collect()
     }
-    arms.sort_by(|a, b| a.name.cmp(&b.name));
-    arms
 }

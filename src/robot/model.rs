@@ -107,8 +107,11 @@ pub struct Link {
     pub collision: Vec<Shape>,
     /// Visual shapes in the link frame.
     pub visual: Vec<Visual>,
-    /// Mass properties, if given.
+    /// Mass properties; `None` for a massless frame (no `<inertial>`, or mass 0).
     pub inertial: Option<Inertial>,
+    /// Friction coefficient of its surfaces, when the file gives one (PyBullet's
+    /// `<contact><lateral_friction>`).
+    pub friction: Option<f64>,
 }
 
 /// A robot or an articulated environment. Immutable once built; shared through `Arc`.
@@ -120,7 +123,8 @@ pub struct Model {
     link_index: HashMap<String, usize>,
     joint_index: HashMap<String, usize>,
     source: Option<PathBuf>,
-    notes: Vec<String>,
+    warnings: Vec<String>,
+    moves_as_object: bool,
 }
 
 impl Model {
@@ -247,7 +251,8 @@ impl Model {
             link_index,
             joint_index: joint_names,
             source,
-            notes: Vec::new(),
+            warnings: Vec::new(),
+            moves_as_object: false,
         })
     }
 
@@ -261,13 +266,25 @@ impl Model {
         self.source.as_ref()
     }
 
-    /// What was repaired while reading it (ignored repeated elements).
-    pub fn notes(&self) -> &[String] {
-        &self.notes
+    /// What was tolerated or repaired while reading it, one sentence each (massless links,
+    /// computed inertias, unlimited joints, missing visual meshes, ...); empty for a clean
+    /// file.
+    pub fn warnings(&self) -> &[String] {
+        &self.warnings
     }
 
-    pub(crate) fn set_notes(&mut self, notes: Vec<String>) {
-        self.notes = notes;
+    pub(crate) fn set_warnings(&mut self, warnings: Vec<String>) {
+        self.warnings = warnings;
+    }
+
+    /// Whether the file describes an object physics moves: no movable joint, some mass, and
+    /// a root that does not have mass 0 (PyBullet's mark of a static body).
+    pub fn moves_as_object(&self) -> bool {
+        self.moves_as_object
+    }
+
+    pub(crate) fn set_moves_as_object(&mut self, moves: bool) {
+        self.moves_as_object = moves;
     }
 
     /// Links, root first, parents before children.
@@ -426,6 +443,7 @@ mod test {
             collision: vec![],
             visual: vec![],
             inertial: None,
+            friction: None,
         }
     }
 

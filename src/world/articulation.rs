@@ -2,13 +2,14 @@
 //!
 //! An [`Articulation`] is part of a world value: the shared, immutable [`Model`], the value
 //! of every joint, the pose of every link in the object's frame (forward kinematics, done
-//! once when the state is set) and the arms used for reaching. Changing a joint makes a new
-//! articulation, and so a new world.
+//! once when the state is set) and the robot's [`Description`] (arms, camera, head, park
+//! state, base). Changing a joint or the description makes a new articulation, and so a new
+//! world.
 
 use std::sync::Arc;
 
 use crate::geometry::Pose;
-use crate::robot::{discover_arms, Arm, Model, RobotError};
+use crate::robot::{Arm, Description, Model, RobotError};
 
 /// A model, its joint state and what follows from it.
 #[derive(Clone, Debug)]
@@ -16,30 +17,55 @@ pub struct Articulation {
     model: Arc<Model>,
     state: Vec<f64>,
     link_poses: Vec<Pose>,
-    arms: Vec<Arm>,
+    description: Arc<Description>,
 }
 
 impl PartialEq for Articulation {
     fn eq(&self, other: &Self) -> bool {
         (Arc::ptr_eq(&self.model, &other.model) || self.model == other.model)
             && self.state == other.state
-            && self.arms == other.arms
+            && (Arc::ptr_eq(&self.description, &other.description)
+                || self.description == other.description)
     }
 }
 
 impl Articulation {
-    /// The model at its zero state (every joint at 0 or the nearest limit), with the arms
-    /// discovered from its tool frames.
+    /// The model at its zero state (every joint at 0 or the nearest limit), with the
+    /// description spatula ships for its robot name, else the one suggested from the URDF.
     pub fn new(model: Arc<Model>) -> Articulation {
         let state = model.zero_state();
         let link_poses = model.link_poses(&state);
-        let arms = discover_arms(&model);
+        let description = Arc::new(Description::for_model(&model));
         Articulation {
             model,
             state,
             link_poses,
-            arms,
+            description,
         }
+    }
+
+    /// The robot's description.
+    pub fn description(&self) -> &Arc<Description> {
+        &self.description
+    }
+
+    /// A new articulation with another description (checked against this model when it
+    /// was read).
+    pub fn with_description(&self, description: Description) -> Articulation {
+        Articulation {
+            description: Arc::new(description),
+            ..self.clone()
+        }
+    }
+
+    /// A new articulation with the description's park state set (the other joints keep
+    /// their values).
+    pub fn parked(&self) -> Result<Articulation, RobotError> {
+        let mut state = self.state.clone();
+        for &(k, v) in &self.description.park {
+            state[k] = v;
+        }
+        self.with_state(state)
     }
 
     /// The model.
@@ -59,18 +85,18 @@ impl Articulation {
 
     /// The arms used for reaching and blocking.
     pub fn arms(&self) -> &[Arm] {
-        &self.arms
+        &self.description.arms
     }
 
     /// The arm called `name`, or an error listing the arms.
     pub fn arm(&self, name: &str) -> Result<&Arm, RobotError> {
-        self.arms.iter().find(|a| a.name == name).ok_or_else(|| {
-            let known: Vec<&str> = self.arms.iter().map(|a| a.name.as_str()).collect();
+        self.description.arm(name).ok_or_else(|| {
+            let known: Vec<&str> = self.arms().iter().map(|a| a.name.as_str()).collect();
             RobotError::BadRequest(format!(
                 "robot `{}` has no arm `{name}`; arms: {}",
                 self.model.name(),
                 if known.is_empty() {
-                    "(none: configure one with set-robot-arm)".to_string()
+                    "(none: describe one with set-robot-description or set-robot-arm)".to_string()
                 } else {
                     known.join(", ")
                 }
@@ -111,24 +137,17 @@ impl Articulation {
             model: self.model.clone(),
             state,
             link_poses,
-            arms: self.arms.clone(),
+            description: self.description.clone(),
         })
     }
 
     /// A new articulation whose arm `arm.name` is replaced (or added).
     pub fn with_arm(&self, arm: Arm) -> Articulation {
-        let mut arms: Vec<Arm> = self
-            .arms
-            .iter()
-            .filter(|a| a.name != arm.name)
-            .cloned()
-            .collect();
-        arms.push(arm);
-        arms.sort_by(|a, b| a.name.cmp(&b.name));
-        Articulation {
-            arms,
-            ..self.clone()
-        }
+        let mut d = (*self.description).clone();
+        d.arms.retain(|a| a.name != arm.name);
+        d.arms.push(arm);
+        d.arms.sort_by(|a, b| a.name.cmp(&b.name));
+        self.with_description(d)
     }
 
     /// Total mass of the links that give one, kilograms (1 when none does).

@@ -1,7 +1,7 @@
 //! The default scene: a small kitchen with the objects of the pancake story.
 
 use super::{Articulation, ObjectOptions, Pose, World};
-use crate::robot::{spatula_pr2, PARK};
+use crate::robot::spatula_pr2;
 
 /// The default kitchen (see the README for a map). x points from the room into the counter,
 /// y runs along it, z is up; the floor is at z = 0.
@@ -54,10 +54,9 @@ pub fn kitchen_world() -> World {
         "plate-1",
         Pose::from_xyz(-0.40, 0.40, table_top),
     );
-    let mut joints: Vec<(&str, f64)> = PARK.to_vec();
-    joints.extend([("head_pan_joint", 0.0), ("head_tilt_joint", 0.5)]);
     let robot = Articulation::new(spatula_pr2())
-        .with_joints(&joints)
+        .parked()
+        .and_then(|a| a.with_joints(&[("head_pan_joint", 0.0), ("head_tilt_joint", 0.5)]))
         .expect("the park configuration is within the limits");
     w.assert_articulated("pr2", robot, Pose::from_xyz(0.55, 0.60, 0.0))
         .expect("the default kitchen is well formed")

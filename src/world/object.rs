@@ -4,6 +4,7 @@ use std::any::{Any, TypeId};
 use std::sync::{Arc, Mutex};
 
 use super::{Articulation, Pose, Shape, WorldError};
+use crate::robot::{Model, RobotError};
 
 /// Whether physics may move an object.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -111,7 +112,22 @@ pub struct Object {
     body: Body,
     pose: Pose,
     physical: Physical,
+    source: Source,
     cache: ObjectCache,
+}
+
+/// The URDF model a rigid object was made from, if any (its warnings, its links' names).
+#[derive(Clone, Debug, Default)]
+struct Source(Option<Arc<Model>>);
+
+impl PartialEq for Source {
+    fn eq(&self, other: &Self) -> bool {
+        match (&self.0, &other.0) {
+            (Some(a), Some(b)) => Arc::ptr_eq(a, b) || a == b,
+            (None, None) => true,
+            _ => false,
+        }
+    }
 }
 
 /// Values derived from one object value (its bounds, its parts for collision and
@@ -178,8 +194,65 @@ impl Object {
             body: Body::Rigid(shapes),
             pose,
             physical,
+            source: Source::default(),
             cache: ObjectCache::default(),
         })
+    }
+
+    /// A rigid object made from a URDF model whose joints are all fixed (a mug, a lego brick):
+    /// the collision shapes of every link in the root link's frame, the links' total mass,
+    /// the root link's friction (else 0.5). `motion` says whether physics moves it.
+    pub fn from_model(
+        name: &str,
+        type_name: &str,
+        model: Arc<Model>,
+        pose: Pose,
+        mass: Option<f64>,
+        motion: Motion,
+    ) -> Result<Object, WorldError> {
+        if let Some(j) = model.joints().iter().find(|j| j.kind.is_movable()) {
+            return Err(WorldError::Robot(RobotError::BadRequest(format!(
+                "`{}` has the movable joint `{}`: it is articulated, not one rigid object",
+                model.name(),
+                j.name
+            ))));
+        }
+        let poses = model.link_poses(&model.zero_state());
+        let shapes: Vec<Shape> = model
+            .links()
+            .iter()
+            .zip(&poses)
+            .flat_map(|(l, p)| {
+                l.collision
+                    .iter()
+                    .map(move |s| s.placed(p.compose(s.local_pose())))
+            })
+            .collect();
+        let total: f64 = model
+            .links()
+            .iter()
+            .filter_map(|l| l.inertial.map(|i| i.mass))
+            .sum();
+        let mass = match mass {
+            Some(m) => m,
+            None if total > 0.0 => total,
+            None if motion == Motion::Static => 1.0,
+            None => {
+                return Err(WorldError::BadProperty {
+                    property: "mass",
+                    value: "0 (the URDF's links weigh nothing)".into(),
+                    accepted: "a moving object needs a mass: give 'mass in kilograms",
+                })
+            }
+        };
+        let physical = Physical {
+            mass,
+            friction: model.links()[0].friction.unwrap_or(0.5),
+            motion,
+        };
+        let mut o = Object::new(name, type_name, shapes.into(), pose, physical)?;
+        o.source = Source(Some(model));
+        Ok(o)
     }
 
     /// An articulated object (a robot, a kitchen) with its base at `pose`. Its type is the
@@ -196,6 +269,7 @@ impl Object {
             body: Body::Articulated(Arc::new(articulation)),
             pose,
             physical,
+            source: Source::default(),
             cache: ObjectCache::default(),
         }
     }
@@ -233,6 +307,15 @@ impl Object {
         match &self.body {
             Body::Articulated(a) => Some(a),
             Body::Rigid(_) => None,
+        }
+    }
+
+    /// The URDF model the object was made from: a robot's or environment's, or a rigid
+    /// object's read from a URDF; `None` for catalog objects.
+    pub fn model(&self) -> Option<&Arc<Model>> {
+        match &self.body {
+            Body::Articulated(a) => Some(a.model()),
+            Body::Rigid(_) => self.source.0.as_ref(),
         }
     }
 

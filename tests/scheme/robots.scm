@@ -100,15 +100,20 @@
 (test-error "moving a link" (assert-pose k 'base_link (make-pose 0 0 0)) "links move with their joints")
 (test-error "a missing URDF" (assert-urdf k 'r2 "no/such/robot.urdf" (make-pose 0 0 0)) "cannot read URDF no/such/robot.urdf")
 (test-error "a file that is not XML" (assert-urdf k 'r2 "tests/scheme/robots.scm" (make-pose 0 0 0)) "not well-formed XML")
-(test-error "a URDF with two roots" (assert-urdf k 'r2 "tests/data/two-roots.urdf" (make-pose 0 0 0)) "2 roots (base, stray)")
+(test-error "a URDF with two roots" (assert-urdf k 'r2 "tests/data/two-roots.urdf" (make-pose 0 0 0))
+  "2 roots (base, stray, at lines 5, 12)")
 (test-error "a URDF naming a missing mesh" (assert-urdf k 'r2 "tests/data/missing-mesh.urdf" (make-pose 0 0 0))
   "mesh `package://nowhere/arm.stl` of link `arm` not found; looked in:")
-(test-error "a URDF with a zero mass" (assert-urdf k 'r2 "tests/data/zero-mass.urdf" (make-pose 0 0 0)) "link `arm`: mass 0")
+(test "a URDF with a zero mass loads: the link is a massless frame"
+  (urdf-warnings (assert-urdf k 'r2 "tests/data/zero-mass.urdf" (make-pose 0 0 0)) 'r2)
+  '("links with mass 0, massless frames (as in KDL): `arm` (line 9)"))
 (test-error "a URDF with a joint loop" (assert-urdf k 'r2 "tests/data/loop.urdf" (make-pose 0 0 0)) "child of two joints")
 (test-error "a URDF link with an empty collision" (assert-urdf k 'r2 "tests/data/no-geometry.urdf" (make-pose 0 0 0))
   "has no geometry")
-(test-error "a URDF with a negative inertia" (assert-urdf k 'r2 "tests/data/bad-inertia.urdf" (make-pose 0 0 0))
-  "inertia ixx = -0.001; principal inertias must be positive")
+(test "a URDF with a negative inertia loads with the inertia of its geometry"
+  (urdf-warnings (assert-urdf k 'r2 "tests/data/bad-inertia.urdf" (make-pose 0 0 0)) 'r2)
+  '("inertias that are not positive, computed from the link's geometry and mass: `arm` (line 9)"))
+(test "a catalog object has no URDF warnings" (urdf-warnings k 'cup-1) '())
 (test-error "a taken name" (assert-urdf k 'pr2 'spatula-pr2 (make-pose 0 0 0)) "`pr2` is already in the world")
 
 ;; Loading URDFs.

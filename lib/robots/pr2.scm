@@ -1,0 +1,22 @@
+;; The PR2 of PyCRAM (resources/robots/pr2.urdf, robot name `pr2`).
+(robot-description
+  (base mobile)
+  (arm left (base torso_lift_link) (tool l_gripper_tool_frame)
+       (approach x) (up z)
+       (gripper (l_gripper_l_finger_joint 0.548 0.0))
+       (grasps side top))
+  (arm right (base torso_lift_link) (tool r_gripper_tool_frame)
+       (approach x) (up z)
+       (gripper (r_gripper_l_finger_joint 0.548 0.0))
+       (grasps side top))
+  (camera (link wide_stereo_optical_frame) (convention optical))
+  (torso torso_lift_joint)
+  (head head_pan_joint head_tilt_joint)
+  ;; Arms folded in front of the body, clear of tables and counters (SCENE.md's).
+  (park (torso_lift_joint 0.0)
+        (r_shoulder_pan_joint -1.712) (r_shoulder_lift_joint -0.256) (r_upper_arm_roll_joint -1.463)
+        (r_elbow_flex_joint -2.12) (r_forearm_roll_joint 1.766) (r_wrist_flex_joint -0.07)
+        (r_wrist_roll_joint 0.051)
+        (l_shoulder_pan_joint 1.712) (l_shoulder_lift_joint -0.264) (l_upper_arm_roll_joint 1.38)
+        (l_elbow_flex_joint -2.12) (l_forearm_roll_joint 16.996) (l_wrist_flex_joint -0.073)
+        (l_wrist_roll_joint 0.0)))
