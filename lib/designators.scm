@@ -26,7 +26,7 @@
          designator-parameters set-designator-parameter!
          make-failure failure? failure-kind failure-designator failure-message
          failure-step failure->string signal-failure signal %current-step %push-failure-handler! %pop-failure-handler!
-         %failure-handlers stands-on? with-timeout %call-with-timeout)
+         %failure-handlers with-timeout %call-with-timeout)
 
 ;; ---------------------------------------------------------------------------
 ;; Writing designators. The description is data, as if quasi-quoted: `,x` puts a value
@@ -470,23 +470,6 @@
   (fresh ()
     (contacto w o s)
     (project (o) (check-goal (stands-on? w o s)))))
-
-(define (stands-on? w o s)
-  (when (not (world? w))
-    (raise-error (string-append "stands-on?: the world must be a world such as (kitchen-world), got "
-                                (value->string w))))
-  (let ((ob (object-bounds w o)) (sb (object-bounds w s)))
-    (and (>= (caddr (car ob)) (- (caddr (cadr sb)) 0.01))
-         (> (caddr (car ob)) (+ (caddr (car sb)) 0.001))
-         (%centre-over? ob sb)
-         (contact? w o s))))
-
-;; The centre of box ob (x, y) lies within box sb's x, y extent.
-(define (%centre-over? ob sb)
-  (let ((cx (/ (+ (car (car ob)) (car (cadr ob))) 2))
-        (cy (/ (+ (cadr (car ob)) (cadr (cadr ob))) 2)))
-    (and (<= (car (car sb)) cx (car (cadr sb)))
-         (<= (cadr (car sb)) cy (cadr (cadr sb))))))
 
 ;; The matches are listed once per world; solutions already given are not given again.
 (define (search-object! d w)

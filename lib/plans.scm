@@ -195,8 +195,8 @@
 ;; ---------------------------------------------------------------------------
 ;; Projection.
 
-;; Held objects: (object arm offset on) with the offset from the robot's base, so carried
-;; objects move with the robot. What stands on a held object (a tray's mugs) is carried
+;; Held objects: (object arm offset on robot) with the offset from the robot's base, so
+;; carried objects move with the robot. What stands on a held object (a tray's mugs) is carried
 ;; with it.
 (define %held (box '()))
 (define (held-objects) (map car (unbox %held)))
@@ -264,7 +264,8 @@
   (let* ((w2 (assert-pose w robot p)))
     (carry w2 robot)))
 
-(define (carry w robot) (%carry-held w robot (unbox %held)))
+(define (carry w robot)
+  (%carry-held w robot (filter (lambda (h) (equal? (list-ref h 4) robot)) (unbox %held))))
 
 (define (%carry-held w robot hs)
   (if (null? hs)
@@ -283,7 +284,7 @@
 ;; Holds o (in the arm's gripper, or standing on `on`, a held object).
 (define (hold! w robot o arm on)
   (let ((offset (pose-relative (pose w robot) (pose w o))))
-    (set-box! %held (cons (list o arm offset on) (unbox %held)))))
+    (set-box! %held (cons (list o arm offset on robot) (unbox %held)))))
 
 ;; The held objects standing on o.
 (define (held-load o)
@@ -350,9 +351,17 @@
       (else (raise-error (string-append "perform: unknown action type " (value->string type)
                                         "; known: navigating, looking-at, picking-up, putting-down, placing, pouring, flipping, turning"))))))
 
+;; What the robot's description says: its base (mobile or fixed), whether it has a camera.
+(define (%description-field w robot key) (assoc key (cdr (robot-description w robot))))
+(define (%fixed-base? w robot) (equal? (cadr (%description-field w robot 'base)) 'fixed))
+(define (%camera? w robot) (if (%description-field w robot 'camera) #t #f))
+
 (define (navigate action)
   (let* ((w (current-world))
          (robot (robot-of w action))
+         (_ (when (%fixed-base? w robot)
+              (signal-failure 'navigation-failure action
+                (string-append (value->string robot) " has a fixed base: it cannot navigate; it works from where it stands"))))
          (p (location-of action 'location))
          (w2 (move-robot w robot p)))
     (let ((hit (filter (lambda (x) (not (equal? x 'floor))) (contacts w2 robot))))
@@ -363,8 +372,8 @@
     (trace! "    " robot " at " (describe-pose p))
     p))
 
-;; Turns the head (the joints between the robot's root and its camera, arms excepted) so
-;; the camera points at the target.
+;; Turns the head (the description's head joints) so the camera points at the target; a
+;; robot whose camera cannot turn (a Panda's on a tripod) checks that it sees the target.
 (define (look-at-action action)
   (let* ((w (current-world))
          (robot (robot-of w action))
@@ -372,7 +381,15 @@
     (when (not (object? w target))
       (signal-failure 'object-not-found action
         (string-append "no object `" (value->string target) "` to look at")))
-    (set-current-world! (look-at w robot target))
+    (when (not (%camera? w robot))
+      (signal-failure 'object-not-visible action
+        (string-append (value->string robot) " has no camera to look at " (value->string target) " with")))
+    (if (robot-can-look? w robot)
+        (set-current-world! (look-at w robot target))
+        (when (not (visible? w (robot-camera w robot) target))
+          (signal-failure 'object-not-visible action
+            (string-append (value->string target) " is not visible from " (value->string robot)
+                           "'s camera, which cannot turn"))))
     (trace! "    looking at " target)
     target))
 
@@ -386,11 +403,13 @@
         (string-append "no object `" (value->string o) "` in the world")))
     (when (holding? o)
       (signal-failure 'manipulation-failure action (string-append "already holding " (value->string o))))
-    ;; What stands on it (a tray's load) does not hide it from the robot.
-    (when (not (visible? (without w (load-of w o)) (robot-camera w robot) o))
+    ;; What stands on it (a tray's load) does not hide it from the robot. A robot without
+    ;; a camera is told where things are.
+    (when (and (%camera? w robot)
+               (not (visible? (without w (load-of w o)) (robot-camera w robot) o)))
       (signal-failure 'object-not-visible (if (designator? d) d action)
         (string-append (value->string o) " is not visible from " (value->string robot) "'s camera"
-                       "; look at it first")))
+                       (if (robot-can-look? w robot) "; look at it first" ""))))
     (let* ((wanted (designator-get action 'arm))
            (busy (map cadr (unbox %held)))
            (arms (filter (lambda (a) (not (member a busy))) (reachable-arms w robot o)))
@@ -404,21 +423,50 @@
                          (if wanted (string-append "the " (value->string wanted) " arm") "every free arm")
                          " of " (value->string robot)
                          (if (null? busy) "" (string-append " (holding " (value->string (held-objects)) ")")))))
-      ;; Into the carry pose: beside the robot on the arm's side, out of its view, above counter height,
-      ;; its load keeping its place on it.
       (let* ((load (load-of w o))
              (before (pose w o))
-             (side (if (equal? arm 'right) -0.5 0.5))
-             (carried (pose-compose (pose w robot)
-                        (list (list 0.2 side (+ 1.0 (- (caddr (car before)) (caddr (car (object-bounds w o))))))
-                              (cadr (pose-relative (pose w robot) before)))))
-             (lifted (assert-pose w o carried))
-             (lifted (%move-load lifted load carried before)))
+             (carried (if (%fixed-base? w robot)
+                          (%lift-in-hand w robot arm o)
+                          (%carry-beside w robot arm o)))
+             (lifted (%move-load (car carried) load (cadr carried) before)))
         (hold! lifted robot o arm #f)
         (for-each (lambda (x) (hold! lifted robot x arm o)) load)
         (set-current-world! lifted)
         (trace! "    " o " in the " arm " gripper" (if (null? load) "" (string-append ", carrying " (value->string load))))
         arm))))
+
+;; The gripper of `arm` closed, when the arm has one.
+(define (%close-gripper w robot arm)
+  (if (null? (%gripper-of w robot arm)) w (set-gripper w robot arm 'closed)))
+(define (%open-gripper w robot arm)
+  (if (null? (%gripper-of w robot arm)) w (set-gripper w robot arm 'open)))
+(define (%gripper-of w robot arm)
+  (let ((entry (assoc 'gripper (cddr (%arm-description w robot arm)))))
+    (if entry (cdr entry) '())))
+(define (%arm-description w robot arm)
+  (car (filter (lambda (c) (and (equal? (car c) 'arm) (equal? (cadr c) arm)))
+               (cdr (robot-description w robot)))))
+
+;; A mobile robot carries what it picked up beside it, on the arm's side, out of its view,
+;; above counter height, the grasp kept: (world object-pose).
+(define (%carry-beside w robot arm o)
+  (let* ((before (pose w o))
+         (side (if (equal? arm 'right) -0.5 0.5))
+         (carried (pose-compose (pose w robot)
+                    (list (list 0.2 side (+ 1.0 (- (caddr (car before)) (caddr (car (object-bounds w o))))))
+                          (cadr (pose-relative (pose w robot) before)))))
+         (closed (%close-gripper w robot arm)))
+    (list (assert-pose closed o carried) carried)))
+
+;; A fixed arm takes the object where it is (its joints at the grasp, the gripper closed on
+;; it) and lifts it in its hand to the park pose: (world object-pose).
+(define (%lift-in-hand w robot arm o)
+  (let* ((g (grasp-of w robot o arm))
+         (at-object (set-joint-state w robot (cadddr g)))
+         (in-hand (pose-relative (caddr g) (pose w o)))
+         (parked (park (%close-gripper at-object robot arm) robot))
+         (carried (pose-compose (tool-pose parked robot arm) in-hand)))
+    (list (assert-pose parked o carried) carried)))
 
 (define (put-down action)
   (let* ((w (current-world))
@@ -429,7 +477,8 @@
     (let* ((load (held-load o))
            (before (pose w o))
            (p (location-of action 'location))
-           (w2 (assert-pose w o p))
+           (w1 (%reach-to-place w (%holder o) (%holding-arm o) o p action))
+           (w2 (assert-pose w1 o p))
            ;; The load keeps its place on the object.
            (w2 (%move-load w2 load p before)))
       (when (not (stable? w2 o))
@@ -440,6 +489,23 @@
       (set-current-world! w2)
       (trace! "    " o " down at " (describe-pose p))
       p)))
+
+;; The robot and arm holding o.
+(define (%holder o) (list-ref (car (filter (lambda (h) (equal? (car h) o)) (unbox %held))) 4))
+(define (%holding-arm o) (cadr (car (filter (lambda (h) (equal? (car h) o)) (unbox %held)))))
+
+;; A fixed arm puts the object down by reaching there (the object at p in its hand), opening
+;; the gripper and going back to its park pose; a mobile robot's arms stay as they are.
+(define (%reach-to-place w robot arm o p action)
+  (if (not (%fixed-base? w robot))
+      w
+      (let* ((there (assert-pose w o p))
+             (g (grasp-of there robot o arm)))
+        (when (not g)
+          (signal-failure 'object-not-reachable action
+            (string-append (value->string robot) "'s " (value->string arm) " arm cannot put "
+                           (value->string o) " at " (describe-pose p))))
+        (park (%open-gripper (set-joint-state w robot (cadddr g)) robot arm) robot))))
 
 (define (pour action)
   (let* ((w (current-world))

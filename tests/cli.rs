@@ -311,6 +311,56 @@ fn the_set_table_plan_carries_the_mugs_on_the_tray() {
 }
 
 #[test]
+fn the_panda_puts_each_object_into_the_tray_and_the_others_stay_in_view_and_reach() {
+    let (ok, out, err) = run_plan(&["run", "plans/panda-table.scm"]);
+    assert!(ok, "{out}\n{err}");
+    assert!(out.contains("on the table: (mug lego duck)"), "{out}");
+    assert!(out.contains("everything stable? #t"), "{out}");
+    // Each place keeps what is still on the table visible and within reach.
+    assert!(
+        out.contains(
+            "(a location ((on tray) (for mug) (in-reach mug) (visible lego) (visible duck) (in-reach lego) (in-reach duck)))"
+        ),
+        "{out}"
+    );
+    assert!(out.contains("done: #t"), "{out}");
+    assert!(out.contains("in the tray: (mug lego duck)"), "{out}");
+    assert!(out.contains("every object stable? #t"), "{out}");
+    assert!(out.contains("parked with its hand open: 0.04"), "{out}");
+    // The URDFs' warnings are printed once per file, on standard error.
+    assert_eq!(err.matches("panda.urdf: 1 warning").count(), 1, "{err}");
+    assert!(
+        err.contains("massless frames (as in KDL): `panda_link8`"),
+        "{err}"
+    );
+}
+
+#[test]
+fn check_urdf_prints_a_line_per_file_and_a_total() {
+    let dir = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../shared/data/pybullet_data/xarm"
+    );
+    let (ok, out, err) = run_plan(&["check-urdf", dir, "tests/data/two-roots.urdf"]);
+    assert!(!ok, "a refused file fails the command: {out}\n{err}");
+    assert!(out.contains("ok     xarm6_with_gripper.urdf"), "{out}");
+    assert!(
+        out.contains("error  tests/data/two-roots.urdf: tests/data/two-roots.urdf: the links do not form a tree: 2 roots (base, stray, at lines 5, 12)"),
+        "{out}"
+    );
+    assert!(
+        out.contains("18 files: 17 loaded (17 clean, 0 with warnings), 1 refused"),
+        "{out}"
+    );
+    let (ok, out, _) = run_plan(&["check-urdf", "--warnings", "tests/data/zero-mass.urdf"]);
+    assert!(ok, "{out}");
+    assert!(
+        out.contains("warn   tests/data/zero-mass.urdf: 1 warning: links with mass 0"),
+        "{out}"
+    );
+}
+
+#[test]
 fn an_unhandled_plan_failure_fails_the_run_and_shows_the_step() {
     let plan = temp_file(
         "failing-plan.scm",

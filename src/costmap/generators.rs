@@ -28,6 +28,8 @@ pub(crate) struct Context<'w> {
     pub placed: Option<Placed>,
     /// The plane height the placed object's lowest point goes to (less the gap).
     pub height: f64,
+    /// For a support with several surfaces, the one being placed on: its top.
+    pub level: Option<f64>,
     /// The supports of the `on` constraints.
     pub supports: Vec<Entity>,
     /// Clearance between object and support, metres.
@@ -232,13 +234,23 @@ fn on(ctx: &Context, grid: &Grid, support: &str, shrink: bool) -> Result<Grid, C
         )));
     }
     let (lo, hi) = w.entity_aabb(e);
-    let top = hi[2];
+    let top = ctx.level.unwrap_or(hi[2]);
     let r = grid.resolution();
     let footprint = ctx.placed.as_ref().filter(|_| shrink).map(|p| p.footprint);
     let big = grown(grid, footprint.map_or(0.0, reach_of) + 2.0 * r)?;
     let heights = top_heights(w, &parts, &big);
     let stride = big.nx() + 1;
-    let at = |i: usize, j: usize| heights[j * stride + i] >= top - ctx.surface_tolerance;
+    let tol = ctx.surface_tolerance;
+    // On one of several surfaces, also not above it: that is another surface.
+    let ceiling = if ctx.level.is_some() {
+        top + tol
+    } else {
+        f64::INFINITY
+    };
+    let at = |i: usize, j: usize| {
+        let h = heights[j * stride + i];
+        h >= top - tol && h <= ceiling
+    };
     let mut mask = big.filled(0.0);
     for j in 0..big.ny() {
         for i in 0..big.nx() {

@@ -30,6 +30,7 @@ mod constraint;
 mod error;
 mod generators;
 mod grid;
+mod levels;
 mod map;
 mod picture;
 mod raster;

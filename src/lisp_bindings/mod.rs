@@ -42,6 +42,7 @@ mod convert;
 mod costmap;
 mod description;
 mod designators;
+mod grasping;
 pub mod help;
 mod logic;
 mod physics;

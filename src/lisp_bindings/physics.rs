@@ -97,6 +97,18 @@ pub fn module() -> BuiltInModule {
             predicates::contact(&w, &x, &y, &params).map_err(fail(F))?,
         ))
     });
+    scheme_fn!(m, "stands-on?", "world object support", |a| {
+        const F: &str = "stands-on?";
+        let w = world(F, &a[0])?;
+        let (o, s) = (
+            name(F, "the object", &a[1])?,
+            name(F, "the support", &a[2])?,
+        );
+        let params = current_state().lock().physics.contact;
+        Ok(SteelVal::BoolV(
+            predicates::stands_on(&w, &o, &s, &params).map_err(fail(F))?,
+        ))
+    });
     scheme_fn!(m, "contact-point", "world a b", |a| {
         const F: &str = "contact-point";
         let w = world(F, &a[0])?;

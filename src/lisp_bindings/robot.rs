@@ -247,6 +247,7 @@ fn report_warnings(path: &Path, model: &crate::robot::Model) {
 pub fn module() -> BuiltInModule {
     let mut m = BuiltInModule::new("spatula/robot");
     super::description::register(&mut m);
+    super::grasping::register(&mut m);
 
     scheme_fn!(m, "assert-urdf", "world name path pose . options", |a| {
         assert_urdf(a)

@@ -298,6 +298,31 @@ impl CollisionScene {
         out
     }
 
+    /// The height of the highest point of `parts` straight under `(x, y)`, at or below
+    /// `from` (metres), by a ray cast down; `None` when nothing of them lies there.
+    pub fn height_under(&self, parts: &[usize], x: f64, y: f64, from: f64) -> Option<f64> {
+        use parry3d::query::Ray;
+        let ray = Ray::new(
+            parry3d::math::Vector::new(x as f32, y as f32, from as f32),
+            parry3d::math::Vector::new(0.0, 0.0, -1.0),
+        );
+        let hit = parts
+            .iter()
+            .filter(|&&p| {
+                let b = &self.parts[p].aabb;
+                (b.mins.x as f64) <= x
+                    && x <= b.maxs.x as f64
+                    && (b.mins.y as f64) <= y
+                    && y <= b.maxs.y as f64
+            })
+            .flat_map(|&p| self.parts[p].shapes.iter())
+            .filter_map(|(shape, pose)| shape.cast_ray(pose, &ray, f32::MAX, true))
+            .fold(None, |best: Option<f32>, t| {
+                Some(best.map_or(t, |b| b.min(t)))
+            })?;
+        Some(from - hit as f64)
+    }
+
     /// Parts of other objects touching any of `parts`, sorted.
     pub fn touching(&self, parts: &[usize], params: &ContactParams) -> Vec<usize> {
         let pairs = self.touching_pairs(params);

@@ -10,6 +10,7 @@ pub mod explain;
 mod gaze;
 mod reachability;
 mod stability;
+mod support;
 mod visibility;
 
 pub use blocking::{blocking, BlockingParams};
@@ -21,6 +22,7 @@ pub use reachability::{
     ReachAttempt, ReachParams,
 };
 pub use stability::{stability_report, stable, stable_objects, world_stable};
+pub use support::stands_on;
 pub use visibility::{
     occluders, visibility, visibility_report, visible, visible_objects, VisibilityParams,
     VisibilityReport,

@@ -85,7 +85,7 @@
 (test-error "an unknown location key" (a location ((on counter) (colour red))) "a location designator has no key `colour`; known: on, name")
 (test-error "robot-camera of an unknown robot" (robot-camera k 'mgu) "no object `mgu`")
 (test-error "robot-camera of something that is not a robot" (robot-camera k 'cup-1) "cup-1")
-(test-error "stands-on? in a non-world" (stands-on? 42 'cup-1 'counter) "stands-on?: the world must be a world such as (kitchen-world), got 42")
+(test-error "stands-on? in a non-world" (stands-on? 42 'cup-1 'counter) "stands-on?: the world argument must be a world such as (kitchen-world), got 42")
 (test-error "stands-on? of an unknown object" (stands-on? k 'mgu 'counter) "no object `mgu`")
 
 ;; Failures and plans.
