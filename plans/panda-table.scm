@@ -62,7 +62,9 @@
     (perform (an action ((type picking-up) (object ,o))))
     (perform (an action ((type putting-down) (object ,o) (location ,place))))))
 
-(define outcome
+;; The plan, projected on the current world (which it leaves as it was): the final world,
+;; the trace and whether every object went in.
+(define (tidy-up)
   (top-level
     (with-failure-handling
         ((location-not-found (f) (displayln "no place: " (failure-message f)) (return #f)))
@@ -70,6 +72,8 @@
       (into-tray 'lego '(duck))
       (into-tray 'duck '())
       #t)))
+
+(define outcome (tidy-up))
 
 (define final (car outcome))
 (displayln "done: " (caddr outcome))

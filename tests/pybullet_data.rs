@@ -202,3 +202,93 @@ fn the_panda_and_the_xarm_reach_within_their_arms_hand_first() {
         }
     }
 }
+
+#[test]
+fn the_trays_wall_blocks_a_grasp_of_what_stands_right_behind_it() {
+    let Some(dir) = pybullet_dir() else { return };
+    let load = |f: &str| load_urdf(&dir.join(f), &UrdfOptions::default()).unwrap();
+    let panda = Articulation::new(load("franka_panda/panda.urdf"))
+        .parked()
+        .unwrap();
+    let table = Articulation::new(load("table/table.urdf"));
+    let tray = Articulation::new(load("tray/traybox.urdf"));
+    let lego = load("lego/lego.urdf");
+    assert!(lego.moves_as_object());
+    let scene = World::new()
+        .assert_articulated("table", table, Pose::identity())
+        .unwrap()
+        .assert_articulated("panda", panda, Pose::from_xyz(-0.6, 0.0, 0.625))
+        .unwrap()
+        .assert_articulated("tray", tray, Pose::from_xyz(-0.15, 0.3, 0.625))
+        .unwrap();
+    let with_lego = |x: f64, y: f64| {
+        let o = spatula::world::Object::from_model(
+            "lego",
+            "lego",
+            lego.clone(),
+            Pose::from_xyz(x, y, 0.6411),
+            None,
+            spatula::world::Motion::Dynamic,
+        )
+        .unwrap();
+        scene.insert(o).unwrap()
+    };
+    let params = spatula::predicates::BlockingParams {
+        reach: ReachParams::default(),
+        solutions: 3,
+        contact: Default::default(),
+    };
+    // 2 cm outside the tray's -y wall: the open hand would hit the wall.
+    let behind = with_lego(-0.2, -0.02);
+    assert!(reachable(&behind, "panda", "lego", None, &params.reach).unwrap());
+    let hit = spatula::predicates::blocking(&behind, "panda", "lego", &params).unwrap();
+    assert_eq!(hit, vec!["tray".to_string()]);
+    // Clear of it, nothing blocks; the table it stands on never does.
+    let clear = with_lego(0.05, -0.35);
+    let none = spatula::predicates::blocking(&clear, "panda", "lego", &params).unwrap();
+    assert!(none.is_empty(), "{none:?}");
+}
+
+#[test]
+fn the_suggestion_finds_each_arm_its_hand_and_which_way_its_gripper_closes() {
+    let Some(dir) = pybullet_dir() else { return };
+    let suggest = |f: &str| {
+        let m = load_urdf(&dir.join(f), &UrdfOptions::default()).unwrap();
+        let d = spatula::robot::description::suggest(&m);
+        (m, d)
+    };
+    // The xArm's gripper drive closes towards its upper limit (0 is open): the fingers come
+    // together at 0.85, which the suggestion measures rather than assumes.
+    let (m, d) = suggest("xarm/xarm6_with_gripper.urdf");
+    assert_eq!(d.base, spatula::robot::Base::Fixed);
+    let arm = &d.arms[0];
+    assert_eq!(m.links()[arm.tool].name, "link6");
+    assert_eq!(arm.approach, [0.0, 0.0, 1.0]);
+    let g = arm.gripper[0];
+    assert_eq!(
+        (m.joints()[g.joint].name.as_str(), g.open, g.closed),
+        ("drive_joint", 0.0, 0.85)
+    );
+    // The Panda's fingers open towards their upper limit.
+    let (m, d) = suggest("franka_panda/panda.urdf");
+    let g = d.arms[0].gripper[0];
+    assert_eq!(
+        (m.joints()[g.joint].name.as_str(), g.open, g.closed),
+        ("panda_finger_joint1", 0.04, 0.0)
+    );
+    assert_eq!(
+        (d.arms[0].approach, d.arms[0].up),
+        ([0.0, 0.0, 1.0], [1.0, 0.0, 0.0])
+    );
+    // The iiwa's flange points along its last joint; no gripper, no camera.
+    let (m, d) = suggest("kuka_iiwa/model.urdf");
+    assert_eq!(m.links()[d.arms[0].tool].name, "lbr_iiwa_link_7");
+    assert_eq!(d.arms[0].approach, [0.0, 0.0, 1.0]);
+    assert!(d.arms[0].gripper.is_empty() && d.camera.is_none());
+    // Wheels make a base mobile; a lone gripper has no arm.
+    assert_eq!(
+        suggest("husky/husky.urdf").1.base,
+        spatula::robot::Base::Mobile
+    );
+    assert!(suggest("pr2_gripper.urdf").1.arms.is_empty());
+}

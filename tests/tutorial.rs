@@ -143,3 +143,30 @@ fn every_console_block_prints_what_the_tutorial_shows() {
         }
     }
 }
+
+/// The README's "Your own robot" section: its Scheme blocks run in order in one session and
+/// give what they show.
+#[test]
+fn the_readmes_own_robot_section_gives_what_it_shows() {
+    let readme =
+        std::fs::read_to_string(PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("README.md"))
+            .unwrap();
+    let start = readme.find("## Your own robot").expect("the section");
+    let end = start
+        + readme[start..]
+            .find("\n## Embedding")
+            .expect("the next section");
+    let outcomes = run_all(&readme[start..end]);
+    let mut checks = 0;
+    for o in outcomes.iter().flatten() {
+        checks += usize::from(o.stated.is_some());
+        assert!(
+            o.ok,
+            "README.md, Your own robot: {}\n  shown: {}\n  got:   {:?}",
+            o.form,
+            o.stated.as_deref().unwrap_or("(runs without error)"),
+            o.got
+        );
+    }
+    assert!(checks >= 6, "{checks} checked values");
+}

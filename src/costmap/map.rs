@@ -99,6 +99,7 @@ impl Costmap {
             }
             _ => vec![None],
         };
+        let surfaces = levels.first().is_some_and(Option::is_some);
         let several = levels.len() > 1;
         let mut made = Vec::new();
         let mut first_error = None;
@@ -116,7 +117,7 @@ impl Costmap {
         let Some(first) = made.first() else {
             return Err(first_error.expect("a level failed"));
         };
-        let (mut grid, cell_z) = if made.len() == 1 {
+        let (mut grid, cell_z) = if !surfaces {
             (first.grid.clone(), None)
         } else {
             let (_, support) = setup.supports[0];

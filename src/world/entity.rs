@@ -114,8 +114,9 @@ impl World {
         format!("{}/{link}", o.name())
     }
 
-    /// How an entity is named in answers: the object's name, or the link's bare name when
-    /// that is unambiguous, else `object/link`.
+    /// How an entity is named in answers: the object's name (also for the one link of a
+    /// model that has a single link with collision shapes: a table, a tray), or the link's
+    /// bare name when that is unambiguous, else `object/link`.
     pub fn entity_name(&self, e: Entity) -> String {
         match e {
             Entity::Object(i) => self
@@ -126,7 +127,18 @@ impl World {
                 .to_string(),
             Entity::Link(i, l) => {
                 let o = self.objects().nth(i).expect("object index");
-                let link = &o.articulation().expect("articulated").model().links()[l].name;
+                let model = o.articulation().expect("articulated").model();
+                let mut solid = model
+                    .links()
+                    .iter()
+                    .enumerate()
+                    .filter(|(_, x)| !x.collision.is_empty());
+                if let (Some((only, _)), None) = (solid.next(), solid.next()) {
+                    if only == l {
+                        return o.name().to_string();
+                    }
+                }
+                let link = &model.links()[l].name;
                 let unique = self.link_index().0.get(link).is_some_and(|v| v.len() == 1);
                 if unique && !self.contains(link) {
                     link.clone()
