@@ -95,11 +95,20 @@ pub fn read_mesh_parts(path: &Path, scale: [f64; 3]) -> Result<Vec<MeshData>, Ge
             ))
         })?
         .map(|scene| {
+            // The reader repeats a vertex for every face that uses it: widen each distinct
+            // coordinate once.
+            let mut wide = std::collections::HashMap::<u32, f64, BitsHash>::default();
+            let mut text = String::new();
+            let mut widen_once = |x: f32| {
+                *wide
+                    .entry(x.to_bits())
+                    .or_insert_with(|| widen_with(x, &mut text))
+            };
             scene
                 .meshes
                 .iter()
                 .map(|m| {
-                    let v = m.vertices.iter().map(|v| v.map(widen)).collect();
+                    let v = m.vertices.iter().map(|v| v.map(&mut widen_once)).collect();
                     (v, m.faces.clone())
                 })
                 .collect::<Vec<_>>()
@@ -264,9 +273,41 @@ fn check_binary_stl_length(path: &Path) -> Result<(), String> {
 }
 
 /// mesh-loader reads coordinates as `f32`; `0.2` in a file becomes 0.200000003. Widening
-/// through the shortest decimal that round-trips gives back the number as written.
-fn widen(x: f32) -> f64 {
-    format!("{x}").parse::<f64>().unwrap_or(x as f64)
+/// through the shortest decimal that round-trips gives back the number as written (the
+/// decimal is written into `text`, reused: no allocation per number).
+fn widen_with(x: f32, text: &mut String) -> f64 {
+    use std::fmt::Write;
+    text.clear();
+    let _ = write!(text, "{x}");
+    text.parse::<f64>().unwrap_or(x as f64)
+}
+
+/// Hashing of `f32` bit patterns for the widening memo: one multiplication (the bits are
+/// already well spread; SipHash would cost more than the lookup saves).
+#[derive(Default, Clone, Copy)]
+struct BitsHash;
+
+impl std::hash::BuildHasher for BitsHash {
+    type Hasher = BitsHasher;
+    fn build_hasher(&self) -> BitsHasher {
+        BitsHasher(0)
+    }
+}
+
+struct BitsHasher(u64);
+
+impl std::hash::Hasher for BitsHasher {
+    fn finish(&self) -> u64 {
+        self.0
+    }
+    fn write(&mut self, bytes: &[u8]) {
+        for b in bytes {
+            self.0 = (self.0 ^ u64::from(*b)).wrapping_mul(0x100_0000_01b3);
+        }
+    }
+    fn write_u32(&mut self, x: u32) {
+        self.0 = u64::from(x).wrapping_mul(0x9E37_79B9_7F4A_7C15);
+    }
 }
 
 /// Collision shapes read from a mesh file: one convex hull per part of the file (an OBJ

@@ -154,38 +154,42 @@ impl Geometry {
             Geometry::TriMesh {
                 vertices,
                 triangles,
-                source,
+                ..
             } => {
-                let verts: Vec<PVec> = vertices
-                    .iter()
-                    .map(|p| PVec::new(p[0] as f32, p[1] as f32, p[2] as f32))
-                    .collect();
-                check_finite_points(&verts, source)?;
-                if triangles.is_empty() {
-                    return Err(GeometryError::BadShape(format!(
-                        "triangle mesh{} has no triangles",
-                        describe_source(source)
-                    )));
-                }
-                if let Some(t) = triangles
-                    .iter()
-                    .find(|t| t.iter().any(|&i| i as usize >= verts.len()))
-                {
-                    return Err(GeometryError::BadShape(format!(
-                        "triangle {t:?}{} names a vertex past the {} vertices",
-                        describe_source(source),
-                        verts.len()
-                    )));
-                }
-                let mesh = SharedShape::trimesh(verts, triangles.to_vec()).map_err(|e| {
-                    GeometryError::BadShape(format!(
-                        "triangle mesh{} is invalid: {e}",
-                        describe_source(source)
-                    ))
-                })?;
-                (mesh, PPose::IDENTITY)
+                self.check_trimesh()?;
+                (trimesh(f32_points(vertices), triangles), PPose::IDENTITY)
             }
         })
+    }
+
+    /// For a triangle mesh, the checks `build` makes, without building it.
+    fn check_trimesh(&self) -> Result<(), GeometryError> {
+        if let Geometry::TriMesh {
+            vertices,
+            triangles,
+            source,
+        } = self
+        {
+            let verts = f32_points(vertices);
+            check_finite_points(&verts, source)?;
+            if triangles.is_empty() {
+                return Err(GeometryError::BadShape(format!(
+                    "triangle mesh{} has no triangles",
+                    describe_source(source)
+                )));
+            }
+            if let Some(t) = triangles
+                .iter()
+                .find(|t| t.iter().any(|&i| i as usize >= verts.len()))
+            {
+                return Err(GeometryError::BadShape(format!(
+                    "triangle {t:?}{} names a vertex past the {} vertices",
+                    describe_source(source),
+                    verts.len()
+                )));
+            }
+        }
+        Ok(())
     }
 
     /// A short Scheme-like description, e.g. `(cylinder 0.04 0.1)`.
@@ -237,12 +241,29 @@ fn check_finite_points(pts: &[PVec], source: &Option<PathBuf>) -> Result<(), Geo
     Ok(())
 }
 
+/// Points in parry's `f32`.
+fn f32_points(points: &[[f64; 3]]) -> Vec<PVec> {
+    points
+        .iter()
+        .map(|p| PVec::new(p[0] as f32, p[1] as f32, p[2] as f32))
+        .collect()
+}
+
+/// parry's triangle mesh of checked data (vertices finite, triangles present and naming
+/// vertices that exist: all parry's default construction can refuse).
+fn trimesh(vertices: Vec<PVec>, triangles: &[[u32; 3]]) -> SharedShape {
+    SharedShape::trimesh(vertices, triangles.to_vec())
+        .expect("checked triangle data makes a triangle mesh")
+}
+
 /// One piece of an object's collision geometry, at a local pose in the object frame.
 #[derive(Clone)]
 pub struct Shape {
     geometry: Geometry,
     local: Pose,
-    collider: SharedShape,
+    /// The parry shape; for a triangle mesh built on first use (its BVH is most of reading
+    /// a large visual mesh, and most visual meshes of a robot are never rendered).
+    collider: Arc<OnceLock<SharedShape>>,
     /// `local` combined with the y-to-z correction, in parry's f32 types.
     collider_local: PPose,
     /// Mass properties at density 1, computed when first asked for and shared.
@@ -273,8 +294,16 @@ impl Shape {
 
     /// A shape at `local`, a pose in the object's frame.
     pub fn at(geometry: Geometry, local: Pose) -> Result<Self, GeometryError> {
-        let (collider, correction) = geometry.build()?;
-        let geometry = hull_vertices_only(geometry, &collider);
+        let collider = Arc::new(OnceLock::new());
+        let (geometry, correction) = if let Geometry::TriMesh { .. } = &geometry {
+            geometry.check_trimesh()?;
+            (geometry, PPose::IDENTITY)
+        } else {
+            let (built, correction) = geometry.build()?;
+            let geometry = hull_vertices_only(geometry, &built);
+            let _ = collider.set(built);
+            (geometry, correction)
+        };
         let collider_local = to_parry_pose(&local) * correction;
         Ok(Shape {
             geometry,
@@ -309,7 +338,12 @@ impl Shape {
 
     /// The parry shape (shared; cheap to clone).
     pub fn collider(&self) -> &SharedShape {
-        &self.collider
+        self.collider.get_or_init(|| {
+            self.geometry
+                .build()
+                .expect("the geometry was checked when the shape was made")
+                .0
+        })
     }
 
     /// The collider's mass properties for a mass of `mass` kilograms, in the collider's
@@ -323,7 +357,7 @@ impl Shape {
 
     fn unit_mass(&self) -> &MassProperties {
         self.unit_mass
-            .get_or_init(|| self.collider.mass_properties(1.0))
+            .get_or_init(|| self.collider().mass_properties(1.0))
     }
 
     /// Pose of the parry shape in the object frame (includes the z-axis correction).

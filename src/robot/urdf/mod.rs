@@ -226,27 +226,25 @@ pub fn parse_urdf(
             .is_none_or(|i| i.mass > 0.0);
 
     let base_dir = file.and_then(|f| f.parent()).map(Path::to_path_buf);
-    let mut links = Vec::with_capacity(robot.links.len());
-    for (i, l) in robot.links.iter().enumerate() {
-        let mode = match options.collision {
+    let modes: Vec<MeshMode> = (0..robot.links.len())
+        .map(|i| match options.collision {
             CollisionMode::Convex => MeshMode::Convex,
             CollisionMode::Triangles => MeshMode::Triangles,
             CollisionMode::Auto if dynamic_object || moves(i) => MeshMode::Convex,
             CollisionMode::Auto => MeshMode::Triangles,
-        };
+        })
+        .collect();
+    let meshes = Meshes::read(&robot, &modes, base_dir.as_deref(), options);
+    let mut links = Vec::with_capacity(robot.links.len());
+    for (i, l) in robot.links.iter().enumerate() {
+        let at = (l.name.as_str(), base_dir.as_deref(), options);
         let mut collision = Vec::new();
         for c in &l.collision {
-            collision.extend(shapes_of(c, mode, &l.name, base_dir.as_deref(), options)?);
+            collision.extend(meshes.shapes_of(c, modes[i], at)?);
         }
         let mut visual = Vec::new();
         for v in &l.visual {
-            match shapes_of(
-                v,
-                MeshMode::Triangles,
-                &l.name,
-                base_dir.as_deref(),
-                options,
-            ) {
+            match meshes.shapes_of(v, MeshMode::Triangles, at) {
                 Ok(shapes) => visual.extend(shapes.into_iter().map(|shape| Visual {
                     shape,
                     rgba: v.rgba,
@@ -403,37 +401,89 @@ fn check_tree(robot: &xml::Robot) -> Result<(HashMap<&str, usize>, HashMap<&str,
     Ok((index, joint_names))
 }
 
-fn shapes_of(
-    part: &xml::Part,
-    mode: MeshMode,
-    link: &str,
-    base_dir: Option<&Path>,
-    options: &UrdfOptions,
-) -> Result<Vec<Shape>, RobotError> {
-    let geo = |source| RobotError::Geometry {
-        link: link.to_string(),
-        source,
-    };
-    let local = part.origin;
-    let primitive = match &part.geometry {
-        xml::Geometry::Box(size) => Geometry::Box { size: *size },
-        xml::Geometry::Cylinder { radius, length } => Geometry::Cylinder {
-            radius: *radius,
-            height: *length,
-        },
-        xml::Geometry::Capsule { radius, length } => Geometry::Capsule {
-            radius: *radius,
-            length: *length,
-        },
-        xml::Geometry::Sphere(radius) => Geometry::Sphere { radius: *radius },
-        xml::Geometry::Mesh { filename, scale } => {
-            let path = resolve_mesh(filename, link, base_dir, options)?;
-            return cached_mesh(&path, mode, *scale, options.cache)
-                .map(|shapes| shapes.iter().map(|s| s.placed(local)).collect())
-                .map_err(geo);
+/// The mesh files a URDF names, read side by side (on rayon's pool) before the links are
+/// built: the Panda's 18 files take half the time on two cores.
+struct Meshes(HashMap<MeshKey, Result<Arc<Vec<Shape>>, crate::geometry::GeometryError>>);
+
+type MeshKey = (PathBuf, MeshMode, [u64; 3]);
+
+impl Meshes {
+    fn read(
+        robot: &xml::Robot,
+        modes: &[MeshMode],
+        base_dir: Option<&Path>,
+        options: &UrdfOptions,
+    ) -> Meshes {
+        use rayon::prelude::*;
+        let mut wanted: Vec<(PathBuf, MeshMode, [f64; 3])> = Vec::new();
+        for (l, &mode) in robot.links.iter().zip(modes) {
+            let parts = l
+                .collision
+                .iter()
+                .map(|p| (p, mode))
+                .chain(l.visual.iter().map(|p| (p, MeshMode::Triangles)));
+            for (p, m) in parts {
+                if let xml::Geometry::Mesh { filename, scale } = &p.geometry {
+                    // Unresolved files are reported where the part is built.
+                    if let Ok(path) = resolve_mesh(filename, &l.name, base_dir, options) {
+                        if !wanted
+                            .iter()
+                            .any(|(q, n, s)| *q == path && *n == m && s == scale)
+                        {
+                            wanted.push((path, m, *scale));
+                        }
+                    }
+                }
+            }
         }
-    };
-    Ok(vec![Shape::at(primitive, local).map_err(geo)?])
+        Meshes(
+            wanted
+                .into_par_iter()
+                .map(|(path, mode, scale)| {
+                    let shapes = cached_mesh(&path, mode, scale, options.cache);
+                    ((path, mode, scale.map(f64::to_bits)), shapes)
+                })
+                .collect(),
+        )
+    }
+
+    /// The shapes of one `<visual>` or `<collision>` of link `link`.
+    fn shapes_of(
+        &self,
+        part: &xml::Part,
+        mode: MeshMode,
+        (link, base_dir, options): (&str, Option<&Path>, &UrdfOptions),
+    ) -> Result<Vec<Shape>, RobotError> {
+        let geo = |source| RobotError::Geometry {
+            link: link.to_string(),
+            source,
+        };
+        let local = part.origin;
+        let primitive = match &part.geometry {
+            xml::Geometry::Box(size) => Geometry::Box { size: *size },
+            xml::Geometry::Cylinder { radius, length } => Geometry::Cylinder {
+                radius: *radius,
+                height: *length,
+            },
+            xml::Geometry::Capsule { radius, length } => Geometry::Capsule {
+                radius: *radius,
+                length: *length,
+            },
+            xml::Geometry::Sphere(radius) => Geometry::Sphere { radius: *radius },
+            xml::Geometry::Mesh { filename, scale } => {
+                let path = resolve_mesh(filename, link, base_dir, options)?;
+                let key = (path, mode, scale.map(f64::to_bits));
+                let shapes = match self.0.get(&key) {
+                    Some(read) => read.clone(),
+                    None => cached_mesh(&key.0, mode, *scale, options.cache),
+                };
+                return shapes
+                    .map(|shapes| shapes.iter().map(|s| s.placed(local)).collect())
+                    .map_err(geo);
+            }
+        };
+        Ok(vec![Shape::at(primitive, local).map_err(geo)?])
+    }
 }
 
 #[cfg(test)]
