@@ -7,7 +7,7 @@
 ;;                                            per check with example candidates
 ;;
 ;; The explanation is printed; the form's value is returned, so (explain expr) can stand
-;; wherever expr did.
+;; wherever expr did. A search that fails is explained and its failure returned (not raised).
 
 (require "spatula/designators")
 (require-builtin spatula/base)
@@ -28,8 +28,34 @@
 
 (define-syntax explain
   (syntax-rules ()
+    ;; A designator written inline, (a location ((on counter) ...)), is a value, not a
+    ;; call: its kind and description are data, never evaluated as arguments. (Matched by
+    ;; shape: Steel does not match a macro's literals against names another module gave.)
+    ((_ (d kind ((key value ...) ...)))
+     (%explain #f (lambda () '()) (lambda () (d kind ((key value ...) ...)))))
     ((_ (f arg ...)) (%explain 'f (lambda () (list arg ...)) (lambda () (f arg ...))))
     ((_ x) (%explain #f (lambda () (list x)) (lambda () x)))))
+
+;; Prints an explanation, ending its last line.
+(define (%say text)
+  (display text)
+  (when (not (and (> (string-length text) 0)
+                  (equal? (string-ref text (- (string-length text) 1)) #\newline)))
+    (newline)))
+
+;; The value of (thunk), or the failure it signalled (explain shows why, then hands the
+;; failure back instead of raising it). The handler stack is as it was on every way out,
+;; a Scheme error passing through included.
+(define (%value-or-failure thunk)
+  (let ((saved (unbox %failure-handlers)))
+    (dynamic-wind
+      (lambda () #f)
+      (lambda ()
+        (call/cc
+          (lambda (k)
+            (%push-failure-handler! (lambda (f) (set-box! %failure-handlers saved) (k f)))
+            (thunk))))
+      (lambda () (set-box! %failure-handlers saved)))))
 
 (define (%explain-predicate name args)
   (cond ((equal? name 'stable?) (apply stable? args))
@@ -41,7 +67,7 @@
   (cond
     ((member name '(stable? visible? reachable?))
      (let ((as (args)))
-       (display (%explanation name as))
+       (%say (%explanation name as))
        (%explain-predicate name as)))
     ((member name '(reference next-solution))
      ;; Explain the designator after the search, also when it gave up (dynamic-wind's
@@ -55,19 +81,21 @@
               ;; The arguments already evaluated: (value) would make a second designator
               ;; from an inline (a location ...) and resolve that one instead.
               (lambda ()
-                (let ((v (if (equal? name 'reference)
-                             (apply reference as)
-                             (apply next-solution as))))
+                (let ((v (%value-or-failure
+                           (lambda ()
+                             (if (equal? name 'reference)
+                                 (apply reference as)
+                                 (apply next-solution as))))))
                   (set-box! result v)
                   v))
               (lambda ()
                 (let ((v (unbox result)))
-                  (display (%explain-designator (if (designator? v) v (car as))))))))
+                  (%say (%explain-designator (if (designator? v) v (car as))))))))
            (value))))
     (else
      (let ((v (value)))
        (if (designator? v)
-           (display (%explain-designator v))
+           (%say (%explain-designator v))
            (displayln (string-append
                        "explain: nothing to explain about "
                        (value->string v)

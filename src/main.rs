@@ -26,7 +26,7 @@ enum Command {
     Repl,
     /// Evaluate a Scheme file; exits non-zero with a located message on error.
     Run {
-        /// The file to run, e.g. plans/mug-on-plate.scm.
+        /// The file to run, e.g. plans/mug-on-plate.scm (`-`: standard input).
         file: PathBuf,
         /// Write a picture of the robot's view after every plan step into this folder.
         #[arg(long, value_name = "DIR")]
@@ -60,7 +60,7 @@ enum Command {
     /// Pictures of a scene file: the robot's view, from above, the ID image, and the
     /// costmap of every designator it resolves.
     Render {
-        /// The Scheme file, e.g. plans/counter-scene.scm.
+        /// The Scheme file, e.g. plans/breakfast-scene.scm.
         file: PathBuf,
         /// The folder the pictures go into (made if missing).
         #[arg(long, value_name = "DIR", default_value = "spatula-pictures")]

@@ -452,3 +452,51 @@ fn explain_of_an_inline_designator_explains_the_one_it_resolved() {
     assert!(stdout.contains("Solution 1 of 1 found so far"), "{stdout}");
     assert!(!stdout.contains("Not resolved yet"), "{stdout}");
 }
+
+#[test]
+fn explain_takes_inline_designators_ends_its_lines_and_hands_back_a_failure() {
+    let file = temp_file(
+        "explain.scm",
+        "(explain (a location ((on counter) (for cup-1))))
+(define f (explain (reference (a location ((on counter) (for cup-1) (in-reach plate-1))))))
+(displayln \"returned: \" f)
+(explain (stable? (current-world) 'cup-1))
+(displayln \"next line\")
+",
+    );
+    let (ok, out, err) = run_plan(&["run", file.to_str().unwrap()]);
+    assert!(ok, "{out}\n{err}");
+    assert!(out.contains("Not resolved yet"), "{out}");
+    assert!(
+        out.contains("The last search gave up: no pose in 500 samples"),
+        "{out}"
+    );
+    assert!(
+        out.contains("returned: #<failure location-not-found: no pose in 500 samples"),
+        "{out}"
+    );
+    // Each explanation ends its line: what follows starts on a line of its own.
+    assert!(out.contains("held fixed around it.\nnext line"), "{out}");
+}
+
+#[test]
+fn run_reads_standard_input_and_pipes() {
+    use std::io::Write;
+    for name in ["-", "/dev/stdin"] {
+        let mut child = spatula()
+            .args(["run", name])
+            .stdin(std::process::Stdio::piped())
+            .stdout(std::process::Stdio::piped())
+            .spawn()
+            .unwrap();
+        child
+            .stdin
+            .take()
+            .unwrap()
+            .write_all(b"(displayln (+ 1 2))")
+            .unwrap();
+        let out = child.wait_with_output().unwrap();
+        assert!(out.status.success(), "{name}");
+        assert_eq!(String::from_utf8_lossy(&out.stdout), "3\n", "{name}");
+    }
+}

@@ -53,7 +53,16 @@ pub fn main(file: &Path, seed: u64, options: Options) -> Result<ExitCode> {
             .map_err(|e| anyhow::anyhow!("{e}"))?;
     }
     let _bar = progress.then(|| super::progress::SearchBar::start(&mut session));
-    match session.eval_file(file) {
+    // `-` is standard input.
+    let result = if file == Path::new("-") {
+        let mut text = String::new();
+        std::io::Read::read_to_string(&mut std::io::stdin(), &mut text)
+            .context("cannot read standard input")?;
+        session.eval(&text)
+    } else {
+        session.eval_file(file)
+    };
+    match result {
         Ok(_) => Ok(ExitCode::SUCCESS),
         Err(e) => {
             eprintln!("{e}");

@@ -352,7 +352,9 @@ impl Session {
             location: None,
             report: format!("cannot read {}: {e}", path.display()),
         })?;
-        self.run_source(&source, Some(path.to_path_buf()))
+        // Steel reads the file's metadata: a pipe (`/dev/stdin`) is run without a path.
+        let real = std::fs::metadata(path).is_ok_and(|m| m.is_file());
+        self.run_source(&source, real.then(|| path.to_path_buf()))
     }
 
     /// A handle that interrupts this session's evaluations from another thread.
