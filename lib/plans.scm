@@ -351,6 +351,13 @@
       (else (raise-error (string-append "perform: unknown action type " (value->string type)
                                         "; known: navigating, looking-at, picking-up, putting-down, placing, pouring, flipping, turning"))))))
 
+;; "no object `cup1` in the world; did you mean cup-1?"
+(define (%no-object w o what)
+  (let ((close (if (symbol? o) (similar-names w o) '())))
+    (string-append "no object `" (value->string o) "` " what
+                   (if (null? close) ""
+                       (string-append "; did you mean " (join-strings (map symbol->string close) ", ") "?")))))
+
 ;; What the robot's description says: its base (mobile or fixed), whether it has a camera.
 (define (%description-field w robot key) (assoc key (cdr (robot-description w robot))))
 (define (%fixed-base? w robot) (equal? (cadr (%description-field w robot 'base)) 'fixed))
@@ -380,7 +387,7 @@
          (target (need-param action 'target)))
     (when (not (object? w target))
       (signal-failure 'object-not-found action
-        (string-append "no object `" (value->string target) "` to look at")))
+        (%no-object w target "to look at")))
     (when (not (%camera? w robot))
       (signal-failure 'object-not-visible action
         (string-append (value->string robot) " has no camera to look at " (value->string target) " with")))
@@ -400,7 +407,7 @@
          (d (designator-get action 'object)))
     (when (not (object? w o))
       (signal-failure 'object-not-found (if (designator? d) d action)
-        (string-append "no object `" (value->string o) "` in the world")))
+        (%no-object w o "in the world")))
     (when (holding? o)
       (signal-failure 'manipulation-failure action (string-append "already holding " (value->string o))))
     ;; What stands on it (a tray's load) does not hide it from the robot. A robot without
@@ -541,7 +548,7 @@
          (o (need-param action 'object))
          (tool (param action 'tool)))
     (when (not (object? w o))
-      (signal-failure 'object-not-found action (string-append "no object `" (value->string o) "` to flip")))
+      (signal-failure 'object-not-found action (%no-object w o "to flip")))
     (when (and tool (not (holding? tool)))
       (signal-failure 'manipulation-failure action
         (string-append "flipping needs " (value->string tool) " in a gripper")))

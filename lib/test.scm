@@ -1,18 +1,27 @@
 ;; spatula/test: Scheme unit tests.
 ;;
 ;;   (test name expr expected)   passes when (equal? expr expected)
+;;   (test-approx name expr expected [tolerance])
+;;                               passes when numbers, or lists of them (poses), differ by
+;;                               at most tolerance (default 1e-6) each
 ;;   (test-error name expr)      passes when evaluating expr raises an error
 ;;   (test-error name expr "part of the message")
 ;;
-;; Failures print the expression, the expected and the computed value. `spatula test`
-;; runs every file in a fresh session and reads the counts with (test-results).
+;; Failures print the test's line, the expression, the expected and the computed value.
+;; `spatula test` runs every file in a fresh session, one top-level form at a time, and reads
+;; the counts with (test-results).
 
 (require-builtin spatula/base)
 
-(provide test test-error test-results %test-check %test-check-error)
+(provide test test-approx test-error test-results %test-check %test-check-approx
+         %test-check-error %test-at!)
 
 (define %passed 0)
 (define %failed 0)
+(define %line #f)
+
+;; The runner says which line the next form starts on.
+(define (%test-at! line) (set! %line line))
 
 ;; -> (passed failed)
 (define (test-results) (list %passed %failed))
@@ -24,7 +33,8 @@
 
 (define (%fail! name quoted lines)
   (set! %failed (+ %failed 1))
-  (displayln (string-append "FAIL " (%name->string name)))
+  (displayln (string-append "FAIL " (%name->string name)
+                            (if %line (string-append " (line " (number->string %line) ")") "")))
   (displayln (string-append "  expression: " (value->string quoted)))
   (for-each (lambda (l) (displayln (string-append "  " l))) lines)
   #f)
@@ -50,6 +60,30 @@
       (else
         (%fail! name quoted
           (list (string-append "expected: " (value->string (cdr expected)))
+                (string-append "computed: " (value->string (cdr computed)))))))))
+
+(define (%close? a b tolerance)
+  (cond ((and (number? a) (number? b)) (<= (abs (- a b)) tolerance))
+        ((and (pair? a) (pair? b)) (and (%close? (car a) (car b) tolerance) (%close? (cdr a) (cdr b) tolerance)))
+        (else (equal? a b))))
+
+(define (%test-check-approx name quoted thunk expected-thunk tolerance)
+  (let ((computed (%try thunk))
+        (expected (%try expected-thunk)))
+    (cond
+      ((not (and (number? tolerance) (>= tolerance 0)))
+       (%fail! name quoted (list (string-append "the tolerance must be a number >= 0, got " (value->string tolerance)))))
+      ((eq? (car expected) 'error)
+       (%fail! name quoted (list (string-append "the expected value raised: " (cdr expected)))))
+      ((eq? (car computed) 'error)
+       (%fail! name quoted
+         (list (string-append "expected: " (value->string (cdr expected)))
+               (string-append "computed: error: " (cdr computed)))))
+      ((%close? (cdr computed) (cdr expected) tolerance) (%pass!))
+      (else
+        (%fail! name quoted
+          (list (string-append "expected: " (value->string (cdr expected)) " (each number within "
+                               (number->string tolerance) ")")
                 (string-append "computed: " (value->string (cdr computed)))))))))
 
 (define (%contains? text part) (%contains-from? text part 0))
@@ -79,6 +113,13 @@
   (syntax-rules ()
     ((_ name expr expected)
      (%test-check name 'expr (lambda () expr) (lambda () expected)))))
+
+(define-syntax test-approx
+  (syntax-rules ()
+    ((_ name expr expected)
+     (%test-check-approx name 'expr (lambda () expr) (lambda () expected) 1e-6))
+    ((_ name expr expected tolerance)
+     (%test-check-approx name 'expr (lambda () expr) (lambda () expected) tolerance))))
 
 (define-syntax test-error
   (syntax-rules ()

@@ -16,7 +16,7 @@
                (visible ,spatula) (in-reach ,spatula) (not-blocking ,spatula) (not-occluding ,spatula))))
 
 (define (go-to-reach obj)
-  (perform (an action ((type navigating) (location (a location ((to reach) (obj ,obj))))))))
+  (perform (an action ((type navigating) (location (a location ((to reach) (object ,obj))))))))
 
 (define (fetch obj)
   (go-to-reach obj)

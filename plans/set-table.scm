@@ -15,7 +15,7 @@
     w))
 
 (define (go-to-reach obj)
-  (perform (an action ((type navigating) (location (a location ((to reach) (obj ,obj))))))))
+  (perform (an action ((type navigating) (location (a location ((to reach) (object ,obj))))))))
 
 (define (move obj loc)
   (go-to-reach obj)

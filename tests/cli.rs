@@ -79,6 +79,28 @@ fn run_of_a_missing_file_fails() {
 }
 
 #[test]
+fn test_names_lines_goes_on_past_an_error_and_compares_floats_with_a_tolerance() {
+    let dir = std::env::temp_dir().join(format!("spatula-cli-lines-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(
+        dir.join("c.scm"),
+        ";; three tests and a stray error\n(test-approx \"float\" (+ 0.1 0.2) 0.3)\n(car '())\n\n(test \"after the error\"\n  (+ 1 1) 3)\n(test-approx \"pose\" '((1 2 3.0000001) (0 0 0 1)) '((1 2 3) (0 0 0 1)))\n",
+    )
+    .unwrap();
+    let out = spatula().arg("test").arg(&dir).output().unwrap();
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(out.status.code(), Some(1), "{stdout}");
+    // The error outside a test is reported with its line; the file goes on.
+    assert!(stdout.contains("c.scm:3: "), "{stdout}");
+    assert!(stdout.contains("FAIL after the error (line 5)"), "{stdout}");
+    assert!(
+        stdout.trim_end().ends_with("2 passed, 2 failed"),
+        "{stdout}"
+    );
+}
+
+#[test]
 fn test_counts_passes_and_failures() {
     let dir = std::env::temp_dir().join(format!("spatula-cli-tests-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
@@ -100,7 +122,7 @@ fn test_counts_passes_and_failures() {
     let out = spatula().arg("test").arg(&dir).output().unwrap();
     let stdout = String::from_utf8_lossy(&out.stdout);
     assert_eq!(out.status.code(), Some(1), "{stdout}");
-    assert!(stdout.contains("FAIL wrong"), "{stdout}");
+    assert!(stdout.contains("FAIL wrong (line 1)"), "{stdout}");
     assert!(
         stdout.contains("expected: 2") && stdout.contains("computed: 1"),
         "{stdout}"

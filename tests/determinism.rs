@@ -12,8 +12,8 @@ const DESIGNATORS: &[&str] = &[
     "(a location ((on counter) (for cup-1) (visible mondamin) (in-reach cup-1)))",
     "(a location ((on counter) (for cup-1) (near mondamin) (not-occluding mondamin) (in-reach cup-1)))",
     "(a location ((on counter) (for bowl-1) (left-of mondamin) (not-blocking spatula-1)))",
-    "(a location ((to reach) (obj cup-1)))",
-    "(a location ((to see) (obj mondamin)))",
+    "(a location ((to reach) (object cup-1)))",
+    "(a location ((to see) (object mondamin)))",
 ];
 
 /// The kitchen with `boxes` (x, y on the counter) added as static crates.

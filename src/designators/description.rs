@@ -68,6 +68,9 @@ impl Kind {
                 ("near", Thing),
                 ("far-from", Thing),
                 ("to", Purpose),
+                // What `(to reach)` / `(to see)` are about: `object`, as in CRAM and the
+                // action designators; `obj` is the name it had before, still read.
+                ("object", Thing),
                 ("obj", Thing),
                 ("robot", Name),
             ],

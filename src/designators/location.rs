@@ -162,8 +162,15 @@ pub fn plan(d: &Designator, w: &World, names: &[String]) -> Result<LocationPlan,
                 "(to {purpose}) is where `{r}` should stand, and `{r}` has a fixed base: it works from where it is; ask (a location ((on ...) (for ...) (in-reach ...))) for where to put things instead"
             )));
         }
-        let obj = get("obj").ok_or_else(|| {
-            DesignatorError::Malformed(format!("(to {purpose}) needs the object: add (obj name)"))
+        if get("object").is_some() && get("obj").is_some() {
+            return Err(DesignatorError::Malformed(
+                "`obj` is the old name of `object`: give one of them".to_string(),
+            ));
+        }
+        let obj = get("object").or_else(|| get("obj")).ok_or_else(|| {
+            DesignatorError::Malformed(format!(
+                "(to {purpose}) needs the object: add (object name)"
+            ))
         })?;
         for key in ["on", "name", "for"] {
             if d.get(key).is_some() {
@@ -205,9 +212,9 @@ pub fn plan(d: &Designator, w: &World, names: &[String]) -> Result<LocationPlan,
         }
         placed = Some(r);
     } else {
-        if get("obj").is_some() {
+        if get("object").is_some() || get("obj").is_some() {
             return Err(DesignatorError::Malformed(
-                "`obj` goes with (to reach) or (to see); to place an object, say (for name)"
+                "`object` goes with (to reach) or (to see); to place an object, say (for name)"
                     .to_string(),
             ));
         }
@@ -408,7 +415,7 @@ mod test {
 
     #[test]
     fn standing_places_the_robot_facing_the_object() {
-        let d = location(&[("to", "reach"), ("obj", "cup-1")]);
+        let d = location(&[("to", "reach"), ("object", "cup-1")]);
         let p = plan(&d, &kitchen_world(), &[]).unwrap();
         assert_eq!(p.placed.as_deref(), Some("pr2"));
         assert!(p
@@ -429,7 +436,8 @@ mod test {
         let msg = |props: &[(&str, &str)]| plan(&location(props), &w, &[]).unwrap_err().to_string();
         assert!(msg(&[("on", "counter"), ("name", "table")]).contains("two supports"));
         assert!(msg(&[("on", "plane")]).contains("needs the plane's name"));
-        assert!(msg(&[("to", "see")]).contains("add (obj name)"));
+        assert!(msg(&[("to", "see")]).contains("add (object name)"));
+        assert!(msg(&[("to", "see"), ("object", "cup-1"), ("obj", "cup-1")]).contains("give one"));
         assert!(msg(&[("on", "counter"), ("for", "cup-9")]).contains("cup-9"));
         assert!(msg(&[("to", "reach"), ("obj", "cup-1"), ("for", "cup-1")])
             .contains("where the robot stands"));

@@ -172,6 +172,12 @@ pub fn module() -> BuiltInModule {
             _ => false,
         }))
     });
+    scheme_fn!(m, "similar-names", "world name", |a| {
+        const F: &str = "similar-names";
+        let w = world(F, &a[0])?;
+        let n = name(F, "the name", &a[1])?;
+        Ok(symbols(&w.similar_names(&n)))
+    });
     scheme_fn!(m, "object-type", "world name", |a| {
         const F: &str = "object-type";
         let o = object_arg(F, a)?;

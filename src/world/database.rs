@@ -135,7 +135,20 @@ impl World {
         WorldError::UnknownObject {
             name: name.to_string(),
             known: self.names(),
+            close: self.similar_names(name),
         }
+    }
+
+    /// Names of objects and links in the world that look like `name` (small edits away, or
+    /// containing it): for "did you mean" in messages.
+    pub fn similar_names(&self, name: &str) -> Vec<String> {
+        let mut all: Vec<String> = self.names();
+        for o in self.objects() {
+            if let Some(a) = o.articulation() {
+                all.extend(a.model().links().iter().map(|l| l.name.clone()));
+            }
+        }
+        crate::robot::close_names(name, all.iter().map(String::as_str))
     }
 
     /// Pose of the object called `name`.

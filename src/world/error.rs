@@ -8,12 +8,18 @@ use crate::geometry::GeometryError;
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum WorldError {
     /// The name is not an object in the world.
-    #[error("no object `{name}` in the world; known: {}", list_or_none(known))]
+    #[error(
+        "no object `{name}` in the world{}; known: {}",
+        did_you_mean(close),
+        list_or_none(known)
+    )]
     UnknownObject {
         /// The name asked for.
         name: String,
         /// Names the world does hold.
         known: Vec<String>,
+        /// Names of objects and links that look like it.
+        close: Vec<String>,
     },
     /// An object with this name exists already.
     #[error("an object named `{name}` is already in the world (a `{existing_type}`); names must be unique: retract it first or pick another name")]
@@ -67,6 +73,14 @@ pub enum WorldError {
         /// What would be accepted.
         accepted: &'static str,
     },
+}
+
+fn did_you_mean(close: &[String]) -> String {
+    if close.is_empty() {
+        String::new()
+    } else {
+        format!("; did you mean {}?", close.join(", "))
+    }
 }
 
 fn list_or_none(names: &[String]) -> String {

@@ -103,7 +103,7 @@
 (test-error "look-at has nothing to turn" (look-at t3 'panda 'lego) "sees through a camera in the world")
 (test-error "robot-camera-link of an external camera" (robot-camera-link t3 'panda) "not a link")
 (test-error "a fixed robot has no place to stand"
-  (reference (a location ((to reach) (obj lego) (robot panda))) t3)
+  (reference (a location ((to reach) (object lego) (robot panda))) t3)
   "`panda` has a fixed base: it works from where it is")
 (set-current-world! t3)
 (test "looking at something in view is checked, not turned to"

@@ -40,7 +40,7 @@
 (test-error "a description that is not a list of properties" (a location (on counter))
   "a list of (key value) properties")
 (test-error "an action needs a type" (an action ((object cup-1))) "needs a type")
-(test-error "(to ...) takes reach or see" (a location ((to fly) (obj cup-1))) "reach or see")
+(test-error "(to ...) takes reach or see" (a location ((to fly) (object cup-1))) "reach or see")
 
 ;; ---------------------------------------------------------------------------
 ;; The paper's Fig. 7 query: the cup on the counter, the pancake mix visible, the cup
@@ -148,7 +148,7 @@
          (equal? r (search-with 'parallel 2 make))
          (equal? r (search-with 'parallel 5 make))
          r)))
-(define base-spot (lambda () (a location ((to reach) (obj cup-1)))))
+(define base-spot (lambda () (a location ((to reach) (object cup-1)))))
 (define base-answers (same-answers? base-spot))
 (test "a robot base spot: the same eight solutions on 1, 2 and 5 threads and relationally"
   (and base-answers (length (car base-answers))) 8)
@@ -180,18 +180,18 @@
 ;; ---------------------------------------------------------------------------
 ;; Where the robot stands.
 
-(define stand (reference (a location ((to reach) (obj cup-1))) k))
+(define stand (reference (a location ((to reach) (object cup-1))) k))
 (define ws (assert-pose k 'pr2 stand))
 (test "standing there, the robot reaches the cup" (reachable? ws 'pr2 'cup-1) #t)
 (test "and touches nothing but the floor" (contacts ws 'pr2) '(floor))
 (test "it stands on the floor" (< (abs (z-of stand)) 0.01) #t)
-(define look (reference (a location ((to see) (obj bowl-1))) k))
+(define look (reference (a location ((to see) (object bowl-1))) k))
 (define wl (assert-pose k 'pr2 look))
 (test "standing there, the robot sees the bowl when it looks"
   (let ((w3 (look-at wl 'pr2 'bowl-1)))
     (visible? w3 (camera-at-link w3 'pr2 'wide_stereo_optical_frame) 'bowl-1))
   #t)
-(test-error "(to reach) needs its object" (reference (a location ((to reach))) k) "add (obj name)")
+(test-error "(to reach) needs its object" (reference (a location ((to reach))) k) "add (object name)")
 
 ;; ---------------------------------------------------------------------------
 ;; Objects and actions.
@@ -237,3 +237,6 @@
 (define asked (a location ((on counter) (for cup-1) (visible mondamin))))
 (define asked-query (designator->query asked))
 (test "designator->query leaves the search as it was" (reference asked) quiet)
+
+;; `obj` is the name `object` had before: still read.
+(test "(to reach) with the old key obj" (pose? (reference (a location ((to reach) (obj cup-1))) k)) #t)

@@ -148,7 +148,7 @@
 (define poured
   (top-level
     (perform (an action ((type picking-up) (object mondamin))))
-    (perform (an action ((type navigating) (location (a location ((to reach) (obj pancake-maker)))))))
+    (perform (an action ((type navigating) (location (a location ((to reach) (object pancake-maker)))))))
     (perform (an action ((type pouring) (object mondamin) (target pancake-maker))))))
 (test "pouring makes a pancake on the maker" (contacts (car poured) 'pancake-1) '(pancake-maker))
 (define flipped
