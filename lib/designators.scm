@@ -364,31 +364,58 @@
 
 (define (check-goal ok?) (if ok? succeed fail))
 
-;; One validator as a relation over the world w2 (a logic variable bound by assert-poseo).
-(define (validator-goal spec plan w2)
-  (let ((kind (car spec))
-        (o (if (pair? (cdr spec)) (cadr spec) #f))
-        (placed (plan-placed plan))
-        (robot (plan-robot plan)))
-    (cond
-      ((equal? kind 'stable) (stableo w2 o))
-      ((equal? kind 'reachable) (reachableo w2 robot o))
-      ((equal? kind 'visible)
-       (project (w2) (visibleo w2 (robot-camera w2 robot) o)))
-      ((equal? kind 'seen)
-       (project (w2) (let ((w3 (turned-to w2 robot o))) (visibleo w3 (robot-camera w3 robot) o))))
-      ((equal? kind 'not-occluding)
-       (project (w2) (check-goal (not (member placed (occluders w2 (robot-camera w2 robot) o))))))
-      ((equal? kind 'not-blocking)
-       (project (w2) (check-goal (not (member placed (blocking w2 robot o))))))
-      ((equal? kind 'collision-free)
-       (project (w2) (check-goal (all-in? (contacts w2 placed) (cdr spec)))))
-      (else (raise-error (string-append "designator: unknown validator " (value->string spec)))))))
+;; Each validator (its name is Rust's `Validator::name`): the goal it is over the world w2 (a
+;; logic variable bound by assert-poseo), and the same goal as it prints in a query over the
+;; world named `world` -- one entry each, so the two cannot drift apart. Both take the
+;; validator's object o (or, for collision-free, the names it may touch), the robot and the
+;; object placed.
+(define %validators
+  (list
+   (list 'stable
+         (lambda (w2 o robot placed) (stableo w2 o))
+         (lambda (world o robot placed) `(stableo ,world ',o)))
+   (list 'reachable
+         (lambda (w2 o robot placed) (reachableo w2 robot o))
+         (lambda (world o robot placed) `(reachableo ,world ',robot ',o)))
+   (list 'visible
+         (lambda (w2 o robot placed) (project (w2) (visibleo w2 (robot-camera w2 robot) o)))
+         (lambda (world o robot placed)
+           `(project (,world) (visibleo ,world (robot-camera ,world ',robot) ',o))))
+   (list 'seen
+         (lambda (w2 o robot placed)
+           (project (w2) (let ((w3 (turned-to w2 robot o))) (visibleo w3 (robot-camera w3 robot) o))))
+         (lambda (world o robot placed)
+           `(project (,world)
+              (visibleo (turned-to ,world ',robot ',o) (robot-camera (turned-to ,world ',robot ',o) ',robot) ',o))))
+   (list 'not-occluding
+         (lambda (w2 o robot placed) (project (w2) (not-occludingo w2 (robot-camera w2 robot) o placed)))
+         (lambda (world o robot placed)
+           `(project (,world) (not-occludingo ,world (robot-camera ,world ',robot) ',o ',placed))))
+   (list 'not-blocking
+         (lambda (w2 o robot placed) (not-blockingo w2 robot o placed))
+         (lambda (world o robot placed) `(not-blockingo ,world ',robot ',o ',placed)))
+   (list 'collision-free
+         (lambda (w2 allowed robot placed) (only-toucheso w2 placed allowed))
+         (lambda (world allowed robot placed) `(only-toucheso ,world ',placed ',allowed)))))
 
-(define (all-in? xs allowed)
-  (cond ((null? xs) #t)
-        ((member (car xs) allowed) (all-in? (cdr xs) allowed))
-        (else #f)))
+;; The entry of a validator spec (name arguments...); collision-free takes the list of
+;; its arguments, the others their one object.
+(define (%validator-entry spec)
+  (let ((entry (assoc (car spec) %validators)))
+    (when (not entry)
+      (raise-error (string-append "designator: unknown validator " (value->string spec))))
+    entry))
+
+(define (%validator-argument spec)
+  (if (equal? (car spec) 'collision-free) (cdr spec) (cadr spec)))
+
+;; One validator as a relation over the world w2.
+(define (validator-goal spec plan w2)
+  ((cadr (%validator-entry spec)) w2 (%validator-argument spec) (plan-robot plan) (plan-placed plan)))
+
+;; One validator as it prints in the query over the world named `world`.
+(define (validator-form spec plan world)
+  ((caddr (%validator-entry spec)) world (%validator-argument spec) (plan-robot plan) (plan-placed plan)))
 
 ;; The query a designator is resolved by, as data (what the paper calls translating a
 ;; designator into a Prolog query).
@@ -407,46 +434,57 @@
 (define (location-query d w)
   (let ((plan (location-plan-only d w)))
     (if (plan-costmap plan)
-        (location-query-of plan)
+        (location-query-of d plan)
         `(fail ,(cadr plan)))))
 
-(define (location-query-of plan)
+;; The printed query runs: pasted into a session with `w` bound to the designator's world,
+;; (run 1 ...) gives the designator's first solution (the same costmap, built again by its
+;; make-costmap call, and the same seed for its candidate stream).
+(define (location-query-of d plan)
   (let* ((placed (plan-placed plan))
-         (robot (plan-robot plan))
          (world (if placed 'w2 'w))
-         (checks
-          (map (lambda (v)
-                 (let* ((spec (cdr v)) (kind (car spec)) (o (if (pair? (cdr spec)) (cadr spec) #f)))
-                   (cond
-                     ((equal? kind 'stable) `(stableo ,world ',o))
-                     ((equal? kind 'reachable) `(reachableo ,world ',robot ',o))
-                     ((equal? kind 'visible) `(visibleo ,world (robot-camera ,world ',robot) ',o))
-                     ((equal? kind 'seen)
-                      `(visibleo (turned-to ,world ',robot ',o) (robot-camera (turned-to ,world ',robot ',o) ',robot) ',o))
-                     ((equal? kind 'not-occluding)
-                      `(not (occludingo ,world (robot-camera ,world ',robot) ',o ',placed)))
-                     ((equal? kind 'not-blocking) `(not (member ',placed (blocking ,world ',robot ',o))))
-                     ((equal? kind 'collision-free) `(only-touches ,world ',placed ',(cdr spec)))
-                     (else spec))))
-               (plan-validators plan))))
+         (candidates `(costmap-poseo ,(%costmap-form (plan-costmap plan) 'w) p ,(%designator-seed d)))
+         (checks (map (lambda (v) (validator-form (cdr v) plan world)) (plan-validators plan))))
     (if placed
-        `(run 1 (p) (fresh (w2) (costmap-poseo ,(plan-costmap plan) p) (assert-poseo w ',placed p w2) ,@checks))
-        `(run 1 (p) (costmap-poseo ,(plan-costmap plan) p) ,@checks))))
+        `(run 1 (p) (fresh (w2) ,candidates (assert-poseo w ',placed p w2) ,@checks))
+        `(run 1 (p) ,candidates ,@checks))))
 
 ;; ---------------------------------------------------------------------------
 ;; Objects: every object of the world that has all the properties, in world order.
 
+;; Each object property: its goal for the object o in world w, and the same as it prints in
+;; a query (over `w` and `o`), side by side. A value that is a designator is resolved for the
+;; goal and printed as the reference that resolves it.
+(define %object-properties
+  (list
+   (list 'name
+         (lambda (w o v) (== o v))
+         (lambda (v) `(== o ',v)))
+   (list 'type
+         (lambda (w o v) (typeo w o v))
+         (lambda (v) `(typeo w o ',v)))
+   (list 'on
+         (lambda (w o v) (on-topo w o (if (designator? v) (reference v w) v)))
+         (lambda (v) `(on-topo w o ,(%value-form v))))
+   (list 'reachable-by
+         (lambda (w o v) (reachableo w v o))
+         (lambda (v) `(reachableo w ',v o)))
+   (list 'visible-from
+         (lambda (w o v) (visibleo w (robot-camera w v) o))
+         (lambda (v) `(visibleo w (robot-camera w ',v) o)))))
+
+(define (%object-property key)
+  (let ((entry (assoc key %object-properties)))
+    (when (not entry)
+      (raise-error (string-append "designator: unknown object property " (value->string key))))
+    entry))
+
+;; A property's value as it prints: 'name, or (reference (an object (...)) w).
+(define (%value-form v)
+  (if (designator? v) `(reference ,(%designator-form v) w) `',v))
+
 (define (object-goals d w o)
-  (map (lambda (prop)
-         (let ((key (car prop)) (v (cadr prop)))
-           (cond
-             ((equal? key 'name) (== o v))
-             ((equal? key 'type) (project (o) (check-goal (equal? (object-type w o) v))))
-             ((equal? key 'on) (on-topo w o (if (designator? v) (reference v w) v)))
-             ((equal? key 'reachable-by) (reachableo w v o))
-             ((equal? key 'visible-from) (visibleo w (robot-camera w v) o))
-             (else (raise-error (string-append "designator: unknown object property "
-                                               (value->string key)))))))
+  (map (lambda (prop) ((cadr (%object-property (car prop))) w o (cadr prop)))
        (sort-properties (designator-properties d))))
 
 ;; Cheap properties first: name, type, on, then the predicates.
@@ -462,14 +500,6 @@
       acc
       (%properties-from-rank props (+ r 1)
                              (append acc (filter (lambda (p) (= (%property-rank p) r)) props)))))
-
-;; o touches s and stands on it: its lowest point within 1 cm of s's top and above s's
-;; own lowest point (an object beside a thin tray does not stand on it), its centre over
-;; s. (contacto first: it enumerates; stands-on? checks contact again, cheaply.)
-(define (on-topo w o s)
-  (fresh ()
-    (contacto w o s)
-    (project (o) (check-goal (stands-on? w o s)))))
 
 ;; The matches are listed once per world; solutions already given are not given again.
 (define (search-object! d w)
@@ -499,15 +529,7 @@
 
 (define (object-query d w)
   `(run* (o) (objecto w o)
-     ,@(map (lambda (prop)
-              (let ((key (car prop)) (v (cadr prop)))
-                (cond
-                  ((equal? key 'name) `(== o ',v))
-                  ((equal? key 'type) `(typeo w o ',v))
-                  ((equal? key 'on) `(on-topo w o ,(if (designator? v) v `',v)))
-                  ((equal? key 'reachable-by) `(reachableo w ',v o))
-                  ((equal? key 'visible-from) `(visibleo w (robot-camera w ',v) o))
-                  (else prop))))
+     ,@(map (lambda (prop) ((caddr (%object-property (car prop))) (cadr prop)))
             (sort-properties (designator-properties d)))))
 
 ;; ---------------------------------------------------------------------------

@@ -15,8 +15,9 @@
 (require-builtin spatula/render)
 (require-builtin spatula/costmap)
 
-(provide objecto poseo assert-poseo similar-worldo contacto stableo world-stableo
-         pose-ono costmap-poseo link-poseo reachableo reachable-armo blockingo visibleo occludingo)
+(provide objecto typeo poseo assert-poseo similar-worldo contacto on-topo stableo world-stableo
+         pose-ono costmap-poseo link-poseo reachableo reachable-armo blockingo not-blockingo
+         visibleo occludingo not-occludingo only-toucheso)
 
 ;; Term -> Boolean: no logic variable anywhere inside.
 (define (ground? t)
@@ -64,6 +65,21 @@
       (cond
         ((%mk-var? o) (%mk-disj-list st (list o) (map list (object-names w))))
         ((and (symbol? o) (object? w o)) st)
+        (else #f)))))
+
+;; typeo: W bound; T bound. O bound (its type is T) or fresh (each object of type T, in
+;; world order).
+(define (typeo w o t)
+  (lambda (st)
+    (let ((w (need-world "typeo" (walked st w)))
+          (o (walked st o))
+          (t (walked st t)))
+      (cond
+        ((%mk-var? t) (mode-error "typeo" "the type T must be bound, e.g. 'cup"))
+        ((%mk-var? o)
+         (%mk-disj-list st (list o)
+                        (map list (filter (lambda (x) (equal? (object-type w x) t)) (object-names w)))))
+        ((and (symbol? o) (object? w o)) (if (equal? (object-type w o) t) st #f))
         (else #f)))))
 
 ;; poseo: W bound; O bound (P unified with its pose) or fresh (one answer per object).
@@ -150,9 +166,9 @@
                                 (next-seed!)))))))
 
 ;; costmap-poseo: the costmap CM bound (from make-costmap). P fresh: an infinite stream of
-;; poses drawn from the costmap's distribution (a seeded sampler: the session's next
-;; seed). P bound: succeeds when P's (x y) lies where the costmap is > 0.
-(define (costmap-poseo cm p)
+;; poses drawn from the costmap's distribution (a seeded sampler: the given seed, else the
+;; session's next seed). P bound: succeeds when P's (x y) lies where the costmap is > 0.
+(define (costmap-poseo cm p . seed)
   (lambda (st)
     (let ((cm (walked st cm))
           (p (walked st p)))
@@ -162,7 +178,7 @@
            (string-append "the costmap CM must be bound to a costmap from make-costmap, got "
                           (describe cm))))
         ((ground? p) (if (costmap-covers? cm p) st #f))
-        (else (sample-stream st p (make-costmap-sampler cm (next-seed!))))))))
+        (else (sample-stream st p (make-costmap-sampler cm (if (pair? seed) (car seed) (next-seed!)))))))))
 
 ;; State, Term, Sampler -> SearchStream: one answer per drawn pose, lazily, forever.
 (define (sample-stream st p sampler)
@@ -229,6 +245,37 @@
       (%mk-disj-list st (list o b)
         (map (lambda (x) (list x (blocking w r x))) objects)))))
 
+;; not-blockingo: W, R, O and X bound: X blocks no grasp of O (X is not in (blocking W R O)).
+(define (not-blockingo w r o x)
+  (lambda (st)
+    (let* ((w (need-world "not-blockingo" (walked st w)))
+           (r (need-robot "not-blockingo" w (walked st r)))
+           (o (need-ground "not-blockingo" "the object O" (walked st o)))
+           (x (need-ground "not-blockingo" "the object X" (walked st x))))
+      (if (member x (blocking w r o)) #f st))))
+
+;; only-toucheso: W, O and the list ALLOWED bound: O touches nothing but what ALLOWED names.
+(define (only-toucheso w o allowed)
+  (lambda (st)
+    (let* ((w (need-world "only-toucheso" (walked st w)))
+           (o (need-ground "only-toucheso" "the object O" (walked st o)))
+           (allowed (need-ground "only-toucheso" "the list ALLOWED" (walked st allowed))))
+      (if (%all-in? (contacts w o) allowed) st #f))))
+
+(define (%all-in? xs allowed)
+  (cond ((null? xs) #t)
+        ((member (car xs) allowed) (%all-in? (cdr xs) allowed))
+        (else #f)))
+
+;; on-topo: W bound; O stands on S (stands-on?). Both bound (a check), or either fresh
+;; (contacto's answers that stand: each object on S, each thing O stands on).
+(define (on-topo w o s)
+  (fresh ()
+    (contacto w o s)
+    (lambda (st)
+      (let ((w (need-world "on-topo" (walked st w))))
+        (if (stands-on? w (walked st o) (walked st s)) st #f)))))
+
 ;; ---------------------------------------------------------------------------
 ;; Visibility. W and the camera must be bound: generating a camera pose from which
 ;; something is visible needs sampling in at least five dimensions (the paper, III-B).
@@ -248,6 +295,16 @@
       (if (%mk-var? o)
           (%mk-disj-list st (list o) (map list (visible-objects w cam)))
           (if (visible? w cam o) st #f)))))
+
+;; not-occludingo: W, the camera, O and X bound: X does not hide any of O (X is not among
+;; its occluders).
+(define (not-occludingo w cam o x)
+  (lambda (st)
+    (let* ((w (need-world "not-occludingo" (walked st w)))
+           (cam (need-camera "not-occludingo" (walked st cam)))
+           (o (need-ground "not-occludingo" "the object O" (walked st o)))
+           (x (need-ground "not-occludingo" "the object X" (walked st x))))
+      (if (member x (occluders w cam o)) #f st))))
 
 ;; occludingo: W and the camera bound; O2 occludes O1. Both bound (a check), O2 fresh (each
 ;; occluder of O1), O1 fresh (each object with its occluders).

@@ -85,7 +85,16 @@ fn a_designator_that_gives_up_is_explained_by_its_rejections_with_examples() {
          (set-designator-parameter! 'max-samples 30)",
     )
     .unwrap();
-    assert!(s.eval("(explain (reference d))").is_err());
+    // The failure is explained and handed back, not raised.
+    let v = s.eval("(explain (reference d))").unwrap();
+    assert!(
+        v.last()
+            .unwrap()
+            .to_string()
+            .starts_with("#<failure location-not-found"),
+        "{:?}",
+        v.last()
+    );
     let t = text(&mut s, "(%explain-designator d)");
     assert!(t.contains("gave up: no pose in 30 samples"), "{t}");
     assert!(

@@ -4,6 +4,9 @@ use super::surface::YawMode;
 use super::Region;
 use crate::render::Camera;
 
+/// The arm name that stands for "any arm": the union of every arm's ring.
+pub const ANY_ARM: &str = "any";
+
 /// A point of the plane or an object's centre.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Anchor {
@@ -160,7 +163,7 @@ impl Constraint {
                 }
             }
             Constraint::Reachable { robot, arm, .. } => {
-                if arm == super::generators::ANY_ARM {
+                if arm == ANY_ARM {
                     format!("reachable by an arm of {robot}")
                 } else {
                     format!("reachable by {arm} arm of {robot}")
@@ -207,6 +210,85 @@ impl Constraint {
                 YawMode::Facing(x, y) => format!("facing ({x:.2} {y:.2})"),
             },
             Constraint::Facing(a) => format!("facing {}", a.describe()),
+        }
+    }
+
+    /// The Scheme call that makes it: `(on 'counter)`, `(reachable 'pr2 'any 'inner 0.3
+    /// 'outer 0.95)`; reading it back gives the same constraint.
+    pub fn to_scheme(&self) -> String {
+        let anchor = |a: &Anchor| match a {
+            Anchor::Point(x, y) => format!("'({x} {y})"),
+            Anchor::Object(o) => format!("'{o}"),
+        };
+        match self {
+            Constraint::Placing(o) => format!("(placing '{o})"),
+            Constraint::Region(r) => format!("(region {} {} {} {})", r.x.0, r.y.0, r.x.1, r.y.1),
+            Constraint::On { support, shrink } => {
+                if *shrink {
+                    format!("(on '{support})")
+                } else {
+                    format!("(on '{support} 'shrink #f)")
+                }
+            }
+            Constraint::Reachable {
+                robot,
+                arm,
+                inner,
+                outer,
+                sigma,
+            } => {
+                let gaussian = sigma.map_or(String::new(), |s| format!(" 'gaussian {s}"));
+                format!("(reachable '{robot} '{arm} 'inner {inner} 'outer {outer}{gaussian})")
+            }
+            Constraint::Gaussian { center, sigma } => {
+                format!("(gaussian {} '({} {}))", anchor(center), sigma.0, sigma.1)
+            }
+            Constraint::VisibilityRange {
+                camera,
+                max_distance,
+            } => {
+                let [x, y, z] = camera.pose.xyz();
+                let [qx, qy, qz, qw] = camera.pose.quaternion();
+                let i = camera.intrinsics;
+                format!(
+                    "(visibility-range (make-camera '(({x} {y} {z}) ({qx} {qy} {qz} {qw})) 'hfov {} 'width {} 'height {} 'near {} 'far {}) {max_distance})",
+                    i.hfov, i.width, i.height, i.near, i.far
+                )
+            }
+            Constraint::Occupancy { padding, ignore } => {
+                if ignore.is_empty() {
+                    format!("(occupancy 'padding {padding})")
+                } else {
+                    format!(
+                        "(occupancy 'padding {padding} 'ignore '({}))",
+                        ignore.join(" ")
+                    )
+                }
+            }
+            Constraint::Spatial {
+                relation,
+                reference,
+                frame,
+                distance,
+            } => match relation {
+                Relation::Near | Relation::FarFrom => {
+                    format!("({} '{reference} 'distance {distance})", relation.name())
+                }
+                _ => match frame {
+                    Frame::World => format!("({} '{reference} 'frame 'world)", relation.name()),
+                    Frame::Robot(Some(r)) => {
+                        format!("({} '{reference} 'frame '{r})", relation.name())
+                    }
+                    Frame::Robot(None) => format!("({} '{reference})", relation.name()),
+                },
+            },
+            Constraint::Orientation(y) => match y {
+                YawMode::Keep => "(keep-orientation)".to_string(),
+                YawMode::Random => "(random-yaw)".to_string(),
+                YawMode::Fixed(a) => format!("(fixed-yaw {a})"),
+                YawMode::Facing(x, y) => format!("(facing '({x} {y}))"),
+            },
+            Constraint::Facing(a) => format!("(facing {})", anchor(a)),
         }
     }
 

@@ -1,7 +1,7 @@
 //! Each constraint as a function from a world to a grid: its bounds on the plane and its
 //! values over a costmap's cells.
 
-use super::constraint::{Anchor, Constraint, Frame, Relation};
+use super::constraint::{Anchor, Constraint, Frame, Relation, ANY_ARM};
 use super::grid::{Grid, Region};
 use super::raster::{dilate, erode, mark_covered, top_heights, Footprint};
 use super::CostmapError;
@@ -370,9 +370,6 @@ fn reach_rings(
         .map(|arm| reach_ring(ctx, robot, &arm.name, inner, outer))
         .collect()
 }
-
-/// The arm name that stands for "any arm": the union of every arm's ring.
-pub const ANY_ARM: &str = "any";
 
 fn reach_ring(
     ctx: &Context,

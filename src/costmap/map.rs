@@ -59,6 +59,7 @@ pub struct Costmap {
     /// With several surfaces, the z of each cell in `cells`.
     cell_z: Option<Vec<f64>>,
     height: f64,
+    options: CostmapOptions,
 }
 
 impl Costmap {
@@ -174,12 +175,36 @@ impl Costmap {
             z: first.z,
             cell_z: cell_z.map(|_| zs),
             height,
+            options: *options,
         })
     }
 
     /// The normalised grid (values sum to 1).
     pub fn grid(&self) -> &Grid {
         &self.grid
+    }
+
+    /// The Scheme call that builds it again in the world bound to `world` (a name):
+    /// `(make-costmap w (placing 'cup-1) (on 'counter) ... 'resolution 0.025)`.
+    pub fn to_scheme(&self, world: &str) -> String {
+        let mut out = format!("(make-costmap {world}");
+        for c in &self.constraints {
+            out.push(' ');
+            out.push_str(&c.to_scheme());
+        }
+        let o = &self.options;
+        let d = CostmapOptions::default();
+        for (key, v, default) in [
+            ("resolution", o.resolution, d.resolution),
+            ("gap", o.gap, d.gap),
+            ("tolerance", o.surface_tolerance, d.surface_tolerance),
+        ] {
+            if v != default {
+                out.push_str(&format!(" '{key} {v}"));
+            }
+        }
+        out.push(')');
+        out
     }
 
     /// The constraints it was made of.
@@ -248,6 +273,7 @@ impl Costmap {
             map: self.clone(),
             rng: Pcg64::seed_from_u64(seed),
             drawn: 0,
+            seed,
         }
     }
 }
@@ -258,6 +284,7 @@ pub struct CostmapSampler {
     map: Arc<Costmap>,
     rng: Pcg64,
     drawn: u64,
+    seed: u64,
 }
 
 impl CostmapSampler {
@@ -269,6 +296,11 @@ impl CostmapSampler {
     /// Number of poses drawn so far.
     pub fn drawn(&self) -> u64 {
         self.drawn
+    }
+
+    /// The seed the stream started from.
+    pub fn seed(&self) -> u64 {
+        self.seed
     }
 }
 

@@ -36,9 +36,9 @@ mod picture;
 mod raster;
 mod surface;
 
-pub use constraint::{Anchor, Constraint, Frame, Relation};
+pub use constraint::{Anchor, Constraint, Frame, Relation, ANY_ARM};
 pub use error::CostmapError;
-pub use generators::{default_robot, ANY_ARM};
+pub use generators::default_robot;
 pub use grid::{Grid, Region, DEFAULT_RESOLUTION, MAX_CELLS};
 pub use map::{check as check_constraint, scene_outline, Costmap, CostmapOptions, CostmapSampler};
 pub use picture::{costmap_png, PictureOptions};

@@ -5,7 +5,7 @@ use std::collections::VecDeque;
 use std::sync::{Arc, Mutex, MutexGuard};
 
 use super::description::Value;
-use super::location::LocationPlan;
+use super::plan::LocationPlan;
 use crate::costmap::CostmapSampler;
 use crate::world::{Pose, World};
 

@@ -5,19 +5,6 @@
 use super::{Designator, Kind, Validator};
 use crate::world::Pose;
 
-fn check_text(v: &Validator) -> String {
-    match v {
-        Validator::Stable(o) => format!("{o} stays put"),
-        Validator::Visible(o) => format!("{o} visible"),
-        Validator::Reachable(o) => format!("{o} in reach"),
-        Validator::NotOccluding(o) => format!("{o} not occluded"),
-        Validator::NotBlocking(o) => format!("no grasp of {o} blocked"),
-        Validator::CollisionFree(allowed) if allowed.is_empty() => "touching nothing".into(),
-        Validator::CollisionFree(allowed) => format!("touching nothing but {}", allowed.join(", ")),
-        Validator::Seen(o) => format!("{o} seen when looked at"),
-    }
-}
-
 /// The explanation of `d`: its description, its solution (or that it has none yet), and
 /// its chain's last search.
 pub fn explain(d: &Designator) -> String {
@@ -65,7 +52,7 @@ pub fn explain(d: &Designator) -> String {
             }
         }
         if let Some(plan) = &state.plan {
-            let checks: Vec<String> = plan.validators.iter().map(check_text).collect();
+            let checks: Vec<String> = plan.validators.iter().map(Validator::describe).collect();
             if !checks.is_empty() {
                 out.push_str(&format!(
                     "Checks, in order (a candidate is turned down for the first it fails): {}.\n",

@@ -3,59 +3,12 @@
 //! a copy of the world with the object moved there.
 
 use super::description::{Designator, Kind, Value};
+use super::plan::LocationPlan;
+use super::validators::Validator;
 use super::DesignatorError;
 use crate::costmap::{default_robot, Anchor, Constraint, Frame, Relation, YawMode, ANY_ARM};
 use crate::predicates;
 use crate::world::World;
-
-/// One check of a candidate, made in the world with the placed object at the candidate.
-#[derive(Clone, Debug, PartialEq)]
-pub enum Validator {
-    /// The object stays put (`stable`).
-    Stable(String),
-    /// The object is visible from the robot's camera.
-    Visible(String),
-    /// An arm of the robot can grasp the object (`reachable`).
-    Reachable(String),
-    /// The placed object is not among the object's occluders.
-    NotOccluding(String),
-    /// The placed object blocks no grasp of the object (`blocking`).
-    NotBlocking(String),
-    /// The placed object touches nothing but these (a robot base on its floor).
-    CollisionFree(Vec<String>),
-    /// The robot's camera, turned towards the object, sees it.
-    Seen(String),
-}
-
-impl Validator {
-    /// Why a candidate failing this check was turned down: `unstable`, `hid mondamin`, ...
-    pub fn reason(&self) -> String {
-        match self {
-            Validator::Stable(_) => "unstable".to_string(),
-            Validator::Visible(o) => format!("hid {o}"),
-            Validator::Reachable(o) => format!("left {o} out of reach"),
-            Validator::NotOccluding(o) => format!("occluded {o}"),
-            Validator::NotBlocking(o) => format!("blocked a grasp of {o}"),
-            Validator::CollisionFree(_) => "in collision".to_string(),
-            Validator::Seen(o) => format!("could not see {o}"),
-        }
-    }
-}
-
-/// What a location designator compiles into.
-#[derive(Clone, Debug, PartialEq)]
-pub struct LocationPlan {
-    /// The generator: the constraints of its costmap.
-    pub constraints: Vec<Constraint>,
-    /// The object moved to each candidate (the robot, for `(to reach)` and `(to see)`).
-    pub placed: Option<String>,
-    /// The robot the plan is for.
-    pub robot: Option<String>,
-    /// Whether the checks look through the robot's camera (its description says which).
-    pub camera: bool,
-    /// The checks, cheapest first (a candidate is turned down for the first that fails).
-    pub validators: Vec<Validator>,
-}
 
 /// Checks that `robot` has a camera to look through (its description names one).
 fn need_camera(w: &World, robot: &str) -> Result<bool, DesignatorError> {

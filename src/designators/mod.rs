@@ -4,7 +4,9 @@
 //! | module | owns |
 //! |---|---|
 //! | [`description`] | `Designator`, `Kind`, `Value`: what a designator says, checked key by key |
-//! | [`location`] | a location designator compiled into costmap constraints and validators |
+//! | [`location`] | a location designator compiled into a [`plan::LocationPlan`] |
+//! | [`plan`] | what a location compiles into: constraints and validators |
+//! | [`validators`] | each check of a candidate: its name, check, reason and sentence |
 //! | [`chain`] | the solutions a designator shares with its `next-solution` successors |
 //! | [`explain`] | why a designator has its solution, or none |
 //! | [`resolve`] | a location's search in Rust, candidates checked on all cores |
@@ -20,11 +22,15 @@ pub mod chain;
 pub mod description;
 pub mod explain;
 pub mod location;
+pub mod plan;
 pub mod resolve;
+pub mod validators;
 
 pub use chain::{Chain, ChainState, SearchProgress};
 pub use description::{Designator, Expect, Kind, Property, Value};
-pub use location::{nested, plan, LocationPlan, Validator};
+pub use location::{nested, plan};
+pub use plan::LocationPlan;
+pub use validators::{Checks, Validator};
 
 use thiserror::Error;
 

@@ -15,39 +15,11 @@ use std::sync::{Arc, Mutex, OnceLock};
 use rayon::prelude::*;
 
 use super::description::Value;
-use super::location::{LocationPlan, Validator};
+use super::plan::LocationPlan;
+use super::validators::{Checks, Context, Validator};
 use super::ChainState;
-use crate::physics::StabilityParams;
-use crate::predicates::{self, BlockingParams, PredicateError, ReachParams, VisibilityParams};
-use crate::render::{Camera, Intrinsics};
+use crate::predicates::PredicateError;
 use crate::world::{Pose, World};
-
-/// The parameters the validators check with (a session's, in Scheme).
-#[derive(Clone, Debug, PartialEq)]
-pub struct Checks {
-    /// `stable`, and contact for `collision-free` and `blocking`.
-    pub physics: StabilityParams,
-    /// `reachable` and `blocking`.
-    pub reach: ReachParams,
-    /// IK solutions per arm and grasp that `blocking` checks.
-    pub blocking_solutions: usize,
-    /// The robot camera's intrinsics.
-    pub camera: Intrinsics,
-    /// `visible` and `occluders`.
-    pub visibility: VisibilityParams,
-}
-
-impl Default for Checks {
-    fn default() -> Self {
-        Checks {
-            physics: StabilityParams::default(),
-            reach: ReachParams::default(),
-            blocking_solutions: BlockingParams::default().solutions,
-            camera: Intrinsics::default(),
-            visibility: VisibilityParams::default(),
-        }
-    }
-}
 
 /// One search for a location designator's next solution.
 #[derive(Clone)]
@@ -131,66 +103,16 @@ impl Search<'_> {
         })
     }
 
-    fn robot(&self) -> Result<&str, PredicateError> {
-        self.plan.robot.as_deref().ok_or_else(|| {
-            PredicateError::BadParameter("the designator's checks need a robot".into())
-        })
-    }
-
-    fn placed(&self) -> Result<&str, PredicateError> {
-        self.plan.placed.as_deref().ok_or_else(|| {
-            PredicateError::BadParameter("the designator's checks need an object placed".into())
-        })
-    }
-
-    fn camera(&self, w: &World) -> Result<Camera, PredicateError> {
-        if !self.plan.camera {
-            return Err(PredicateError::BadParameter(
-                "the designator's checks need a robot camera".into(),
-            ));
-        }
-        predicates::robot_camera(w, self.robot()?, self.checks.camera)
-    }
-
     fn passes(&self, w: &World, v: &Validator) -> Result<bool, PredicateError> {
-        let c = self.checks;
-        Ok(match v {
-            Validator::Stable(o) => predicates::stable(w, o, &c.physics)?,
-            Validator::Reachable(o) => predicates::reachable(w, self.robot()?, o, None, &c.reach)?,
-            Validator::Visible(o) => predicates::visible(w, &self.camera(w)?, o, &c.visibility)?,
-            Validator::Seen(o) => {
-                // Turned towards it when the robot has a head to turn.
-                let robot = self.robot()?;
-                let turned = if predicates::can_aim(w, robot)? {
-                    predicates::look_at(w, robot, predicates::target_point(w, o)?, None)?
-                } else {
-                    w.clone()
-                };
-                predicates::visible(&turned, &self.camera(&turned)?, o, &c.visibility)?
-            }
-            Validator::NotOccluding(o) => {
-                let placed = self.placed()?;
-                !predicates::occluders(w, &self.camera(w)?, o, &c.visibility)?
-                    .iter()
-                    .any(|x| x == placed)
-            }
-            Validator::NotBlocking(o) => {
-                let params = BlockingParams {
-                    reach: c.reach,
-                    solutions: c.blocking_solutions,
-                    contact: c.physics.contact,
-                };
-                let placed = self.placed()?;
-                !predicates::blocking(w, self.robot()?, o, &params)?
-                    .iter()
-                    .any(|x| x == placed)
-            }
-            Validator::CollisionFree(allowed) => {
-                predicates::contacts(w, self.placed()?, &c.physics.contact)?
-                    .iter()
-                    .all(|x| allowed.contains(x))
-            }
-        })
+        v.passes(
+            w,
+            &Context {
+                robot: self.plan.robot.as_deref(),
+                placed: self.plan.placed.as_deref(),
+                camera: self.plan.camera,
+                checks: self.checks,
+            },
+        )
     }
 
     fn near_earlier(&self, pose: &Pose, solutions: &[Value]) -> bool {

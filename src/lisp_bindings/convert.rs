@@ -1,6 +1,7 @@
 //! Conversions between Scheme values and spatula's Rust types, with errors that name the
 //! function, the argument, the bad value and what would be accepted.
 
+use crate::robot::Datum;
 use steel::gc::ShareableMut;
 use steel::rerrs::{ErrorKind, SteelErr};
 use steel::rvals::{Custom, IntoSteelVal, SteelVal};
@@ -320,6 +321,38 @@ pub fn options(
         out.push((key, kv[1].clone()));
     }
     Ok(out)
+}
+
+/// A Scheme value as a datum (symbols, numbers, strings, lists).
+pub fn datum(fname: &str, v: &SteelVal) -> SResult<Datum> {
+    Ok(match v {
+        SteelVal::SymbolV(s) => Datum::Symbol(s.to_string()),
+        SteelVal::StringV(s) => Datum::Text(s.to_string()),
+        SteelVal::IntV(n) => Datum::Number(*n as f64),
+        SteelVal::NumV(x) => Datum::Number(*x),
+        SteelVal::ListV(l) => {
+            Datum::List(l.iter().map(|x| datum(fname, x)).collect::<SResult<_>>()?)
+        }
+        SteelVal::BoolV(b) => Datum::Symbol(if *b { "#t" } else { "#f" }.to_string()),
+        other => {
+            return Err(error(format!(
+                "{fname}: a description holds names, numbers and lists, got {}",
+                show(other)
+            )))
+        }
+    })
+}
+
+/// A datum as a Scheme value.
+pub fn datum_value(d: &Datum) -> SteelVal {
+    match d {
+        Datum::Symbol(s) if s == "#t" => SteelVal::BoolV(true),
+        Datum::Symbol(s) if s == "#f" => SteelVal::BoolV(false),
+        Datum::Symbol(s) => symbol(s),
+        Datum::Text(s) => SteelVal::StringV(s.as_str().into()),
+        Datum::Number(x) => SteelVal::NumV(*x),
+        Datum::List(items) => make_list(items.iter().map(datum_value).collect()),
+    }
 }
 
 #[cfg(test)]

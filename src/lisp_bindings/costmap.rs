@@ -433,10 +433,25 @@ pub fn module() -> BuiltInModule {
                 .collect(),
         ))
     });
+    // The make-costmap call that builds the costmap again in the world named so.
+    scheme_fn!(m, "%costmap-form", "costmap world-name", |a| {
+        const F: &str = "%costmap-form";
+        let cm = costmap_arg(F, &a[0])?;
+        let w = name(F, "the world's name", &a[1])?;
+        let text = cm.map.to_scheme(&w);
+        let d =
+            crate::robot::Datum::parse(&text).map_err(|e| error(format!("{F}: {e}: {text}")))?;
+        Ok(super::convert::datum_value(&d))
+    });
     scheme_fn!(m, "make-costmap-sampler", "costmap seed", |a| {
         const F: &str = "make-costmap-sampler";
         let cm = costmap_arg(F, &a[0])?;
-        let seed = count(F, "the seed", &a[1])?;
+        // A negative integer is a 64-bit seed's bit pattern (Steel's integers are signed):
+        // how a designator's printed query names its stream's seed.
+        let seed = match &a[1] {
+            SteelVal::IntV(i) if *i < 0 => *i as i64 as u64,
+            v => count(F, "the seed (an integer)", v)?,
+        };
         CostmapSamplerValue(cm.map.sampler(seed)).into_steelval()
     });
     scheme_fn!(m, "costmap->png", "costmap file . options", |a| {

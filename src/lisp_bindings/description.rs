@@ -5,44 +5,16 @@
 use steel::rvals::SteelVal;
 use steel::steel_vm::builtin::BuiltInModule;
 
-use super::convert::{error, fail, make_list, name, options, show, symbol, world, SResult};
+use super::convert::{
+    datum, datum_value as value, error, fail, make_list, name, options, symbol, world, SResult,
+};
 use super::render::{camera_value, set_intrinsic, CAMERA_KEYS};
 use super::robot::robot_arg;
 use super::state::current_state;
 use super::world::world_value;
 use crate::predicates;
 use crate::robot::description::suggest;
-use crate::robot::{CameraMount, Datum, Description};
-
-/// A Scheme value as a datum (symbols, numbers, strings, lists).
-fn datum(fname: &str, v: &SteelVal) -> SResult<Datum> {
-    Ok(match v {
-        SteelVal::SymbolV(s) => Datum::Symbol(s.to_string()),
-        SteelVal::StringV(s) => Datum::Text(s.to_string()),
-        SteelVal::IntV(n) => Datum::Number(*n as f64),
-        SteelVal::NumV(x) => Datum::Number(*x),
-        SteelVal::ListV(l) => {
-            Datum::List(l.iter().map(|x| datum(fname, x)).collect::<SResult<_>>()?)
-        }
-        SteelVal::BoolV(b) => Datum::Symbol(if *b { "#t" } else { "#f" }.to_string()),
-        other => {
-            return Err(error(format!(
-                "{fname}: a description holds names, numbers and lists, got {}",
-                show(other)
-            )))
-        }
-    })
-}
-
-/// A datum as a Scheme value.
-fn value(d: &Datum) -> SteelVal {
-    match d {
-        Datum::Symbol(s) => symbol(s),
-        Datum::Text(s) => SteelVal::StringV(s.as_str().into()),
-        Datum::Number(x) => SteelVal::NumV(*x),
-        Datum::List(items) => make_list(items.iter().map(value).collect()),
-    }
-}
+use crate::robot::{CameraMount, Description};
 
 fn set_robot_description(a: &[SteelVal]) -> SResult<SteelVal> {
     const F: &str = "set-robot-description";

@@ -13,7 +13,8 @@ use super::convert::{
 };
 use super::costmap::costmap_value;
 use crate::costmap::{Costmap, CostmapError, CostmapOptions};
-use crate::designators::resolve::{Checks, Search};
+use crate::designators::resolve::Search;
+use crate::designators::Checks;
 use crate::designators::{self, Designator, Kind, Validator, Value};
 use crate::world::World;
 
@@ -172,21 +173,13 @@ fn validator_value(v: &Validator) -> SResult<SteelVal> {
     ))
 }
 
+/// A validator as Scheme data: `(stable cup-1)`, `(collision-free floor)`.
 fn validator_spec(v: &Validator) -> SteelVal {
-    let one = |k: &str, o: &str| make_list(vec![symbol(k), symbol(o)]);
-    match v {
-        Validator::Stable(o) => one("stable", o),
-        Validator::Visible(o) => one("visible", o),
-        Validator::Reachable(o) => one("reachable", o),
-        Validator::NotOccluding(o) => one("not-occluding", o),
-        Validator::NotBlocking(o) => one("not-blocking", o),
-        Validator::Seen(o) => one("seen", o),
-        Validator::CollisionFree(except) => {
-            let mut items = vec![symbol("collision-free")];
-            items.extend(except.iter().map(|e| symbol(e)));
-            make_list(items)
-        }
-    }
+    make_list(
+        std::iter::once(symbol(v.name()))
+            .chain(v.arguments().into_iter().map(symbol))
+            .collect(),
+    )
 }
 
 fn opt_symbol(s: &Option<String>) -> SteelVal {
@@ -285,6 +278,21 @@ pub fn module() -> BuiltInModule {
             Some(w) => super::world::world_value(w),
             None => Ok(SteelVal::BoolV(false)),
         }
+    });
+    // The designator as the data it was written as: (an object ((type counter))).
+    scheme_fn!(m, "%designator-form", "designator", |a| {
+        let d = designator_arg("%designator-form", &a[0])?;
+        let text = d.description();
+        let datum = crate::robot::Datum::parse(&text)
+            .map_err(|e| error(format!("%designator-form: {e}: {text}")))?;
+        Ok(super::convert::datum_value(&datum))
+    });
+    // The seed of the chain's candidate stream, or the one its first search will draw.
+    scheme_fn!(m, "%designator-seed", "designator", |a| {
+        let d = designator_arg("%designator-seed", &a[0])?;
+        let started = d.chain().lock().sampler.as_ref().map(|s| s.seed());
+        let seed = started.unwrap_or_else(|| super::state::current_state().lock().peek_seed());
+        Ok(SteelVal::IntV(seed as isize))
     });
     scheme_fn!(m, "%designator-set-world!", "designator world", |a| {
         let d = designator_arg("%designator-set-world!", &a[0])?;

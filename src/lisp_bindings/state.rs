@@ -167,10 +167,16 @@ impl SessionState {
     /// The next seed of the session's deterministic seed stream (SplitMix64 over the session
     /// seed and a counter), so the n-th sampler of a run always gets the same seed.
     pub fn next_seed(&mut self) -> u64 {
+        let s = self.peek_seed();
         self.seeds_drawn += 1;
+        s
+    }
+
+    /// The seed `next_seed` will hand out next, without handing it out.
+    pub fn peek_seed(&self) -> u64 {
         let mut z = self
             .seed
-            .wrapping_add(self.seeds_drawn.wrapping_mul(0x9E37_79B9_7F4A_7C15));
+            .wrapping_add((self.seeds_drawn + 1).wrapping_mul(0x9E37_79B9_7F4A_7C15));
         z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
         z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
         z ^ (z >> 31)

@@ -117,6 +117,12 @@
 
 ;; Relations: wrong types and modes.
 (test-error "objecto over a number" (run 1 (q) (objecto 42 q)) "objecto: W must be a world, got 42")
+(test-error "typeo over a number" (run 1 (q) (typeo 42 q 'cup)) "typeo: W must be a world, got 42")
+(test-error "typeo with a fresh type" (run 1 (q) (typeo k 'cup-1 q)) "typeo: the type T must be bound")
+(test-error "on-topo over a number" (run 1 (q) (on-topo 42 'cup-1 q)) "W must be a world, got 42")
+(test-error "only-toucheso with a fresh object" (run 1 (q) (only-toucheso k q '())) "only-toucheso: the object O must be bound")
+(test-error "not-blockingo of a non-robot" (run 1 (q) (not-blockingo k 'cup-1 'plate-1 'mondamin)) "not-blockingo:")
+(test-error "not-occludingo with a fresh camera" (run 1 (q) (not-occludingo k q 'mondamin 'cup-1)) "not-occludingo: the camera must be bound")
 (test-error "poseo over a number" (run 1 (q) (poseo 42 'cup-1 q)) "poseo: W must be a world, got 42")
 (test-error "poseo of an unknown object" (run 1 (q) (poseo k 'mgu q)) "no object `mgu`")
 (test-error "similar-worldo with neither world" (run 1 (q) (similar-worldo q q)) "similar-worldo: at least one of the worlds W1, W2 must be bound")

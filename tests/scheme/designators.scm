@@ -101,7 +101,7 @@
 (test "the query it was resolved by"
   (let ((q (designator->query fig7)))
     (list (car q) (cadr q) (car (cadddr q)) (map car (cddr (cadddr q)))))
-  '(run 1 fresh (costmap-poseo assert-poseo reachableo visibleo stableo)))
+  '(run 1 fresh (costmap-poseo assert-poseo reachableo project stableo)))
 
 ;; ---------------------------------------------------------------------------
 ;; More constraints, and failures that say why.

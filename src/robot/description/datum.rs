@@ -57,7 +57,8 @@ impl Datum {
         Some((items.first()?.symbol()?, &items[1..]))
     }
 
-    /// Reads one datum from `text` (a leading `'` is allowed; `;` starts a comment).
+    /// Reads one datum from `text` (`'x` reads as `(quote x)`, except that a leading `'` on
+    /// the whole text is dropped; `;` starts a comment).
     pub fn parse(text: &str) -> Result<Datum, String> {
         let mut r = Reader {
             chars: text.char_indices().peekable(),
@@ -106,6 +107,9 @@ impl fmt::Display for Datum {
                 }
             }
             Datum::Text(s) => write!(f, "{s:?}"),
+            Datum::List(items) if items.len() == 2 && items[0] == Datum::sym("quote") => {
+                write!(f, "'{}", items[1])
+            }
             Datum::List(items) => {
                 f.write_str("(")?;
                 for (k, i) in items.iter().enumerate() {
@@ -173,6 +177,10 @@ impl Reader<'_> {
                 }
             }
             ')' => Err(format!("line {}: a `)` with no `(` before it", self.line)),
+            '\'' => {
+                self.chars.next();
+                Ok(Datum::List(vec![Datum::sym("quote"), self.datum()?]))
+            }
             '"' => {
                 self.chars.next();
                 let mut s = String::new();
@@ -232,5 +240,11 @@ mod test {
             "line 2: this `(` is never closed"
         );
         assert!(Datum::parse("(a) b").unwrap_err().contains("after the end"));
+        let q = Datum::parse("(on 'counter)").unwrap();
+        assert_eq!(
+            q.items().unwrap()[1],
+            Datum::form("quote", [Datum::sym("counter")])
+        );
+        assert_eq!(q.to_string(), "(on 'counter)");
     }
 }

@@ -1,0 +1,191 @@
+//! The checks of a location's candidates, one definition each: its name (the Scheme spec and
+//! the relational goal's key), what it checks, the reason a candidate failing it is turned
+//! down with, and the sentence `explain` lists it by. Adding a validator is one variant and
+//! one arm in each `match` here; `lib/designators.scm` has its goal and its printed query
+//! side by side in one table, keyed by [`Validator::name`].
+
+use crate::physics::StabilityParams;
+use crate::predicates::{self, BlockingParams, PredicateError, ReachParams, VisibilityParams};
+use crate::render::{Camera, Intrinsics};
+use crate::world::World;
+
+/// One check of a candidate, made in the world with the placed object at the candidate.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Validator {
+    /// The object stays put (`stable`).
+    Stable(String),
+    /// The object is visible from the robot's camera.
+    Visible(String),
+    /// An arm of the robot can grasp the object (`reachable`).
+    Reachable(String),
+    /// The placed object is not among the object's occluders.
+    NotOccluding(String),
+    /// The placed object blocks no grasp of the object (`blocking`).
+    NotBlocking(String),
+    /// The placed object touches nothing but these (a robot base on its floor).
+    CollisionFree(Vec<String>),
+    /// The robot's camera, turned towards the object (when it has a head), sees it.
+    Seen(String),
+}
+
+/// The parameters the validators check with (a session's, in Scheme).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Checks {
+    /// `stable`, and contact for `collision-free` and `blocking`.
+    pub physics: StabilityParams,
+    /// `reachable` and `blocking`.
+    pub reach: ReachParams,
+    /// IK solutions per arm and grasp that `blocking` checks.
+    pub blocking_solutions: usize,
+    /// The robot camera's intrinsics.
+    pub camera: Intrinsics,
+    /// `visible` and `occluders`.
+    pub visibility: VisibilityParams,
+}
+
+impl Default for Checks {
+    fn default() -> Self {
+        Checks {
+            physics: StabilityParams::default(),
+            reach: ReachParams::default(),
+            blocking_solutions: BlockingParams::default().solutions,
+            camera: Intrinsics::default(),
+            visibility: VisibilityParams::default(),
+        }
+    }
+}
+
+/// What a check needs besides the world: the robot, the placed object, the parameters.
+pub struct Context<'a> {
+    /// The robot the plan is for.
+    pub robot: Option<&'a str>,
+    /// The object placed at the candidate.
+    pub placed: Option<&'a str>,
+    /// Whether the plan looks through the robot's camera.
+    pub camera: bool,
+    /// The parameters.
+    pub checks: &'a Checks,
+}
+
+impl Context<'_> {
+    fn robot(&self) -> Result<&str, PredicateError> {
+        self.robot.ok_or_else(|| {
+            PredicateError::BadParameter("the designator's checks need a robot".into())
+        })
+    }
+
+    fn placed(&self) -> Result<&str, PredicateError> {
+        self.placed.ok_or_else(|| {
+            PredicateError::BadParameter("the designator's checks need an object placed".into())
+        })
+    }
+
+    fn view(&self, w: &World) -> Result<Camera, PredicateError> {
+        if !self.camera {
+            return Err(PredicateError::BadParameter(
+                "the designator's checks need a robot camera".into(),
+            ));
+        }
+        predicates::robot_camera(w, self.robot()?, self.checks.camera)
+    }
+}
+
+impl Validator {
+    /// Its name: `stable`, `visible`, `reachable`, `not-occluding`, `not-blocking`,
+    /// `collision-free`, `seen` (the key of its Scheme spec and goal).
+    pub fn name(&self) -> &'static str {
+        match self {
+            Validator::Stable(_) => "stable",
+            Validator::Visible(_) => "visible",
+            Validator::Reachable(_) => "reachable",
+            Validator::NotOccluding(_) => "not-occluding",
+            Validator::NotBlocking(_) => "not-blocking",
+            Validator::CollisionFree(_) => "collision-free",
+            Validator::Seen(_) => "seen",
+        }
+    }
+
+    /// The names it is about: the object checked, or the names a collision may touch.
+    pub fn arguments(&self) -> Vec<&str> {
+        match self {
+            Validator::CollisionFree(allowed) => allowed.iter().map(String::as_str).collect(),
+            Validator::Stable(o)
+            | Validator::Visible(o)
+            | Validator::Reachable(o)
+            | Validator::NotOccluding(o)
+            | Validator::NotBlocking(o)
+            | Validator::Seen(o) => vec![o],
+        }
+    }
+
+    /// Why a candidate failing this check was turned down: `unstable`, `hid mondamin`, ...
+    pub fn reason(&self) -> String {
+        match self {
+            Validator::Stable(_) => "unstable".to_string(),
+            Validator::Visible(o) => format!("hid {o}"),
+            Validator::Reachable(o) => format!("left {o} out of reach"),
+            Validator::NotOccluding(o) => format!("occluded {o}"),
+            Validator::NotBlocking(o) => format!("blocked a grasp of {o}"),
+            Validator::CollisionFree(_) => "in collision".to_string(),
+            Validator::Seen(o) => format!("could not see {o}"),
+        }
+    }
+
+    /// What it asks, as `explain` lists the checks: `cup-1 stays put`, `mondamin visible`.
+    pub fn describe(&self) -> String {
+        match self {
+            Validator::Stable(o) => format!("{o} stays put"),
+            Validator::Visible(o) => format!("{o} visible"),
+            Validator::Reachable(o) => format!("{o} in reach"),
+            Validator::NotOccluding(o) => format!("{o} not occluded"),
+            Validator::NotBlocking(o) => format!("no grasp of {o} blocked"),
+            Validator::CollisionFree(allowed) if allowed.is_empty() => "touching nothing".into(),
+            Validator::CollisionFree(allowed) => {
+                format!("touching nothing but {}", allowed.join(", "))
+            }
+            Validator::Seen(o) => format!("{o} seen when looked at"),
+        }
+    }
+
+    /// Whether the world `w` (the placed object at the candidate) passes the check.
+    pub fn passes(&self, w: &World, ctx: &Context) -> Result<bool, PredicateError> {
+        let c = ctx.checks;
+        Ok(match self {
+            Validator::Stable(o) => predicates::stable(w, o, &c.physics)?,
+            Validator::Reachable(o) => predicates::reachable(w, ctx.robot()?, o, None, &c.reach)?,
+            Validator::Visible(o) => predicates::visible(w, &ctx.view(w)?, o, &c.visibility)?,
+            Validator::Seen(o) => {
+                // Turned towards it when the robot has a head to turn.
+                let robot = ctx.robot()?;
+                let turned = if predicates::can_aim(w, robot)? {
+                    predicates::look_at(w, robot, predicates::target_point(w, o)?, None)?
+                } else {
+                    w.clone()
+                };
+                predicates::visible(&turned, &ctx.view(&turned)?, o, &c.visibility)?
+            }
+            Validator::NotOccluding(o) => {
+                let placed = ctx.placed()?;
+                !predicates::occluders(w, &ctx.view(w)?, o, &c.visibility)?
+                    .iter()
+                    .any(|x| x == placed)
+            }
+            Validator::NotBlocking(o) => {
+                let params = BlockingParams {
+                    reach: c.reach,
+                    solutions: c.blocking_solutions,
+                    contact: c.physics.contact,
+                };
+                let placed = ctx.placed()?;
+                !predicates::blocking(w, ctx.robot()?, o, &params)?
+                    .iter()
+                    .any(|x| x == placed)
+            }
+            Validator::CollisionFree(allowed) => {
+                predicates::contacts(w, ctx.placed()?, &c.physics.contact)?
+                    .iter()
+                    .all(|x| allowed.contains(x))
+            }
+        })
+    }
+}
