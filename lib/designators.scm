@@ -13,6 +13,7 @@
 ;; the plan language (lib/plans.scm) catches; with no handler they are errors.
 
 (require "spatula/mk")
+(require "spatula/failures")
 (require "spatula/relations")
 (require-builtin spatula/base)
 (require-builtin spatula/world)
@@ -24,9 +25,7 @@
 
 (provide a an %description reference next-solution designator-solutions designator->query
          designator-parameters set-designator-parameter!
-         make-failure failure? failure-kind failure-designator failure-message
-         failure-step failure->string signal-failure signal %current-step %push-failure-handler! %pop-failure-handler!
-         %failure-handlers with-timeout %call-with-timeout)
+         with-timeout %call-with-timeout)
 
 ;; ---------------------------------------------------------------------------
 ;; Writing designators. The description is data, as if quasi-quoted: `,x` puts a value
@@ -72,31 +71,27 @@
   (raise-error (string-append "set-designator-parameter!: " (symbol->string key) " must be "
                               what ", got " (value->string value))))
 
+;; Each parameter: whether a value is accepted, what is, and how it is set.
+(define %designator-parameters
+  (list
+   (list 'max-samples (lambda (v) (and (integer? v) (> v 0))) "a positive integer"
+         (lambda (v) (set-box! *max-samples* v)))
+   (list 'min-distance (lambda (v) (and (number? v) (>= v 0))) "a number >= 0 (metres)"
+         (lambda (v) (set-box! *min-distance* v)))
+   (list 'search (lambda (v) (member v '(parallel relational))) "parallel or relational"
+         (lambda (v) (set-box! *search* v)))
+   (list 'threads (lambda (v) (and (integer? v) (> v 0) (<= v 256))) "an integer from 1 to 256"
+         (lambda (v) (set-box! *threads* v)))
+   (list 'trace boolean? "#t or #f" (lambda (v) (%set-search-trace! v)))))
+
 (define (set-designator-parameter! key value)
-  (cond
-    ((equal? key 'max-samples)
-     (if (and (integer? value) (> value 0))
-         (begin (set-box! *max-samples* value) (if #f #f))
-         (%bad-designator-parameter key value "a positive integer")))
-    ((equal? key 'min-distance)
-     (if (and (number? value) (>= value 0))
-         (begin (set-box! *min-distance* value) (if #f #f))
-         (%bad-designator-parameter key value "a number >= 0 (metres)")))
-    ((equal? key 'search)
-     (if (member value '(parallel relational))
-         (begin (set-box! *search* value) (if #f #f))
-         (%bad-designator-parameter key value "parallel or relational")))
-    ((equal? key 'threads)
-     (if (and (integer? value) (> value 0) (<= value 256))
-         (begin (set-box! *threads* value) (if #f #f))
-         (%bad-designator-parameter key value "an integer from 1 to 256")))
-    ((equal? key 'trace)
-     (if (boolean? value)
-         (%set-search-trace! value)
-         (%bad-designator-parameter key value "#t or #f")))
-    (else
-     (raise-error (string-append "set-designator-parameter!: unknown parameter "
-                                 (value->string key) "; known: max-samples, min-distance, search, threads, trace")))))
+  (let ((entry (assoc key %designator-parameters)))
+    (cond
+      ((not entry)
+       (raise-error (string-append "set-designator-parameter!: unknown parameter "
+                                   (value->string key) "; known: max-samples, min-distance, search, threads, trace")))
+      (((cadr entry) value) ((cadddr entry) value) (if #f #f))
+      (else (%bad-designator-parameter key value (caddr entry))))))
 
 ;; ---------------------------------------------------------------------------
 ;; Limits. (with-timeout seconds expr ...) evaluates the body under a deadline: a
@@ -113,69 +108,6 @@
     (lambda () (%push-deadline! seconds))
     thunk
     (lambda () (%pop-deadline!))))
-
-;; ---------------------------------------------------------------------------
-;; Failures: a kind (location-not-found, object-not-found, ...), the designator that
-;; failed (or #f) and a message. Handlers are escape procedures pushed by the plan
-;; language; without one a failure is an error.
-
-;; The plan step being performed (set by the plan language), kept with each failure.
-(define %current-step (box #f))
-
-(struct %failure (kind designator message step))
-
-(define (failure? v) (%failure? v))
-
-(define (%need-failure fname v)
-  (when (not (%failure? v))
-    (raise-error (string-append fname ": expected a failure (from make-failure, or given to a "
-                                "with-failure-handling clause), got " (value->string v)))))
-
-(define (failure-kind f) (%need-failure "failure-kind" f) (%failure-kind f))
-(define (failure-designator f) (%need-failure "failure-designator" f) (%failure-designator f))
-(define (failure-message f) (%need-failure "failure-message" f) (%failure-message f))
-(define (failure-step f) (%need-failure "failure-step" f) (%failure-step f))
-
-;; Kind (a symbol such as location-not-found), designator (or #f), message (a string).
-(define (make-failure kind designator message)
-  (when (not (symbol? kind))
-    (raise-error (string-append "make-failure: the kind must be a symbol such as 'location-not-found, got "
-                                (value->string kind))))
-  (when (not (or (not designator) (designator? designator)))
-    (raise-error (string-append "make-failure: the designator must be a designator or #f, got "
-                                (value->string designator))))
-  (when (not (string? message))
-    (raise-error (string-append "make-failure: the message must be a string, got "
-                                (value->string message))))
-  (%failure kind designator message (unbox %current-step)))
-
-(define (failure->string f)
-  (%need-failure "failure->string" f)
-  (string-append (symbol->string (failure-kind f)) ": " (failure-message f)
-                 (if (failure-designator f)
-                     (string-append "\n  designator: " (designator-description (failure-designator f)))
-                     "")
-                 (if (failure-step f)
-                     (string-append "\n  plan step: " (failure-step f))
-                     "")))
-
-(define %failure-handlers (box '()))
-(define (%push-failure-handler! h) (set-box! %failure-handlers (cons h (unbox %failure-handlers))))
-(define (%pop-failure-handler!)
-  (let ((hs (unbox %failure-handlers)))
-    (if (pair? hs) (set-box! %failure-handlers (cdr hs)) #f)))
-
-;; Signals a failure to the innermost handler; never returns.
-(define (signal-failure kind designator message)
-  (signal (make-failure kind designator message)))
-
-;; Passes a failure on to the innermost handler (or raises it as an error).
-(define (signal f)
-  (%need-failure "signal" f)
-  (let ((hs (unbox %failure-handlers)))
-    (if (pair? hs)
-        ((car hs) f)
-        (raise-error (failure->string f)))))
 
 (define (%need-designator fname d)
   (when (not (designator? d))
@@ -195,7 +127,7 @@
                                   (value->string d))))
     (let ((s (resolve! d w)))
       (if (eq? s %no-solution)
-          (signal-failure (failure-kind-of d) d (designator-failure d))
+          (fail-with (failure-kind-of d) d (designator-failure d))
           s))))
 
 (define %no-solution (list 'no-solution))
@@ -341,12 +273,12 @@
           ((not pose) #f)
           ((near-earlier? d pose)
            (%designator-reject! d "near an earlier solution")
-           (lambda () (let ((r (candidate-stream st p d))) r)))
+           (suspend (candidate-stream st p d)))
           (else
            (let ((st2 ((== p pose) st)))
              (if st2
-                 (cons st2 (lambda () (let ((r (candidate-stream st p d))) r)))
-                 (lambda () (let ((r (candidate-stream st p d))) r)))))))))
+                 (cons st2 (suspend (candidate-stream st p d)))
+                 (suspend (candidate-stream st p d)))))))))
 
 (define (near-earlier? d pose)
   (let ((m (unbox *min-distance*)))
@@ -508,7 +440,7 @@
                     (%designator-candidates d)
                     (let ((n (designator-get d 'name)))
                       (when (and n (not (object? w n)))
-                        (signal-failure 'object-not-found d
+                        (fail-with 'object-not-found d
                           (string-append "no object `" (symbol->string n) "` in the world; known: "
                                          (value->string (object-names w)))))
                       (let ((c (run* (o) (objecto w o) (conj-list (object-goals d w o)))))

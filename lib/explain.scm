@@ -9,6 +9,7 @@
 ;; The explanation is printed; the form's value is returned, so (explain expr) can stand
 ;; wherever expr did. A search that fails is explained and its failure returned (not raised).
 
+(require "spatula/failures")
 (require "spatula/designators")
 (require-builtin spatula/base)
 (require-builtin spatula/designator-core)
@@ -44,18 +45,10 @@
     (newline)))
 
 ;; The value of (thunk), or the failure it signalled (explain shows why, then hands the
-;; failure back instead of raising it). The handler stack is as it was on every way out,
-;; a Scheme error passing through included.
+;; failure back instead of raising it).
 (define (%value-or-failure thunk)
-  (let ((saved (unbox %failure-handlers)))
-    (dynamic-wind
-      (lambda () #f)
-      (lambda ()
-        (call/cc
-          (lambda (k)
-            (%push-failure-handler! (lambda (f) (set-box! %failure-handlers saved) (k f)))
-            (thunk))))
-      (lambda () (set-box! %failure-handlers saved)))))
+  (let ((outcome (%attempt thunk)))
+    (cdr outcome)))
 
 (define (%explain-predicate name args)
   (cond ((equal? name 'stable?) (apply stable? args))

@@ -8,7 +8,8 @@
 ;; Written for Steel 0.8.3. Two host facts shape the code:
 ;; - A lambda in tail position whose body tail-calls the enclosing top-level function is
 ;;   miscompiled (a jump to the lambda's own start). Every suspension therefore binds the
-;;   call's result before returning it: see `suspend` and `%mk-delay-call`.
+;;   call's result before returning it: `suspend` (exported for relations written over
+;;   host predicates, which suspend their streams the same way).
 ;; - Steel has no multiple values: unification returns (S . added) or #f.
 
 (require-builtin spatula/logic)
@@ -17,8 +18,7 @@
 (provide run run* fresh conde == =/= symbolo numbero stringo absento
          conda condu onceo project succeed fail defrel
          ;; for relations written in Scheme over host predicates (lib/relations.scm)
-         walk* %mk-state-S %mk-unify-all %mk-bind-goal %mk-stream-of
-         %mk-delay-stream %mk-stream-append %mk-disj-list
+         walk* %mk-state-S %mk-disj-list suspend
          ;; macros expand to these
          %mk-take %mk-bind %mk-mplus %mk-reify %mk-reify-goal %mk-empty-state %mk-ifa-loop
          %mk-ifu-loop)
@@ -91,22 +91,22 @@
 (define (%mk-mplus stream f)
   (cond
     ((not stream) (f))
-    ((procedure? stream) (lambda () (let ((r (%mk-mplus (f) stream))) r)))
+    ((procedure? stream) (suspend (%mk-mplus (f) stream)))
     ((and (pair? stream) (procedure? (cdr stream)))
      (cons (car stream)
            (let ((f^ (cdr stream)))
-             (lambda () (let ((r (%mk-mplus (f) f^))) r)))))
+             (suspend (%mk-mplus (f) f^)))))
     (else (cons stream f))))
 
 ;; SearchStream, Goal -> SearchStream
 (define (%mk-bind stream g)
   (cond
     ((not stream) #f)
-    ((procedure? stream) (lambda () (let ((r (%mk-bind (stream) g))) r)))
+    ((procedure? stream) (suspend (%mk-bind (stream) g)))
     ((and (pair? stream) (procedure? (cdr stream)))
      (let ((f (cdr stream)))
        (%mk-mplus (g (car stream))
-                  (lambda () (let ((r (%mk-bind (f) g))) r)))))
+                  (suspend (%mk-bind (f) g)))))
     (else (g stream))))
 
 ;; Int | #f, Thunk -> (Listof Answer)
@@ -191,7 +191,7 @@
   (cond
     ((not stream) (rest))
     ((procedure? stream)
-     (lambda () (let ((r (%mk-ifa-loop (stream) g rest))) r)))
+     (suspend (%mk-ifa-loop (stream) g rest)))
     (else (g stream))))
 
 ;; As %mk-ifa-loop, keeping only the first answer of the head.
@@ -199,7 +199,7 @@
   (cond
     ((not stream) (rest))
     ((procedure? stream)
-     (lambda () (let ((r (%mk-ifu-loop (stream) g rest))) r)))
+     (suspend (%mk-ifu-loop (stream) g rest)))
     ((and (pair? stream) (procedure? (cdr stream))) (g (car stream)))
     (else (g stream))))
 
@@ -579,25 +579,13 @@
 ;; ---------------------------------------------------------------------------
 ;; Helpers for goals over host predicates (lib/relations.scm).
 
-;; Term, Term, State -> State | #f: unify under the state's constraints.
-(define (%mk-unify-all u v st) ((== u v) st))
-
-;; Goal applied to each state of a stream.
-(define (%mk-bind-goal stream g) (%mk-bind stream g))
-
 ;; (Listof State | #f) -> SearchStream, in list order.
 (define (%mk-stream-of states)
   (cond
     ((null? states) #f)
     ((not (car states)) (%mk-stream-of (cdr states)))
     (else (let ((st (car states)) (rest (cdr states)))
-            (%mk-mplus st (lambda () (let ((r (%mk-stream-of rest))) r)))))))
-
-;; Thunk -> SearchStream (a suspension, for infinite generators)
-(define (%mk-delay-stream thunk) (lambda () (let ((r (thunk))) r)))
-
-;; SearchStream, Thunk -> SearchStream: all of the first, then the rest.
-(define (%mk-stream-append stream f) (%mk-mplus stream f))
+            (%mk-mplus st (suspend (%mk-stream-of rest)))))))
 
 ;; State, (Listof Term), (Listof (Listof Term)) -> SearchStream:
 ;; one answer per row, unifying the terms with the row's values (a finite disjunction).

@@ -18,6 +18,7 @@
 
 (require "spatula/mk")
 (require "spatula/relations")
+(require "spatula/failures")
 (require "spatula/designators")
 (require-builtin spatula/base)
 (require-builtin spatula/world)
@@ -28,28 +29,11 @@
 (require-builtin spatula/designator-core)
 
 (provide top-level seq par try-in-order with-failure-handling retry return
-         with-retry-counters do-retry fail-with perform plan-trace held-objects
-         set-trace-output! set-render-dir! %top-level %with-failure-handling %try-in-order %attempt)
+         with-retry-counters do-retry perform plan-trace held-objects
+         set-trace-output! set-render-dir! %top-level %with-failure-handling %try-in-order)
 
 ;; ---------------------------------------------------------------------------
 ;; Failure handling.
-
-;; Thunk -> (#t . value) | (#f . failure)
-(define (%attempt thunk)
-  ;; The handler stack is restored to what it was on every way out: a failure (the
-  ;; handler escapes), a return, and a Scheme error passing through (dynamic-wind's after
-  ;; thunk), else a stale handler would later jump into a dead continuation.
-  (let ((saved (unbox %failure-handlers)))
-    (dynamic-wind
-      (lambda () #f)
-      (lambda ()
-        (call/cc
-          (lambda (k)
-            (%push-failure-handler! (lambda (f) (set-box! %failure-handlers saved) (k (cons #f f))))
-            (let ((v (thunk)))
-              (set-box! %failure-handlers saved)
-              (cons #t v)))))
-      (lambda () (set-box! %failure-handlers saved)))))
 
 (define %handler-exits (box '()))
 
@@ -127,8 +111,6 @@
      (when (> (unbox name) 0)
        (set-box! name (- (unbox name) 1))
        body ...))))
-
-(define (fail-with kind designator message) (signal-failure kind designator message))
 
 (define-syntax seq
   (syntax-rules () ((_ body ...) (begin body ...))))
@@ -215,7 +197,7 @@
 
 (define (need-param action key)
   (or (param action key)
-      (signal-failure 'plan-failure action
+      (fail-with 'plan-failure action
         (string-append "the action needs (" (symbol->string key) " ...)"))))
 
 (define (describe-pose p)
@@ -256,7 +238,7 @@
          p))
       ((pose? v) v)
       ((symbol? v) (pose (current-world) v))
-      (else (signal-failure 'location-not-found action
+      (else (fail-with 'location-not-found action
               (string-append "the action needs (" (symbol->string key) " <location>)"))))))
 
 ;; Moves the robot's base; what it holds moves with it.
@@ -367,13 +349,13 @@
   (let* ((w (current-world))
          (robot (robot-of w action))
          (_ (when (%fixed-base? w robot)
-              (signal-failure 'navigation-failure action
+              (fail-with 'navigation-failure action
                 (string-append (value->string robot) " has a fixed base: it cannot navigate; it works from where it stands"))))
          (p (location-of action 'location))
          (w2 (move-robot w robot p)))
     (let ((hit (filter (lambda (x) (not (equal? x 'floor))) (contacts w2 robot))))
       (when (pair? hit)
-        (signal-failure 'navigation-failure action
+        (fail-with 'navigation-failure action
           (string-append "the robot would collide with " (value->string hit)))))
     (set-current-world! w2)
     (trace! "    " robot " at " (describe-pose p))
@@ -386,15 +368,15 @@
          (robot (robot-of w action))
          (target (need-param action 'target)))
     (when (not (object? w target))
-      (signal-failure 'object-not-found action
+      (fail-with 'object-not-found action
         (%no-object w target "to look at")))
     (when (not (%camera? w robot))
-      (signal-failure 'object-not-visible action
+      (fail-with 'object-not-visible action
         (string-append (value->string robot) " has no camera to look at " (value->string target) " with")))
     (if (robot-can-look? w robot)
         (set-current-world! (look-at w robot target))
         (when (not (visible? w (robot-camera w robot) target))
-          (signal-failure 'object-not-visible action
+          (fail-with 'object-not-visible action
             (string-append (value->string target) " is not visible from " (value->string robot)
                            "'s camera, which cannot turn"))))
     (trace! "    looking at " target)
@@ -406,15 +388,15 @@
          (o (need-param action 'object))
          (d (designator-get action 'object)))
     (when (not (object? w o))
-      (signal-failure 'object-not-found (if (designator? d) d action)
+      (fail-with 'object-not-found (if (designator? d) d action)
         (%no-object w o "in the world")))
     (when (holding? o)
-      (signal-failure 'manipulation-failure action (string-append "already holding " (value->string o))))
+      (fail-with 'manipulation-failure action (string-append "already holding " (value->string o))))
     ;; What stands on it (a tray's load) does not hide it from the robot. A robot without
     ;; a camera is told where things are.
     (when (and (%camera? w robot)
                (not (visible? (without w (load-of w o)) (robot-camera w robot) o)))
-      (signal-failure 'object-not-visible (if (designator? d) d action)
+      (fail-with 'object-not-visible (if (designator? d) d action)
         (string-append (value->string o) " is not visible from " (value->string robot) "'s camera"
                        (if (robot-can-look? w robot) "; look at it first" ""))))
     (let* ((wanted (designator-get action 'arm))
@@ -425,7 +407,7 @@
                       ((member wanted arms) wanted)
                       (else #f))))
       (when (not arm)
-        (signal-failure 'object-not-reachable (if (designator? d) d action)
+        (fail-with 'object-not-reachable (if (designator? d) d action)
           (string-append (value->string o) " is out of reach of "
                          (if wanted (string-append "the " (value->string wanted) " arm") "every free arm")
                          " of " (value->string robot)
@@ -479,7 +461,7 @@
   (let* ((w (current-world))
          (o (need-param action 'object)))
     (when (not (holding? o))
-      (signal-failure 'manipulation-failure action
+      (fail-with 'manipulation-failure action
         (string-append "not holding " (value->string o) "; pick it up first")))
     (let* ((load (held-load o))
            (before (pose w o))
@@ -489,7 +471,7 @@
            ;; The load keeps its place on the object.
            (w2 (%move-load w2 load p before)))
       (when (not (stable? w2 o))
-        (signal-failure 'manipulation-failure action
+        (fail-with 'manipulation-failure action
           (string-append (value->string o) " would not stay at " (describe-pose p))))
       (release! o)
       (for-each release! load)
@@ -509,7 +491,7 @@
       (let* ((there (assert-pose w o p))
              (g (grasp-of there robot o arm)))
         (when (not g)
-          (signal-failure 'object-not-reachable action
+          (fail-with 'object-not-reachable action
             (string-append (value->string robot) "'s " (value->string arm) " arm cannot put "
                            (value->string o) " at " (describe-pose p))))
         (park (%open-gripper (set-joint-state w robot (cadddr g)) robot arm) robot))))
@@ -520,10 +502,10 @@
          (o (need-param action 'object))
          (target (need-param action 'target)))
     (when (not (holding? o))
-      (signal-failure 'manipulation-failure action
+      (fail-with 'manipulation-failure action
         (string-append "not holding " (value->string o) " to pour from")))
     (when (not (reachable? w robot target))
-      (signal-failure 'object-not-reachable action
+      (fail-with 'object-not-reachable action
         (string-append "cannot pour onto " (value->string target) ": out of reach")))
     (let* ((top (cadr (object-bounds w target)))
            (lo (car (object-bounds w target)))
@@ -548,12 +530,12 @@
          (o (need-param action 'object))
          (tool (param action 'tool)))
     (when (not (object? w o))
-      (signal-failure 'object-not-found action (%no-object w o "to flip")))
+      (fail-with 'object-not-found action (%no-object w o "to flip")))
     (when (and tool (not (holding? tool)))
-      (signal-failure 'manipulation-failure action
+      (fail-with 'manipulation-failure action
         (string-append "flipping needs " (value->string tool) " in a gripper")))
     (when (not (reachable? w robot o))
-      (signal-failure 'object-not-reachable action
+      (fail-with 'object-not-reachable action
         (string-append (value->string o) " is out of reach to flip")))
     (let* ((p (pose w o))
            ;; Half a turn about its x axis.

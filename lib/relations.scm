@@ -184,8 +184,8 @@
 (define (sample-stream st p sampler)
   (let ((st2 ((== p (sampler-next! sampler)) st)))
     (if st2
-        (cons st2 (lambda () (let ((r (sample-stream st p sampler))) r)))
-        (lambda () (let ((r (sample-stream st p sampler))) r)))))
+        (cons st2 (suspend (sample-stream st p sampler)))
+        (suspend (sample-stream st p sampler)))))
 
 ;; ---------------------------------------------------------------------------
 ;; Robots. W and the robot R must be bound; the paper binds R and lets O be fresh.

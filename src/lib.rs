@@ -3,12 +3,16 @@
 //! # Data flow (for contributors)
 //!
 //! ```text
-//!  world  ──►  predicates  ──►  relations (miniKanren goals)  ──►  designators  ──►  plans
+//!  geometry ──► robot ──► world ──► physics ─┐
+//!                                  render  ──┴─► predicates ──► costmap ──► designators
+//!                                                                            │
+//!        lisp_bindings (Steel: relations, designators, failures, plans) ◄────┘ ──► cli
 //! ```
 //!
 //! - [`geometry`]: poses, collision shapes, mesh files.
 //! - [`render`]: cameras, ID images (CPU ray casting, wgpu), pictures.
-//! - [`robot`]: URDF models, kinematic chains, IK, arms.
+//! - [`robot`]: URDF models (read as ROS and PyBullet read them, with warnings), kinematic
+//!   chains, IK, arms, grasps, robot descriptions.
 //! - [`world`]: the immutable [`world::World`] value: objects, shapes, types, poses.
 //! - [`physics`]: collision scenes cached per world value, stability simulations on copies.
 //! - [`predicates`]: the paper's predicates (contact, stable, reachable, blocking, visible,
@@ -16,7 +20,8 @@
 //! - [`costmap`]: generative models: constraints compiled into grid distributions, sampled
 //!   for candidate poses.
 //! - [`designators`]: location, object and action designators; locations compile into
-//!   costmaps and validators, resolved in `lib/designators.scm`; plans in `lib/plans.scm`.
+//!   costmaps and validators (one definition each), resolved in `lib/designators.scm`;
+//!   failures in `lib/failures.scm`, plans in `lib/plans.scm`.
 //! - [`mod@bench`]: what `spatula bench` measures, and numpy's generator for its candidates.
 //! - [`bench_scene`]: the benchmark scene of `../shared/bench/SCENE.md` (real data, read in
 //!   place).
@@ -25,7 +30,8 @@
 //! - [`Session`]: evaluate Scheme source with spatula's vocabulary (what the CLI and
 //!   embedders use).
 //!
-//! Dependencies point only along that arrow. Units are metres, radians, seconds and
+//! Dependencies point only along those arrows (nothing below `lisp_bindings` imports
+//! `steel`). Units are metres, radians, seconds and
 //! kilograms; frames are right-handed with z up; a pose in Scheme is `((x y z) (qx qy qz qw))`.
 #![warn(missing_docs)]
 

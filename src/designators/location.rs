@@ -48,6 +48,52 @@ pub fn nested(d: &Designator) -> Vec<&Designator> {
         .collect()
 }
 
+/// How far from the object a robot stands to reach it at least, metres (its base must not
+/// crowd it).
+const REACH_STANDOFF: f64 = 0.25;
+/// Where a robot may stand to see an object: between these distances of it, metres.
+const SEE_RANGE: (f64, f64) = (0.5, 2.5);
+/// σ of the Gaussian around the robot that prefers places near it (the shorter drive), m.
+const DRIVE_SIGMA: f64 = 1.0;
+/// Clearance around a placed object's footprint, metres.
+const PLACING_PADDING: f64 = 0.01;
+/// The reach ring of a placed object that must stay reachable, as fractions of the arm's
+/// reach: inner, and outer of the horizontal reach at the grasp height.
+const REACH_RING: (f64, f64) = (0.3, 0.95);
+/// The fraction of an arm's reach a standing place keeps within.
+const STANDING_REACH: f64 = 0.9;
+
+/// What a location designator's properties name, checked against the world, and its robot.
+struct Parts {
+    things: Vec<(String, String)>,
+    robot: Option<String>,
+}
+
+impl Parts {
+    fn get(&self, key: &str) -> Option<String> {
+        self.things
+            .iter()
+            .find(|(k, _)| k == key)
+            .map(|(_, n)| n.clone())
+    }
+
+    fn every(&self, key: &str) -> Vec<String> {
+        self.things
+            .iter()
+            .filter(|(k, _)| k == key)
+            .map(|(_, n)| n.clone())
+            .collect()
+    }
+
+    fn robot(&self, why: &str) -> Result<String, DesignatorError> {
+        self.robot.clone().ok_or_else(|| {
+            DesignatorError::Unresolvable(format!(
+                "{why} needs a robot, and the world has none with arms; add (robot name)"
+            ))
+        })
+    }
+}
+
 /// Compiles a location designator in `w`; `names` are its nested object designators'
 /// references, in the order of [`nested`].
 pub fn plan(d: &Designator, w: &World, names: &[String]) -> Result<LocationPlan, DesignatorError> {
@@ -74,19 +120,6 @@ pub fn plan(d: &Designator, w: &World, names: &[String]) -> Result<LocationPlan,
         w.resolve(&n)?;
         things.push((p.key.clone(), n));
     }
-    let get = |key: &str| {
-        things
-            .iter()
-            .find(|(k, _)| k == key)
-            .map(|(_, n)| n.clone())
-    };
-    let every = |key: &str| -> Vec<String> {
-        things
-            .iter()
-            .filter(|(k, _)| k == key)
-            .map(|(_, n)| n.clone())
-            .collect()
-    };
     let robot = match d.get("robot").and_then(|v| v.symbol()) {
         Some(r) => {
             predicates::robot(w, r)?;
@@ -94,166 +127,11 @@ pub fn plan(d: &Designator, w: &World, names: &[String]) -> Result<LocationPlan,
         }
         None => default_robot(w),
     };
-    let need_robot = |why: &str| {
-        robot.clone().ok_or_else(|| {
-            DesignatorError::Unresolvable(format!(
-                "{why} needs a robot, and the world has none with arms; add (robot name)"
-            ))
-        })
+    let parts = Parts { things, robot };
+    let mut plan = match d.get("to").and_then(|v| v.symbol()) {
+        Some(purpose) => standing(d, w, &parts, purpose)?,
+        None => placing(d, w, &parts)?,
     };
-    let mut constraints = Vec::new();
-    let mut validators = Vec::new();
-    let mut camera = false;
-    let purpose = d.get("to").and_then(|v| v.symbol()).map(str::to_string);
-    let placed;
-    if let Some(purpose) = purpose {
-        // Where the robot should stand: around the object, facing it, its base clear.
-        let r = need_robot(&format!("(to {purpose})"))?;
-        let (_, _, art) = predicates::robot(w, &r)?;
-        if art.description().base == crate::robot::Base::Fixed {
-            return Err(DesignatorError::Unresolvable(format!(
-                "(to {purpose}) is where `{r}` should stand, and `{r}` has a fixed base: it works from where it is; ask (a location ((on ...) (for ...) (in-reach ...))) for where to put things instead"
-            )));
-        }
-        if get("object").is_some() && get("obj").is_some() {
-            return Err(DesignatorError::Malformed(
-                "`obj` is the old name of `object`: give one of them".to_string(),
-            ));
-        }
-        let obj = get("object").or_else(|| get("obj")).ok_or_else(|| {
-            DesignatorError::Malformed(format!(
-                "(to {purpose}) needs the object: add (object name)"
-            ))
-        })?;
-        for key in ["on", "name", "for"] {
-            if d.get(key).is_some() {
-                return Err(DesignatorError::Malformed(format!(
-                    "(to {purpose}) is where the robot stands; `{key}` is for placing objects"
-                )));
-            }
-        }
-        let (near, far) = match purpose.as_str() {
-            "reach" => (standing_reach(w, &r)?, 0.25),
-            _ => (2.5, 0.5),
-        };
-        constraints.push(Constraint::Placing(r.clone()));
-        constraints.push(Constraint::Spatial {
-            relation: Relation::Near,
-            reference: obj.clone(),
-            frame: Frame::World,
-            distance: near,
-        });
-        constraints.push(Constraint::Spatial {
-            relation: Relation::FarFrom,
-            reference: obj.clone(),
-            frame: Frame::World,
-            distance: far,
-        });
-        constraints.push(Constraint::Facing(Anchor::Object(obj.clone())));
-        // Prefer places near where the robot is: the shorter drive.
-        constraints.push(Constraint::Gaussian {
-            center: Anchor::Object(r.clone()),
-            sigma: (1.0, 1.0),
-        });
-        let touching = predicates::contacts(w, &r, &Default::default())?;
-        validators.push(Validator::CollisionFree(touching));
-        if purpose == "reach" {
-            validators.push(Validator::Reachable(obj));
-        } else {
-            camera = need_camera(w, &r)?;
-            validators.push(Validator::Seen(obj));
-        }
-        placed = Some(r);
-    } else {
-        if get("object").is_some() || get("obj").is_some() {
-            return Err(DesignatorError::Malformed(
-                "`object` goes with (to reach) or (to see); to place an object, say (for name)"
-                    .to_string(),
-            ));
-        }
-        let plane_name = d.get("name").and_then(|v| v.symbol()).map(str::to_string);
-        if let Some(n) = &plane_name {
-            w.resolve(n)?;
-        }
-        let support = match (d.get("on").and_then(|v| v.symbol()), get("on"), plane_name) {
-            (Some("plane"), _, Some(n)) => n,
-            (Some("plane"), _, None) => {
-                return Err(DesignatorError::Malformed(
-                    "(on plane) needs the plane's name: add (name counter)".to_string(),
-                ))
-            }
-            (_, Some(s), None) => s,
-            (_, Some(s), Some(n)) if s == n => s,
-            (_, Some(s), Some(n)) => {
-                return Err(DesignatorError::Malformed(format!(
-                    "(on {s}) and (name {n}) name two supports; give one"
-                )))
-            }
-            (_, None, Some(n)) => n,
-            (_, None, None) => {
-                return Err(DesignatorError::Malformed(
-                    "a location to place something needs a support, (on counter) or (on plane) (name counter), or a purpose, (to reach) or (to see)"
-                        .to_string(),
-                ))
-            }
-        };
-        placed = get("for");
-        if let Some(o) = &placed {
-            constraints.push(Constraint::Placing(o.clone()));
-            constraints.push(Constraint::Orientation(YawMode::Keep));
-        }
-        constraints.push(Constraint::On {
-            support,
-            shrink: placed.is_some(),
-        });
-        if placed.is_some() {
-            constraints.push(Constraint::Occupancy {
-                padding: 0.01,
-                ignore: vec![],
-            });
-        }
-        for x in every("in-reach") {
-            let r = need_robot("in-reach")?;
-            if placed.as_ref() == Some(&x) {
-                constraints.push(Constraint::Reachable {
-                    robot: r,
-                    arm: ANY_ARM.to_string(),
-                    inner: 0.3,
-                    outer: 0.95,
-                    sigma: None,
-                });
-            }
-            validators.push(Validator::Reachable(x));
-        }
-        for x in every("visible") {
-            let r = need_robot("visible")?;
-            camera = need_camera(w, &r)?;
-            validators.push(Validator::Visible(x));
-        }
-        for (key, make) in [
-            (
-                "not-occluding",
-                Validator::NotOccluding as fn(String) -> Validator,
-            ),
-            ("not-blocking", Validator::NotBlocking),
-        ] {
-            for x in every(key) {
-                if placed.is_none() {
-                    return Err(DesignatorError::Malformed(format!(
-                        "({key} {x}) is about the object placed: add (for name)"
-                    )));
-                }
-                let r = need_robot(key)?;
-                if key == "not-occluding" {
-                    camera = need_camera(w, &r)?;
-                }
-                validators.push(make(x));
-            }
-        }
-        if let Some(o) = &placed {
-            validators.push(Validator::Stable(o.clone()));
-        }
-    }
     for (key, relation) in [
         ("left-of", Relation::LeftOf),
         ("right-of", Relation::RightOf),
@@ -262,22 +140,191 @@ pub fn plan(d: &Designator, w: &World, names: &[String]) -> Result<LocationPlan,
         ("near", Relation::Near),
         ("far-from", Relation::FarFrom),
     ] {
-        for x in every(key) {
-            constraints.push(Constraint::Spatial {
+        for x in parts.every(key) {
+            plan.constraints.push(Constraint::Spatial {
                 relation,
                 reference: x,
-                frame: Frame::Robot(robot.clone()),
+                frame: Frame::Robot(parts.robot.clone()),
                 distance: relation.default_distance(),
             });
         }
     }
+    Ok(plan)
+}
+
+/// `(to reach)` / `(to see)`: where the robot should stand, around the object, facing it,
+/// its base clear.
+fn standing(
+    d: &Designator,
+    w: &World,
+    parts: &Parts,
+    purpose: &str,
+) -> Result<LocationPlan, DesignatorError> {
+    let r = parts.robot(&format!("(to {purpose})"))?;
+    let (_, _, art) = predicates::robot(w, &r)?;
+    if art.description().base == crate::robot::Base::Fixed {
+        return Err(DesignatorError::Unresolvable(format!(
+            "(to {purpose}) is where `{r}` should stand, and `{r}` has a fixed base: it works from where it is; ask (a location ((on ...) (for ...) (in-reach ...))) for where to put things instead"
+        )));
+    }
+    if parts.get("object").is_some() && parts.get("obj").is_some() {
+        return Err(DesignatorError::Malformed(
+            "`obj` is the old name of `object`: give one of them".to_string(),
+        ));
+    }
+    let obj = parts
+        .get("object")
+        .or_else(|| parts.get("obj"))
+        .ok_or_else(|| {
+            DesignatorError::Malformed(format!(
+                "(to {purpose}) needs the object: add (object name)"
+            ))
+        })?;
+    for key in ["on", "name", "for"] {
+        if d.get(key).is_some() {
+            return Err(DesignatorError::Malformed(format!(
+                "(to {purpose}) is where the robot stands; `{key}` is for placing objects"
+            )));
+        }
+    }
+    let (near, far) = match purpose {
+        "reach" => (standing_reach(w, &r)?, REACH_STANDOFF),
+        _ => (SEE_RANGE.1, SEE_RANGE.0),
+    };
+    let around = |relation, distance| Constraint::Spatial {
+        relation,
+        reference: obj.clone(),
+        frame: Frame::World,
+        distance,
+    };
+    let constraints = vec![
+        Constraint::Placing(r.clone()),
+        around(Relation::Near, near),
+        around(Relation::FarFrom, far),
+        Constraint::Facing(Anchor::Object(obj.clone())),
+        // Prefer places near where the robot is: the shorter drive.
+        Constraint::Gaussian {
+            center: Anchor::Object(r.clone()),
+            sigma: (DRIVE_SIGMA, DRIVE_SIGMA),
+        },
+    ];
+    let touching = predicates::contacts(w, &r, &Default::default())?;
+    let mut validators = vec![Validator::CollisionFree(touching)];
+    let mut camera = false;
+    if purpose == "reach" {
+        validators.push(Validator::Reachable(obj));
+    } else {
+        camera = need_camera(w, &r)?;
+        validators.push(Validator::Seen(obj));
+    }
     Ok(LocationPlan {
         constraints,
-        placed,
-        robot,
+        placed: Some(r),
+        robot: parts.robot.clone(),
         camera,
         validators,
     })
+}
+
+/// `(on support) (for o) ...`: where to put an object, and what must hold once it is there.
+fn placing(d: &Designator, w: &World, parts: &Parts) -> Result<LocationPlan, DesignatorError> {
+    if parts.get("object").is_some() || parts.get("obj").is_some() {
+        return Err(DesignatorError::Malformed(
+            "`object` goes with (to reach) or (to see); to place an object, say (for name)"
+                .to_string(),
+        ));
+    }
+    let support = support(d, w, parts)?;
+    let placed = parts.get("for");
+    let mut constraints = Vec::new();
+    if let Some(o) = &placed {
+        constraints.push(Constraint::Placing(o.clone()));
+        constraints.push(Constraint::Orientation(YawMode::Keep));
+    }
+    constraints.push(Constraint::On {
+        support,
+        shrink: placed.is_some(),
+    });
+    if placed.is_some() {
+        constraints.push(Constraint::Occupancy {
+            padding: PLACING_PADDING,
+            ignore: vec![],
+        });
+    }
+    let mut validators = Vec::new();
+    let mut camera = false;
+    for x in parts.every("in-reach") {
+        let r = parts.robot("in-reach")?;
+        if placed.as_ref() == Some(&x) {
+            constraints.push(Constraint::Reachable {
+                robot: r,
+                arm: ANY_ARM.to_string(),
+                inner: REACH_RING.0,
+                outer: REACH_RING.1,
+                sigma: None,
+            });
+        }
+        validators.push(Validator::Reachable(x));
+    }
+    for x in parts.every("visible") {
+        let r = parts.robot("visible")?;
+        camera = need_camera(w, &r)?;
+        validators.push(Validator::Visible(x));
+    }
+    for (key, make) in [
+        (
+            "not-occluding",
+            Validator::NotOccluding as fn(String) -> Validator,
+        ),
+        ("not-blocking", Validator::NotBlocking),
+    ] {
+        for x in parts.every(key) {
+            if placed.is_none() {
+                return Err(DesignatorError::Malformed(format!(
+                    "({key} {x}) is about the object placed: add (for name)"
+                )));
+            }
+            let r = parts.robot(key)?;
+            if key == "not-occluding" {
+                camera = need_camera(w, &r)?;
+            }
+            validators.push(make(x));
+        }
+    }
+    if let Some(o) = &placed {
+        validators.push(Validator::Stable(o.clone()));
+    }
+    Ok(LocationPlan {
+        constraints,
+        placed,
+        robot: parts.robot.clone(),
+        camera,
+        validators,
+    })
+}
+
+/// The support of `(on s)`, `(on plane) (name s)` or `(name s)`.
+fn support(d: &Designator, w: &World, parts: &Parts) -> Result<String, DesignatorError> {
+    let plane_name = d.get("name").and_then(|v| v.symbol()).map(str::to_string);
+    if let Some(n) = &plane_name {
+        w.resolve(n)?;
+    }
+    match (d.get("on").and_then(|v| v.symbol()), parts.get("on"), plane_name) {
+        (Some("plane"), _, Some(n)) => Ok(n),
+        (Some("plane"), _, None) => Err(DesignatorError::Malformed(
+            "(on plane) needs the plane's name: add (name counter)".to_string(),
+        )),
+        (_, Some(s), None) => Ok(s),
+        (_, Some(s), Some(n)) if s == n => Ok(s),
+        (_, Some(s), Some(n)) => Err(DesignatorError::Malformed(format!(
+            "(on {s}) and (name {n}) name two supports; give one"
+        ))),
+        (_, None, Some(n)) => Ok(n),
+        (_, None, None) => Err(DesignatorError::Malformed(
+            "a location to place something needs a support, (on counter) or (on plane) (name counter), or a purpose, (to reach) or (to see)"
+                .to_string(),
+        )),
+    }
 }
 
 /// How far from an object's outline the robot's base may stand to grasp it: the farthest
@@ -291,7 +338,7 @@ fn standing_reach(w: &World, robot: &str) -> Result<f64, DesignatorError> {
         if let Some((k, reach)) = chain.shoulder_reach(model) {
             let j = &model.joints()[k];
             let [x, y, _] = a.link_poses()[j.parent].compose(&j.origin).xyz();
-            best = best.max(x.hypot(y) + 0.9 * reach);
+            best = best.max(x.hypot(y) + STANDING_REACH * reach);
         }
     }
     if best <= 0.0 {

@@ -15,6 +15,7 @@
 //! | `spatula/help` | `help.rs` | `help`, `apropos`: the text of [`vocabulary`] |
 //! | `spatula/mk` | `lib/mk.scm` | miniKanren |
 //! | `spatula/relations` | `lib/relations.scm` | goals over worlds (`stableo`, `pose-ono`, ...) |
+//! | `spatula/failures` | `lib/failures.scm` | CRAM's failures: `make-failure`, `fail-with`, their handlers |
 //! | `spatula/designators` | `lib/designators.scm` | `a`/`an`, `reference`, `next-solution`, resolution as queries |
 //! | `spatula/plans` | `lib/plans.scm` | the plan language, failures, projection (`perform`) |
 //! | `spatula/explain` | `lib/explain.scm` | `(explain expr)`: why a predicate or designator answered so |
@@ -91,6 +92,11 @@ pub const SCHEME_LIBRARIES: &[(&str, &str, &str)] = &[
         include_str!("../../lib/relations.scm"),
     ),
     (
+        "spatula/failures",
+        "lib/failures.scm",
+        include_str!("../../lib/failures.scm"),
+    ),
+    (
         "spatula/designators",
         "lib/designators.scm",
         include_str!("../../lib/designators.scm"),
@@ -150,6 +156,7 @@ const PRELUDE: &str = "
 (require-builtin spatula/costmap)
 (require-builtin spatula/designator-core)
 (require-builtin spatula/help)
+(require \"spatula/failures\")
 (require \"spatula/designators\")
 (require \"spatula/plans\")
 (require \"spatula/mk\")

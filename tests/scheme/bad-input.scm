@@ -99,7 +99,6 @@
 (test-error "failure-step of a number" (failure-step 42) "failure-step: expected a failure")
 (test-error "failure->string of a number" (failure->string 42) "failure->string: expected a failure (from make-failure")
 (test-error "signal of a number" (signal 42) "signal: expected a failure")
-(test-error "signal-failure of a bad kind" (signal-failure 42 #f "m") "make-failure: the kind must be a symbol")
 (test-error "fail-with of a bad kind" (fail-with 42 #f "m") "make-failure: the kind must be a symbol")
 (test-error "retry outside a handler" (retry) "retry: only inside a with-failure-handling handler")
 (test-error "return outside a handler" (return 1) "return: only inside a with-failure-handling handler")

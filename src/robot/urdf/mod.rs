@@ -155,82 +155,14 @@ pub fn parse_urdf(
     let mut warnings = xml::Warnings::default();
     let robot = xml::read(text, &mut warnings).map_err(format)?;
     let (index, joint_names) = check_tree(&robot).map_err(structure)?;
-
-    let mut joints = Vec::with_capacity(robot.joints.len());
-    for j in &robot.joints {
-        let mimic = match &j.mimic {
-            Some((master, multiplier, offset)) => Some(Mimic {
-                joint: *joint_names.get(master.as_str()).ok_or_else(|| {
-                    format(format!(
-                        "line {}: joint `{}` mimics `{master}`, which does not exist",
-                        j.line, j.name
-                    ))
-                })?,
-                multiplier: *multiplier,
-                offset: *offset,
-            }),
-            None => None,
-        };
-        joints.push(Joint {
-            name: j.name.clone(),
-            kind: j.kind,
-            parent: index[j.parent.as_str()],
-            child: index[j.child.as_str()],
-            origin: j.origin,
-            axis: j.axis,
-            limits: j.limits,
-            mimic,
-        });
-    }
-
-    // Which links can move: a movable joint on their path to the root. A model with no
-    // movable joint and some mass is one rigid object physics moves: all of it can.
-    let mut parent_joint: HashMap<usize, usize> = HashMap::new();
-    for (k, j) in joints.iter().enumerate() {
-        parent_joint.insert(j.child, k);
-    }
-    let moves = |mut link: usize| {
-        while let Some(&k) = parent_joint.get(&link) {
-            if joints[k].kind.is_movable() {
-                return true;
-            }
-            link = joints[k].parent;
-        }
-        false
-    };
-    let rigid = !joints.iter().any(|j| j.kind.is_movable());
-    let weighs = robot
-        .links
-        .iter()
-        .any(|l| l.inertial.as_ref().is_some_and(|i| i.mass > 0.0));
-    let root = (0..robot.links.len())
-        .find(|i| !parent_joint.contains_key(i))
-        .unwrap_or(0);
-    if rigid {
-        if let Some(i) = robot.links[root]
-            .inertial
-            .as_ref()
-            .filter(|i| i.mass == 0.0)
-        {
-            warnings.push(format!(
-                "line {}: the root link `{}` has mass 0: a static body (PyBullet's convention)",
-                i.line, robot.links[root].name
-            ));
-        }
-    }
-    let dynamic_object = rigid
-        && weighs
-        && robot.links[root]
-            .inertial
-            .as_ref()
-            .is_none_or(|i| i.mass > 0.0);
-
+    let joints = joints_of(&robot, &index, &joint_names).map_err(format)?;
+    let bodies = Bodies::of(&robot, &joints, &mut warnings);
     let base_dir = file.and_then(|f| f.parent()).map(Path::to_path_buf);
     let modes: Vec<MeshMode> = (0..robot.links.len())
         .map(|i| match options.collision {
             CollisionMode::Convex => MeshMode::Convex,
             CollisionMode::Triangles => MeshMode::Triangles,
-            CollisionMode::Auto if dynamic_object || moves(i) => MeshMode::Convex,
+            CollisionMode::Auto if bodies.dynamic_object || bodies.moves[i] => MeshMode::Convex,
             CollisionMode::Auto => MeshMode::Triangles,
         })
         .collect();
@@ -256,38 +188,7 @@ pub fn parse_urdf(
                 Err(e) => return Err(e),
             }
         }
-        let inertial = match &l.inertial {
-            Some(x) if x.mass > 0.0 => {
-                let mut inertia = x.inertia;
-                if !inertia::is_physical(&inertia) {
-                    let shapes: Vec<&Shape> = if collision.is_empty() {
-                        visual.iter().map(|v| &v.shape).collect()
-                    } else {
-                        collision.iter().collect()
-                    };
-                    inertia = inertia::from_shapes(&shapes, x.mass, &x.origin);
-                    warnings.group(
-                        "inertias that are not positive, computed from the link's geometry and mass",
-                        format!("`{}` (line {})", l.name, x.line),
-                    );
-                }
-                Some(Inertial {
-                    mass: x.mass,
-                    origin: x.origin,
-                    inertia,
-                })
-            }
-            Some(x) => {
-                if i != root {
-                    warnings.group(
-                        "links with mass 0, massless frames (as in KDL)",
-                        format!("`{}` (line {})", l.name, x.line),
-                    );
-                }
-                None
-            }
-            None => None,
-        };
+        let inertial = inertial_of(l, i == bodies.root, &collision, &visual, &mut warnings);
         links.push(Link {
             name: l.name.clone(),
             parent_joint: None,
@@ -305,8 +206,130 @@ pub fn parse_urdf(
         source_name,
     )?;
     model.set_warnings(warnings.finish());
-    model.set_moves_as_object(dynamic_object);
+    model.set_moves_as_object(bodies.dynamic_object);
     Ok(model)
+}
+
+/// The joints, their links and mimicked joints by index.
+fn joints_of(
+    robot: &xml::Robot,
+    index: &HashMap<&str, usize>,
+    joint_names: &HashMap<&str, usize>,
+) -> Result<Vec<Joint>, String> {
+    let mut joints = Vec::with_capacity(robot.joints.len());
+    for j in &robot.joints {
+        let mimic = match &j.mimic {
+            Some((master, multiplier, offset)) => Some(Mimic {
+                joint: *joint_names.get(master.as_str()).ok_or_else(|| {
+                    format!(
+                        "line {}: joint `{}` mimics `{master}`, which does not exist",
+                        j.line, j.name
+                    )
+                })?,
+                multiplier: *multiplier,
+                offset: *offset,
+            }),
+            None => None,
+        };
+        joints.push(Joint {
+            name: j.name.clone(),
+            kind: j.kind,
+            parent: index[j.parent.as_str()],
+            child: index[j.child.as_str()],
+            origin: j.origin,
+            axis: j.axis,
+            limits: j.limits,
+            mimic,
+        });
+    }
+    Ok(joints)
+}
+
+/// What moves: the links below a movable joint, and whether the whole file is one object
+/// physics moves (no movable joint, some mass, a root not of mass 0).
+struct Bodies {
+    moves: Vec<bool>,
+    root: usize,
+    dynamic_object: bool,
+}
+
+impl Bodies {
+    fn of(robot: &xml::Robot, joints: &[Joint], warnings: &mut xml::Warnings) -> Bodies {
+        let mut parent_joint: HashMap<usize, usize> = HashMap::new();
+        for (k, j) in joints.iter().enumerate() {
+            parent_joint.insert(j.child, k);
+        }
+        let moves = |mut link: usize| {
+            while let Some(&k) = parent_joint.get(&link) {
+                if joints[k].kind.is_movable() {
+                    return true;
+                }
+                link = joints[k].parent;
+            }
+            false
+        };
+        let rigid = !joints.iter().any(|j| j.kind.is_movable());
+        let weighs = robot
+            .links
+            .iter()
+            .any(|l| l.inertial.as_ref().is_some_and(|i| i.mass > 0.0));
+        let root = (0..robot.links.len())
+            .find(|i| !parent_joint.contains_key(i))
+            .unwrap_or(0);
+        let root_inertial = robot.links[root].inertial.as_ref();
+        if rigid {
+            if let Some(i) = root_inertial.filter(|i| i.mass == 0.0) {
+                warnings.push(format!(
+                    "line {}: the root link `{}` has mass 0: a static body (PyBullet's convention)",
+                    i.line, robot.links[root].name
+                ));
+            }
+        }
+        Bodies {
+            moves: (0..robot.links.len()).map(moves).collect(),
+            root,
+            dynamic_object: rigid && weighs && root_inertial.is_none_or(|i| i.mass > 0.0),
+        }
+    }
+}
+
+/// A link's mass properties: `None` for a massless frame (mass 0, noted unless it is the
+/// root); inertias that are not positive computed from its geometry, with a warning.
+fn inertial_of(
+    l: &xml::Link,
+    is_root: bool,
+    collision: &[Shape],
+    visual: &[Visual],
+    warnings: &mut xml::Warnings,
+) -> Option<Inertial> {
+    let x = l.inertial.as_ref()?;
+    if x.mass <= 0.0 {
+        if !is_root {
+            warnings.group(
+                "links with mass 0, massless frames (as in KDL)",
+                format!("`{}` (line {})", l.name, x.line),
+            );
+        }
+        return None;
+    }
+    let mut inertia = x.inertia;
+    if !inertia::is_physical(&inertia) {
+        let shapes: Vec<&Shape> = if collision.is_empty() {
+            visual.iter().map(|v| &v.shape).collect()
+        } else {
+            collision.iter().collect()
+        };
+        inertia = inertia::from_shapes(&shapes, x.mass, &x.origin);
+        warnings.group(
+            "inertias that are not positive, computed from the link's geometry and mass",
+            format!("`{}` (line {})", l.name, x.line),
+        );
+    }
+    Some(Inertial {
+        mass: x.mass,
+        origin: x.origin,
+        inertia,
+    })
 }
 
 /// Name → index of links and joints, once the joints are checked to form a tree: every
