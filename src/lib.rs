@@ -22,9 +22,9 @@
 //! - [`designators`]: location, object and action designators; locations compile into
 //!   costmaps and validators (one definition each), resolved in `lib/designators.scm`;
 //!   failures in `lib/failures.scm`, plans in `lib/plans.scm`.
-//! - [`mod@bench`]: what `spatula bench` measures, and numpy's generator for its candidates.
-//! - [`bench_scene`]: the benchmark scene of `../shared/bench/SCENE.md` (real data, read in
-//!   place).
+//! - `bench`: what `spatula bench` measures, and numpy's generator for its candidates;
+//!   `bench_scene`: the benchmark scene of `../shared/bench/SCENE.md` (real data, read in
+//!   place). Both behind the default cargo feature `bench`: outside the library proper.
 //! - [`lisp_bindings`]: the only code that touches Steel: Scheme functions over the above,
 //!   plus the embedded Scheme libraries (`lib/mk.scm`, `lib/relations.scm`, ...).
 //! - [`Session`]: evaluate Scheme source with spatula's vocabulary (what the CLI and
@@ -35,7 +35,9 @@
 //! kilograms; frames are right-handed with z up; a pose in Scheme is `((x y z) (qx qy qz qw))`.
 #![warn(missing_docs)]
 
+#[cfg(feature = "bench")]
 pub mod bench;
+#[cfg(feature = "bench")]
 pub mod bench_scene;
 pub mod costmap;
 pub mod designators;

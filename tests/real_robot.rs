@@ -4,6 +4,7 @@
 //!
 //! Outside CI a missing data folder skips these tests with a message; under `CI=true` it is
 //! a failure.
+#![cfg(feature = "bench")]
 
 mod common;
 

@@ -41,7 +41,7 @@ fn robot_camera(a: &[SteelVal]) -> SResult<SteelVal> {
     const F: &str = "robot-camera";
     let w = world(F, &a[0])?;
     let r = name(F, "the robot", &a[1])?;
-    let defaults = current_state().lock().camera;
+    let defaults = current_state().lock().checks.camera;
     let mut c = predicates::robot_camera(&w, &r, defaults).map_err(fail(F))?;
     for (k, v) in options(F, &a[2..], CAMERA_KEYS)? {
         set_intrinsic(F, &mut c.intrinsics, &k, &v)?;

@@ -14,7 +14,6 @@ use super::convert::{
 use super::costmap::costmap_value;
 use crate::costmap::{Costmap, CostmapError, CostmapOptions};
 use crate::designators::resolve::Search;
-use crate::designators::Checks;
 use crate::designators::{self, Designator, Kind, Validator, Value};
 use crate::world::World;
 
@@ -409,14 +408,7 @@ pub fn module() -> BuiltInModule {
             let (checks, stop) = {
                 let s = super::state::current_state();
                 let s = s.lock();
-                let checks = Checks {
-                    physics: s.physics,
-                    reach: s.reach,
-                    blocking_solutions: s.blocking_solutions,
-                    camera: s.camera,
-                    visibility: s.visibility,
-                };
-                (checks, s.stop_check())
+                (s.checks.clone(), s.stop_check())
             };
             let mut state = d.chain().lock();
             let plan = state

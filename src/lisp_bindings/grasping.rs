@@ -21,7 +21,7 @@ fn grasp_of(a: &[SteelVal]) -> SResult<SteelVal> {
     let (w, r, art) = robot_arg(F, a)?;
     let o = name(F, "the object", &a[2])?;
     let arm = a.get(3).map(|v| name(F, "the arm", v)).transpose()?;
-    let params = current_state().lock().reach;
+    let params = current_state().lock().checks.reach;
     let attempts =
         predicates::reach_attempts(&w, &r, &o, arm.as_deref(), &params, true).map_err(fail(F))?;
     let Some(hit) = attempts.iter().find(|x| x.result.success) else {

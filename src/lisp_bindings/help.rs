@@ -288,7 +288,7 @@ pub fn module() -> BuiltInModule {
                 need(2)?;
                 let w = world(F, &args[0])?;
                 let o = name(F, "the object", &args[1])?;
-                let params = current_state().lock().physics;
+                let params = current_state().lock().checks.physics;
                 explain_stable(&w, &o, &params)
             }
             "visible?" => {
@@ -296,7 +296,7 @@ pub fn module() -> BuiltInModule {
                 let w = world(F, &args[0])?;
                 let c = super::render::camera_arg(F, &args[1])?;
                 let o = name(F, "the object", &args[2])?;
-                let params = current_state().lock().visibility;
+                let params = current_state().lock().checks.visibility;
                 explain_visible(&w, &c, &o, &params)
             }
             "reachable?" => {
@@ -307,7 +307,7 @@ pub fn module() -> BuiltInModule {
                 let r = name(F, "the robot", &args[1])?;
                 let o = name(F, "the object", &args[2])?;
                 let arm = args.get(3).map(|v| name(F, "the arm", v)).transpose()?;
-                let params = current_state().lock().reach;
+                let params = current_state().lock().checks.reach;
                 explain_reachable(&w, &r, &o, arm.as_deref(), &params)
             }
             _ => return Ok(SteelVal::BoolV(false)),

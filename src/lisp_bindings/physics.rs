@@ -92,7 +92,7 @@ pub fn module() -> BuiltInModule {
         const F: &str = "contact?";
         let w = world(F, &a[0])?;
         let (x, y) = (name(F, "object a", &a[1])?, name(F, "object b", &a[2])?);
-        let params = current_state().lock().physics.contact;
+        let params = current_state().lock().checks.physics.contact;
         Ok(SteelVal::BoolV(
             predicates::contact(&w, &x, &y, &params).map_err(fail(F))?,
         ))
@@ -104,7 +104,7 @@ pub fn module() -> BuiltInModule {
             name(F, "the object", &a[1])?,
             name(F, "the support", &a[2])?,
         );
-        let params = current_state().lock().physics.contact;
+        let params = current_state().lock().checks.physics.contact;
         Ok(SteelVal::BoolV(
             predicates::stands_on(&w, &o, &s, &params).map_err(fail(F))?,
         ))
@@ -113,7 +113,7 @@ pub fn module() -> BuiltInModule {
         const F: &str = "contact-point";
         let w = world(F, &a[0])?;
         let (x, y) = (name(F, "object a", &a[1])?, name(F, "object b", &a[2])?);
-        let params = current_state().lock().physics.contact;
+        let params = current_state().lock().checks.physics.contact;
         Ok(
             match predicates::contact_point(&w, &x, &y, &params).map_err(fail(F))? {
                 None => SteelVal::BoolV(false),
@@ -129,14 +129,14 @@ pub fn module() -> BuiltInModule {
         const F: &str = "contacts";
         let w = world(F, &a[0])?;
         let o = name(F, "the object", &a[1])?;
-        let params = current_state().lock().physics.contact;
+        let params = current_state().lock().checks.physics.contact;
         Ok(symbols(
             &predicates::contacts(&w, &o, &params).map_err(fail(F))?,
         ))
     });
     scheme_fn!(m, "contact-pairs", "world", |a| {
         let w = world("contact-pairs", &a[0])?;
-        let params = current_state().lock().physics.contact;
+        let params = current_state().lock().checks.physics.contact;
         Ok(make_list(
             predicates::contact_pairs(&w, &params)
                 .into_iter()
@@ -148,7 +148,7 @@ pub fn module() -> BuiltInModule {
         const F: &str = "stable?";
         let w = world(F, &a[0])?;
         let o = name(F, "the object", &a[1])?;
-        let params = current_state().lock().physics;
+        let params = current_state().lock().checks.physics;
         Ok(SteelVal::BoolV(
             predicates::stable(&w, &o, &params).map_err(fail(F))?,
         ))
@@ -156,7 +156,7 @@ pub fn module() -> BuiltInModule {
     scheme_fn!(m, "stable-objects", "world", |a| {
         const F: &str = "stable-objects";
         let w = world(F, &a[0])?;
-        let params = current_state().lock().physics;
+        let params = current_state().lock().checks.physics;
         Ok(symbols(
             &predicates::stable_objects(&w, &params).map_err(fail(F))?,
         ))
@@ -164,7 +164,7 @@ pub fn module() -> BuiltInModule {
     scheme_fn!(m, "world-stable?", "world", |a| {
         const F: &str = "world-stable?";
         let w = world(F, &a[0])?;
-        let params = current_state().lock().physics;
+        let params = current_state().lock().checks.physics;
         Ok(SteelVal::BoolV(
             predicates::world_stable(&w, &params).map_err(fail(F))?,
         ))
@@ -173,7 +173,7 @@ pub fn module() -> BuiltInModule {
         const F: &str = "stability-report";
         let w = world(F, &a[0])?;
         let o = name(F, "the object", &a[1])?;
-        let params = current_state().lock().physics;
+        let params = current_state().lock().checks.physics;
         let r = predicates::stability_report(&w, &o, &params).map_err(fail(F))?;
         let names = w.names();
         let rows = r
@@ -199,7 +199,7 @@ pub fn module() -> BuiltInModule {
         ]))
     });
     scheme_fn!(m, "physics-parameters", "", |_a| {
-        let p = current_state().lock().physics;
+        let p = current_state().lock().checks.physics;
         let mut rows: Vec<SteelVal> = PARAMETERS
             .iter()
             .map(|(k, _)| {
@@ -230,7 +230,7 @@ pub fn module() -> BuiltInModule {
                     )))
                 }
             };
-            current_state().lock().physics.judge = j;
+            current_state().lock().checks.physics.judge = j;
             return Ok(SteelVal::Void);
         }
         if !PARAMETERS.iter().any(|(k, _)| *k == key) {
@@ -250,11 +250,11 @@ pub fn module() -> BuiltInModule {
         }
         let shared = current_state();
         let mut s = shared.lock();
-        let mut p = s.physics;
+        let mut p = s.checks.physics;
         set(&mut p, &key, v);
         p.validate()
             .map_err(|e| error(format!("{F}: {e}; got {}", show(&a[1]))))?;
-        s.physics = p;
+        s.checks.physics = p;
         Ok(SteelVal::Void)
     });
     m

@@ -60,7 +60,7 @@ impl Custom for DepthValue {
 pub(super) const CAMERA_KEYS: &[&str] = &["hfov", "width", "height", "near", "far"];
 
 fn intrinsics_with(fname: &str, rest: &[SteelVal]) -> SResult<Intrinsics> {
-    let mut i = current_state().lock().camera;
+    let mut i = current_state().lock().checks.camera;
     for (k, v) in options(fname, rest, CAMERA_KEYS)? {
         set_intrinsic(fname, &mut i, &k, &v)?;
     }
@@ -100,7 +100,7 @@ pub(super) fn camera_arg(fname: &str, v: &SteelVal) -> SResult<Camera> {
         "the camera pose (optical frame: z forward, x right, y down)",
         v,
     )?;
-    let i = current_state().lock().camera;
+    let i = current_state().lock().checks.camera;
     Camera::new(p, i).map_err(fail(fname))
 }
 
@@ -109,7 +109,7 @@ pub(super) fn camera_value(c: Camera) -> SResult<SteelVal> {
 }
 
 fn params() -> VisibilityParams {
-    current_state().lock().visibility
+    current_state().lock().checks.visibility
 }
 
 fn path_arg(fname: &str, v: &SteelVal) -> SResult<PathBuf> {
@@ -176,7 +176,7 @@ pub fn module() -> BuiltInModule {
         Ok(intrinsics_value(&i))
     });
     scheme_fn!(m, "camera-defaults", "", |_a| {
-        Ok(intrinsics_value(&current_state().lock().camera))
+        Ok(intrinsics_value(&current_state().lock().checks.camera))
     });
     scheme_fn!(m, "set-camera-default!", "key value", |a| {
         const F: &str = "set-camera-default!";
@@ -188,10 +188,10 @@ pub fn module() -> BuiltInModule {
         }
         let shared = current_state();
         let mut s = shared.lock();
-        let mut i = s.camera;
+        let mut i = s.checks.camera;
         set_intrinsic(F, &mut i, &key, &a[1])?;
         i.validate().map_err(fail(F))?;
-        s.camera = i;
+        s.checks.camera = i;
         Ok(SteelVal::Void)
     });
     scheme_fn!(m, "visibility-threshold", "", |_a| {
@@ -205,12 +205,16 @@ pub fn module() -> BuiltInModule {
                 "{F}: the threshold is a ratio of pixels, 0 to 1; got {t}"
             )));
         }
-        current_state().lock().visibility.threshold = t;
+        current_state().lock().checks.visibility.threshold = t;
         Ok(SteelVal::Void)
     });
     scheme_fn!(m, "set-perspective-correction!", "on?", |a| {
         let on = super::convert::boolean("set-perspective-correction!", "the flag", &a[0])?;
-        current_state().lock().visibility.perspective_correction = on;
+        current_state()
+            .lock()
+            .checks
+            .visibility
+            .perspective_correction = on;
         Ok(SteelVal::Void)
     });
     scheme_fn!(m, "render-backend", "", |_a| Ok(symbol(
@@ -221,7 +225,7 @@ pub fn module() -> BuiltInModule {
         let n = name(F, "the backend", &a[0])?;
         let b = Backend::parse(&n)
             .ok_or_else(|| error(format!("{F}: unknown backend '{n}; known: 'auto 'cpu 'gpu")))?;
-        current_state().lock().visibility.backend = b;
+        current_state().lock().checks.visibility.backend = b;
         Ok(SteelVal::Void)
     });
     scheme_fn!(m, "gpu-status", "", |_a| {

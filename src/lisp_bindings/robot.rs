@@ -80,7 +80,7 @@ fn pair(k: &str, v: f64) -> SteelVal {
 }
 
 fn reach_params(fname: &str, rest: &[SteelVal]) -> SResult<ReachParams> {
-    let mut p = current_state().lock().reach;
+    let mut p = current_state().lock().checks.reach;
     for (k, v) in options(fname, rest, &["torso", "seed", "restarts"])? {
         match k.as_str() {
             "torso" => p.include_torso = boolean(fname, "'torso", &v)?,
@@ -398,7 +398,7 @@ pub fn module() -> BuiltInModule {
         let (w, r, _) = robot_arg(F, a)?;
         let o = name(F, "the object", &a[2])?;
         let arm = a.get(3).map(|v| name(F, "the arm", v)).transpose()?;
-        let params = current_state().lock().reach;
+        let params = current_state().lock().checks.reach;
         Ok(SteelVal::BoolV(
             predicates::reachable(&w, &r, &o, arm.as_deref(), &params).map_err(fail(F))?,
         ))
@@ -407,7 +407,7 @@ pub fn module() -> BuiltInModule {
         const F: &str = "reachable-arms";
         let (w, r, _) = robot_arg(F, a)?;
         let o = name(F, "the object", &a[2])?;
-        let params = current_state().lock().reach;
+        let params = current_state().lock().checks.reach;
         Ok(symbols(
             &predicates::reachable_arms(&w, &r, &o, &params).map_err(fail(F))?,
         ))
@@ -417,7 +417,7 @@ pub fn module() -> BuiltInModule {
         let (w, r, _) = robot_arg(F, a)?;
         let target = pose(F, "the pose (of the tool frame)", &a[2])?;
         let arm = name(F, "the arm", &a[3])?;
-        let params = current_state().lock().reach;
+        let params = current_state().lock().checks.reach;
         Ok(SteelVal::BoolV(
             predicates::reach_pose(&w, &r, &arm, &target, &params)
                 .map_err(fail(F))?
@@ -429,7 +429,7 @@ pub fn module() -> BuiltInModule {
         const F: &str = "reach-report";
         let (w, r, _) = robot_arg(F, a)?;
         let o = name(F, "the object", &a[2])?;
-        let params = current_state().lock().reach;
+        let params = current_state().lock().checks.reach;
         let attempts =
             predicates::reach_attempts(&w, &r, &o, None, &params, false).map_err(fail(F))?;
         Ok(make_list(
@@ -461,9 +461,9 @@ pub fn module() -> BuiltInModule {
             let s = current_state();
             let s = s.lock();
             BlockingParams {
-                reach: s.reach,
-                solutions: s.blocking_solutions,
-                contact: s.physics.contact,
+                reach: s.checks.reach,
+                solutions: s.checks.blocking_solutions,
+                contact: s.checks.physics.contact,
             }
         };
         Ok(symbols(
@@ -493,7 +493,7 @@ pub fn module() -> BuiltInModule {
     scheme_fn!(m, "reach-parameters", "", |_a| {
         let s = current_state();
         let s = s.lock();
-        let p = s.reach;
+        let p = s.checks.reach;
         Ok(make_list(
             [
                 ("max-iterations", p.ik.max_iterations as f64),
@@ -506,7 +506,7 @@ pub fn module() -> BuiltInModule {
                 ("side-offset", p.grasp.side_offset),
                 ("top-offset", p.grasp.top_offset),
                 ("pre-grasp-distance", p.grasp.pre_grasp_distance),
-                ("blocking-solutions", s.blocking_solutions as f64),
+                ("blocking-solutions", s.checks.blocking_solutions as f64),
             ]
             .iter()
             .map(|(k, v)| make_list(vec![symbol(k), SteelVal::NumV(*v)]))
@@ -547,8 +547,8 @@ pub fn module() -> BuiltInModule {
         }
         let shared = current_state();
         let mut s = shared.lock();
-        let mut p = s.reach;
-        let mut solutions = s.blocking_solutions;
+        let mut p = s.checks.reach;
+        let mut solutions = s.checks.blocking_solutions;
         let positive = |v: f64, what: &str| -> SResult<f64> {
             if v > 0.0 {
                 Ok(v)
@@ -594,8 +594,8 @@ pub fn module() -> BuiltInModule {
             }
         }
         p.grasp.validate().map_err(|e| error(format!("{F}: {e}")))?;
-        s.reach = p;
-        s.blocking_solutions = solutions;
+        s.checks.reach = p;
+        s.checks.blocking_solutions = solutions;
         Ok(SteelVal::Void)
     });
     m

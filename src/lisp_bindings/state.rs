@@ -6,7 +6,6 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex, MutexGuard, Weak};
 use std::time::Instant;
 
-use crate::physics::StabilityParams;
 use crate::world::{kitchen_world, World};
 
 /// The mutable part of a session. Worlds inside it are immutable values; "changing the
@@ -15,16 +14,10 @@ use crate::world::{kitchen_world, World};
 pub struct SessionState {
     /// The belief state of `(current-world)`; starts as `(kitchen-world)`.
     pub current_world: World,
-    /// Stability and contact parameters used by `stable?`, `contact?` and the relations.
-    pub physics: StabilityParams,
-    /// Reaching parameters (IK, grasps, torso) used by `reachable?`, `blocking`, `ik`.
-    pub reach: crate::predicates::ReachParams,
-    /// IK solutions per arm and grasp that `blocking` checks.
-    pub blocking_solutions: usize,
-    /// Default camera intrinsics for `make-camera`, `camera-at-link` and pose cameras.
-    pub camera: crate::render::Intrinsics,
-    /// Visibility threshold and render backend.
-    pub visibility: crate::predicates::VisibilityParams,
+    /// The parameters every check uses: stability and contact (`stable?`, `contact?`),
+    /// reaching (`reachable?`, `blocking`, `ik`), `blocking`'s IK solutions, the camera's
+    /// default intrinsics, visibility; location designators check with the same.
+    pub checks: crate::designators::Checks,
     /// Directories searched for `package://` meshes before the environment variables.
     pub package_path: Vec<std::path::PathBuf>,
     /// The session seed (`--seed N`).
@@ -119,12 +112,8 @@ impl SessionState {
     pub fn new(seed: u64) -> Self {
         SessionState {
             current_world: kitchen_world(),
-            physics: StabilityParams::default(),
-            reach: crate::predicates::ReachParams::default(),
-            blocking_solutions: crate::predicates::BlockingParams::default().solutions,
+            checks: crate::designators::Checks::default(),
             package_path: Vec::new(),
-            camera: crate::render::Intrinsics::default(),
-            visibility: crate::predicates::VisibilityParams::default(),
             seed,
             seeds_drawn: 0,
             stop: Arc::new(AtomicBool::new(false)),
