@@ -142,12 +142,22 @@ pub fn costmap_png(
         let [x, y, _] = pose.xyz();
         dot(x, y);
     }
-    let swatch = heat(1.0).map(|v| v.round() as u8);
-    let legend: Vec<(String, [u8; 3])> = map
-        .constraints()
-        .iter()
-        .map(|c| (c.describe(), swatch))
-        .collect();
+    // What the colours mean, which way is which, how large a metre is, and what was
+    // multiplied (text only: a constraint has no colour of its own).
+    let swatch = |t: f64| heat(t).map(|v| v.round() as u8);
+    let text = [255, 255, 255];
+    let mut legend: Vec<(String, [u8; 3])> = vec![
+        ("least likely".to_string(), swatch(0.0)),
+        ("most likely".to_string(), swatch(1.0)),
+    ];
+    if options.samples > 0 {
+        legend.push((
+            format!("{} samples (white dots)", options.samples),
+            [40, 40, 40],
+        ));
+    }
+    legend.push((format!("x right, y up; 1 m = {:.0} px", 1.0 / px), text));
+    legend.extend(map.constraints().iter().map(|c| (c.describe(), text)));
     let strip = legend_strip(&legend, w as u32);
     let strip_h = strip.len() / (w * 3);
     rgb.extend(strip);

@@ -158,9 +158,12 @@ impl ObjectParts {
                 Some(l) => Entity::Link(0, l),
                 None => Entity::Object(0),
             };
-            let color = match vp.rgba {
-                Some(c) => [c[0] as f32, c[1] as f32, c[2] as f32],
-                None => palette_color(o.type_name()),
+            // Without a colour of its own, a link takes one by its name (a kitchen read from
+            // a URDF shows its parts apart), an object by its type.
+            let color = match (vp.rgba, vp.link, o.model()) {
+                (Some(c), _, _) => [c[0] as f32, c[1] as f32, c[2] as f32],
+                (None, Some(l), Some(m)) => palette_color(&m.links()[l].name),
+                (None, _, _) => palette_color(o.type_name()),
             };
             let boxes = shapes
                 .iter()

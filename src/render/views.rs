@@ -26,8 +26,9 @@ pub fn framed_bounds(w: &World) -> Option<([f64; 3], [f64; 3])> {
     lo[0].is_finite().then_some((lo, hi))
 }
 
-/// A camera straight above the framed objects, looking down (image up is world +x), far
-/// enough that all of them fit the picture with a 10 % margin.
+/// A camera straight above the framed objects, looking down, world +x to the right and +y up
+/// in the image (as costmap pictures are drawn), far enough that all of them fit the picture
+/// with a 10 % margin.
 pub fn overhead_camera(w: &World, intrinsics: Intrinsics) -> Result<Camera, RenderError> {
     let (lo, hi) = framed_bounds(w).unwrap_or(([-1.0, -1.0, 0.0], [1.0, 1.0, 1.0]));
     let center = [
@@ -35,9 +36,9 @@ pub fn overhead_camera(w: &World, intrinsics: Intrinsics) -> Result<Camera, Rend
         (lo[1] + hi[1]) / 2.0,
         (lo[2] + hi[2]) / 2.0,
     ];
-    // Image up is world +x: the image's height spans x, its width spans y.
-    let half_w = (hi[1] - lo[1]).max(0.1) / 2.0 * 1.1;
-    let half_h = (hi[0] - lo[0]).max(0.1) / 2.0 * 1.1;
+    // The image's width spans x, its height y.
+    let half_w = (hi[0] - lo[0]).max(0.1) / 2.0 * 1.1;
+    let half_h = (hi[1] - lo[1]).max(0.1) / 2.0 * 1.1;
     let dist =
         (half_w / (intrinsics.hfov / 2.0).tan()).max(half_h / (intrinsics.vfov() / 2.0).tan());
     let height = hi[2] + dist;
@@ -45,6 +46,9 @@ pub fn overhead_camera(w: &World, intrinsics: Intrinsics) -> Result<Camera, Rend
         far: intrinsics.far.max(height - lo[2].min(0.0) + 1.0),
         ..intrinsics
     };
-    let eye = Camera::new(Pose::from_xyz(center[0], center[1], height), intrinsics)?;
-    Ok(eye.looking_at([center[0], center[1], lo[2].min(0.0)]))
+    // The optical frame: x (image right) along world +x, y (image down) along world -y, z
+    // (forward) down: half a turn about x.
+    let pose = Pose::try_new([center[0], center[1], height], [1.0, 0.0, 0.0, 0.0])
+        .expect("a unit quaternion");
+    Camera::new(pose, intrinsics)
 }
