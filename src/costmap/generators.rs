@@ -380,7 +380,7 @@ fn reach_ring(
 ) -> Result<Ring, CostmapError> {
     let (_, o, a) = predicates::robot(ctx.world, robot)?;
     let model = a.model();
-    let chain = a.arm(arm)?.chain(model);
+    let chain = a.arm(arm).map_err(|e| e.about(robot))?.chain(model);
     let Some((k, reach)) = chain.shoulder_reach(model) else {
         return Err(CostmapError::BadParameter(format!(
             "arm `{arm}` of `{robot}` has no free joint"

@@ -18,36 +18,18 @@ pub fn error(message: impl Into<String>) -> SteelErr {
     SteelErr::new(ErrorKind::Generic, message.into())
 }
 
-/// Maps any displayable error into a Scheme error prefixed with the function name. A
-/// robot model's errors ("robot `spatula-pr2` has no link ...") name the robot object the
-/// call is about instead (`pr2`), when the call said which one ([`calling_robot`]).
+/// Maps any displayable error into a Scheme error prefixed with the function name.
 pub fn fail<E: std::fmt::Display>(fname: &str) -> impl Fn(E) -> SteelErr + '_ {
-    move |e| {
-        let text = CALLING_ROBOT.with(|c| match &*c.borrow() {
-            Some((model, object)) => e
-                .to_string()
-                .replace(&format!("robot `{model}`"), &format!("robot `{object}`")),
-            None => e.to_string(),
-        });
-        error(format!("{fname}: {text}"))
-    }
+    move |e| error(format!("{fname}: {e}"))
 }
 
-thread_local! {
-    /// (model name, object name) of the robot the native call under way is about.
-    static CALLING_ROBOT: std::cell::RefCell<Option<(String, String)>> =
-        const { std::cell::RefCell::new(None) };
-}
-
-/// Says that the native call under way is about robot object `object` of model `model`
-/// (until the call returns: `scheme_fn!` forgets it).
-pub fn calling_robot(model: &str, object: &str) {
-    CALLING_ROBOT.with(|c| *c.borrow_mut() = Some((model.to_string(), object.to_string())));
-}
-
-/// Forgets [`calling_robot`]'s robot.
-pub fn forget_calling_robot() {
-    CALLING_ROBOT.with(|c| *c.borrow_mut() = None);
+/// [`fail`] for a robot model's own errors in a call about the world's robot `robot`: they
+/// name the robot object (`pr2`), not the model's URDF name (`spatula-pr2`).
+pub fn fail_robot<'a>(
+    fname: &'a str,
+    robot: &'a str,
+) -> impl Fn(crate::robot::RobotError) -> SteelErr + 'a {
+    move |e| error(format!("{fname}: {}", e.about(robot)))
 }
 
 /// Checks a call's argument count against `params`, a signature such as

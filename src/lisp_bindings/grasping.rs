@@ -4,7 +4,7 @@
 use steel::rvals::SteelVal;
 use steel::steel_vm::builtin::BuiltInModule;
 
-use super::convert::{error, fail, make_list, name, pose_value, symbol, SResult};
+use super::convert::{error, fail, fail_robot, make_list, name, pose_value, symbol, SResult};
 use super::robot::robot_arg;
 use super::state::current_state;
 use super::world::world_value;
@@ -27,7 +27,7 @@ fn grasp_of(a: &[SteelVal]) -> SResult<SteelVal> {
     let Some(hit) = attempts.iter().find(|x| x.result.success) else {
         return Ok(SteelVal::BoolV(false));
     };
-    let arm = art.arm(&hit.arm).map_err(fail(F))?;
+    let arm = art.arm(&hit.arm).map_err(fail_robot(F, &r))?;
     let kind = hit.grasp.expect("object grasps have a kind");
     let grasps = predicates::grasps_of(&w, &r, &o, arm, &params.grasp).map_err(fail(F))?;
     let (_, tcp, _) = grasps
@@ -55,7 +55,7 @@ fn set_gripper(a: &[SteelVal]) -> SResult<SteelVal> {
     let (w, r, art) = robot_arg(F, a)?;
     let arm = art
         .arm(&name(F, "the arm", &a[2])?)
-        .map_err(fail(F))?
+        .map_err(fail_robot(F, &r))?
         .clone();
     let open = match name(F, "'open or 'closed", &a[3])?.as_str() {
         "open" => true,
@@ -86,7 +86,9 @@ fn set_gripper(a: &[SteelVal]) -> SResult<SteelVal> {
 fn tool_pose(a: &[SteelVal]) -> SResult<SteelVal> {
     const F: &str = "tool-pose";
     let (w, r, art) = robot_arg(F, a)?;
-    let arm = art.arm(&name(F, "the arm", &a[2])?).map_err(fail(F))?;
+    let arm = art
+        .arm(&name(F, "the arm", &a[2])?)
+        .map_err(fail_robot(F, &r))?;
     let o = w.object(&r).map_err(fail(F))?;
     Ok(pose_value(
         &o.pose()

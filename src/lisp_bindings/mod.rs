@@ -30,9 +30,7 @@ macro_rules! scheme_fn {
         ) -> $crate::lisp_bindings::convert::SResult<steel::rvals::SteelVal> {
             $crate::lisp_bindings::convert::check_arity($a, $name, $params)?;
             #[allow(clippy::redundant_closure_call)]
-            let result = (|| $body)();
-            $crate::lisp_bindings::convert::forget_calling_robot();
-            result
+            (|| $body)()
         }
         $crate::lisp_bindings::convert::register_native(&mut $m, $name, $params, native);
     }};

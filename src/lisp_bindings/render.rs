@@ -6,8 +6,8 @@ use steel::rvals::{Custom, CustomType, IntoSteelVal, SteelVal};
 use steel::steel_vm::builtin::BuiltInModule;
 
 use super::convert::{
-    count, custom, error, fail, finite, make_list, name, options, pose, pose_value, show, string,
-    symbol, symbols, world, SResult,
+    count, custom, error, fail, fail_robot, finite, make_list, name, options, pose, pose_value,
+    show, string, symbol, symbols, world, SResult,
 };
 use super::state::current_state;
 use crate::predicates::{self, VisibilityParams};
@@ -151,8 +151,7 @@ pub fn module() -> BuiltInModule {
         let art = o
             .articulation()
             .ok_or_else(|| error(format!("{F}: `{r}` is a `{}`, not a robot", o.type_name())))?;
-        super::convert::calling_robot(art.model().name(), &r);
-        let l = art.model().link(&link).map_err(fail(F))?;
+        let l = art.model().link(&link).map_err(fail_robot(F, &r))?;
         let p = w.entity_pose(Entity::Link(i, l));
         camera_value(Camera::new(p, intrinsics_with(F, &a[3..])?).map_err(fail(F))?)
     });

@@ -7,8 +7,8 @@ use steel::rvals::SteelVal;
 use steel::steel_vm::builtin::BuiltInModule;
 
 use super::convert::{
-    boolean, cons, count, error, fail, finite, list, make_list, name, options, pose, pose_value,
-    show, string, symbol, symbols, world, SResult,
+    boolean, cons, count, error, fail, fail_robot, finite, list, make_list, name, options, pose,
+    pose_value, show, string, symbol, symbols, world, SResult,
 };
 use super::state::current_state;
 use super::world::world_value;
@@ -31,7 +31,6 @@ pub(super) fn robot_arg(
             robots_of(&w)
         ))
     })?;
-    super::convert::calling_robot(art.model().name(), &r);
     Ok((w, r, art))
 }
 
@@ -282,11 +281,11 @@ pub fn module() -> BuiltInModule {
     });
     scheme_fn!(m, "joint-limits", "world robot joint", |a| {
         const F: &str = "joint-limits";
-        let (_, _, art) = robot_arg(F, a)?;
+        let (_, r, art) = robot_arg(F, a)?;
         let k = art
             .model()
             .joint(&name(F, "the joint", &a[2])?)
-            .map_err(fail(F))?;
+            .map_err(fail_robot(F, &r))?;
         Ok(match art.model().joints()[k].limits {
             Some(l) => make_list(vec![SteelVal::NumV(l.lower), SteelVal::NumV(l.upper)]),
             None => SteelVal::BoolV(false),
@@ -339,7 +338,7 @@ pub fn module() -> BuiltInModule {
         let l = art
             .model()
             .link(&name(F, "the link", &a[2])?)
-            .map_err(fail(F))?;
+            .map_err(fail_robot(F, &r))?;
         let i = w.index_of(&r).expect("the robot is in the world");
         Ok(pose_value(&w.entity_pose(Entity::Link(i, l))))
     });
@@ -350,8 +349,10 @@ pub fn module() -> BuiltInModule {
     });
     scheme_fn!(m, "arm-info", "world robot arm", |a| {
         const F: &str = "arm-info";
-        let (_, _, art) = robot_arg(F, a)?;
-        let arm = art.arm(&name(F, "the arm", &a[2])?).map_err(fail(F))?;
+        let (_, r, art) = robot_arg(F, a)?;
+        let arm = art
+            .arm(&name(F, "the arm", &a[2])?)
+            .map_err(fail_robot(F, &r))?;
         Ok(arm_value(art.model(), arm))
     });
     scheme_fn!(
@@ -367,7 +368,7 @@ pub fn module() -> BuiltInModule {
                 &name(F, "the base link", &a[3])?,
                 &name(F, "the tool link", &a[4])?,
             )
-            .map_err(fail(F))?;
+            .map_err(fail_robot(F, &r))?;
             world_value(
                 w.update_articulation(&r, |x| Ok(x.with_arm(arm.clone())))
                     .map_err(fail(F))?,

@@ -34,7 +34,7 @@ pub fn look_at(
     let d = art.description();
     let (frame, joints) = match link {
         Some(name) => {
-            let l = model.link(name)?;
+            let l = model.link(name).map_err(|e| e.about(robot_name))?;
             let arm_joints: Vec<usize> = art.arms().iter().flat_map(|x| x.joints.clone()).collect();
             let joints = crate::robot::aiming_joints(model, l, &arm_joints);
             if joints.is_empty() {
@@ -77,7 +77,7 @@ pub fn link_camera(
     intrinsics: Intrinsics,
 ) -> Result<Camera, PredicateError> {
     let (i, _, art) = robot(w, robot_name)?;
-    let l = art.model().link(link)?;
+    let l = art.model().link(link).map_err(|e| e.about(robot_name))?;
     Ok(Camera::new(w.entity_pose(Entity::Link(i, l)), intrinsics)?)
 }
 

@@ -73,7 +73,7 @@ pub fn reach_pose(
     params: &ReachParams,
 ) -> Result<ReachAttempt, PredicateError> {
     let (_, o, a) = robot(w, robot_name)?;
-    let arm = a.arm(arm)?.clone();
+    let arm = a.arm(arm).map_err(|e| e.about(robot_name))?.clone();
     attempt(o, a, &arm, None, target, params, params.ik.seed)
 }
 
@@ -161,7 +161,7 @@ pub fn reach_attempts(
 ) -> Result<Vec<ReachAttempt>, PredicateError> {
     let (_, o, a) = robot(w, robot_name)?;
     let arms: Vec<Arm> = match arm {
-        Some(name) => vec![a.arm(name)?.clone()],
+        Some(name) => vec![a.arm(name).map_err(|e| e.about(robot_name))?.clone()],
         None => a.arms().to_vec(),
     };
     if arms.is_empty() {

@@ -60,7 +60,7 @@ pub enum RobotError {
     /// No link of that name.
     #[error("robot `{robot}` has no link `{name}`{}", suggest(close))]
     UnknownLink {
-        /// The model.
+        /// The model (or, once [`RobotError::about`] names it, the robot object).
         robot: String,
         /// The name asked for.
         name: String,
@@ -70,12 +70,22 @@ pub enum RobotError {
     /// No joint of that name (or it is not movable).
     #[error("robot `{robot}` has no movable joint `{name}`{}", suggest(close))]
     UnknownJoint {
-        /// The model.
+        /// The model (or, once [`RobotError::about`] names it, the robot object).
         robot: String,
         /// The name asked for.
         name: String,
         /// Similar names that exist.
         close: Vec<String>,
+    },
+    /// No arm of that name in the robot's description.
+    #[error("robot `{robot}` has no arm `{name}`; arms: {}", arms_text(known))]
+    UnknownArm {
+        /// The model (or, once [`RobotError::about`] names it, the robot object).
+        robot: String,
+        /// The name asked for.
+        name: String,
+        /// The arms the description has.
+        known: Vec<String>,
     },
     /// A joint value outside the joint's limits.
     #[error("joint `{joint}` value {value} is outside its limits [{lower}, {upper}]")]
@@ -100,6 +110,40 @@ pub enum RobotError {
     /// Any other bad request (an unknown arm, a NaN target, ...).
     #[error("{0}")]
     BadRequest(String),
+}
+
+impl RobotError {
+    /// The same error about the robot object `object` of a world rather than its model: a
+    /// model knows only its URDF name (`spatula-pr2`), the world the name the user gave it
+    /// (`pr2`), so the layer that looks the robot up by name calls this on the model's errors.
+    pub fn about(self, object: &str) -> RobotError {
+        match self {
+            RobotError::UnknownLink { name, close, .. } => RobotError::UnknownLink {
+                robot: object.to_string(),
+                name,
+                close,
+            },
+            RobotError::UnknownJoint { name, close, .. } => RobotError::UnknownJoint {
+                robot: object.to_string(),
+                name,
+                close,
+            },
+            RobotError::UnknownArm { name, known, .. } => RobotError::UnknownArm {
+                robot: object.to_string(),
+                name,
+                known,
+            },
+            other => other,
+        }
+    }
+}
+
+fn arms_text(known: &[String]) -> String {
+    if known.is_empty() {
+        "(none: describe one with set-robot-description or set-robot-arm)".to_string()
+    } else {
+        known.join(", ")
+    }
 }
 
 fn suggest(close: &[String]) -> String {

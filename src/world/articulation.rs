@@ -90,18 +90,13 @@ impl Articulation {
 
     /// The arm called `name`, or an error listing the arms.
     pub fn arm(&self, name: &str) -> Result<&Arm, RobotError> {
-        self.description.arm(name).ok_or_else(|| {
-            let known: Vec<&str> = self.arms().iter().map(|a| a.name.as_str()).collect();
-            RobotError::BadRequest(format!(
-                "robot `{}` has no arm `{name}`; arms: {}",
-                self.model.name(),
-                if known.is_empty() {
-                    "(none: describe one with set-robot-description or set-robot-arm)".to_string()
-                } else {
-                    known.join(", ")
-                }
-            ))
-        })
+        self.description
+            .arm(name)
+            .ok_or_else(|| RobotError::UnknownArm {
+                robot: self.model.name().to_string(),
+                name: name.to_string(),
+                known: self.arms().iter().map(|a| a.name.clone()).collect(),
+            })
     }
 
     /// The value of the free joint called `name`.

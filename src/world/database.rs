@@ -295,7 +295,7 @@ impl World {
             name: name.to_string(),
             type_name: o.type_name().to_string(),
         })?;
-        let replaced = o.with_articulation(make(a)?);
+        let replaced = o.with_articulation(make(a).map_err(|e| e.about(name))?);
         let mut objects = (*self.data.objects).clone();
         objects[i] = Arc::new(replaced);
         Ok(World::from_parts(

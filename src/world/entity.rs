@@ -94,7 +94,10 @@ impl World {
                     name: obj.to_string(),
                     type_name: o.type_name().to_string(),
                 })?;
-                return Ok(Entity::Link(i, a.model().link(link)?));
+                return Ok(Entity::Link(
+                    i,
+                    a.model().link(link).map_err(|e| e.about(obj))?,
+                ));
             }
         }
         let index = self.link_index();

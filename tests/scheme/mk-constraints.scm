@@ -73,6 +73,27 @@
 (test "a disequality between different types is dropped"
   (run* (q) (fresh (a b) (=/= a b) (symbolo a) (numbero b) (== `(,a ,b) q)))
   '(((_.0 _.1) (num _.1) (sym _.0))))
+;; A disequality over two variables is a disjunction: `x` may still be the symbol z as long as
+;; `y` is not 6, so a `symbolo` on `x` keeps it (faster-miniKanren's answers, whichever order
+;; the goals come in); only a disjunct that cannot hold (a symbol is never 6) removes it.
+(test "symbolo keeps a two-variable disequality with a symbol"
+  (run* (q) (fresh (x y) (symbolo x) (=/= (list x y) '(z 6)) (== q (list x y))))
+  '(((_.0 _.1) (=/= ((_.0 z) (_.1 6))) (sym _.0))))
+(test "symbolo after the disequality keeps it too"
+  (run* (q) (fresh (x y) (=/= (list x y) '(z 6)) (symbolo x) (== q (list x y))))
+  '(((_.0 _.1) (=/= ((_.0 z) (_.1 6))) (sym _.0))))
+(test "the disequality kept with the other variable typed"
+  (run* (q) (fresh (x y) (numbero y) (symbolo x) (=/= (list x y) '(z 6)) (== q (list x y))))
+  '(((_.0 _.1) (=/= ((_.0 z) (_.1 6))) (num _.1) (sym _.0))))
+(test "the disequality kept against a third variable"
+  (run* (q) (fresh (x y w) (symbolo x) (=/= (list x y) (list 'z w)) (== q (list x y w))))
+  '(((_.0 _.1 _.2) (=/= ((_.0 z) (_.1 _.2))) (sym _.0))))
+(test "a symbol other variable can never be 6: the disequality goes"
+  (run* (q) (fresh (x y) (=/= (list x y) '(z 6)) (symbolo x) (symbolo y) (== q (list x y))))
+  '(((_.0 _.1) (sym _.0 _.1))))
+(test "a conde of the two halves gives two answers"
+  (run* (q) (fresh (x y) (symbolo x) (conde ((=/= x 'z)) ((=/= y 6))) (== q (list x y))))
+  '(((_.0 _.1) (=/= ((_.0 z))) (sym _.0)) ((_.0 _.1) (=/= ((_.1 6))) (sym _.0))))
 (test "several vars of one type"
   (run* (q) (fresh (a b) (numbero a) (numbero b) (== q (list b a))))
   '(((_.0 _.1) (num _.0 _.1))))

@@ -87,7 +87,11 @@
 (test-error "a joint out of its limits" (set-joint-state k 'pr2 '((torso_lift_joint . 0.5)))
   "joint `torso_lift_joint` value 0.5 is outside its limits [0, 0.33]")
 (test-error "an unknown joint, with suggestions" (set-joint-state k 'pr2 '((torso_lift_jiont . 0.1)))
-  "no movable joint `torso_lift_jiont`; did you mean torso_lift_joint?")
+  "set-joint-state: robot `pr2` has no movable joint `torso_lift_jiont`; did you mean torso_lift_joint?")
+(test-error "an unknown link through object/link names the robot object"
+  (pose k 'pr2/no_link) "pose: robot `pr2` has no link `no_link`")
+(test-error "an unknown arm of the tool pose names the robot object"
+  (tool-pose k 'pr2 'middle) "tool-pose: robot `pr2` has no arm `middle`; arms: left, right")
 (test-error "a mimic joint" (set-joint-state k 'pr2 '((r_gripper_r_finger_joint . 0.1)))
   "follows `r_gripper_l_finger_joint`")
 (test-error "a NaN joint value" (set-joint-state k 'pr2 '((torso_lift_joint . +nan.0))) "must be a finite number")
