@@ -1,7 +1,8 @@
 //! Contract: evaluations are bounded. `Session::set_time_limit` stops an evaluation past
 //! its limit, `(with-timeout s expr)` a part of one (catchably, where a designator search
 //! or `check-time` sees it), an interrupt stops a long designator search in Rust; each
-//! leaves the session usable and answering as before.
+//! leaves the session usable and answering as before. Unbounded recursion is one error that
+//! names the function.
 
 use std::time::{Duration, Instant};
 
@@ -177,4 +178,20 @@ fn the_fuzzer_input_that_compiled_for_minutes_is_stopped_by_the_time_limit() {
         .recv_timeout(Duration::from_secs(60))
         .expect("the fuzzer's input still running after a minute");
     assert_eq!(got.unwrap(), "3");
+}
+
+#[test]
+fn unbounded_recursion_is_one_error_naming_the_function_and_the_session_goes_on() {
+    let mut s = Session::new().unwrap();
+    eval(&mut s, "(define (deeper n) (+ 1 (deeper (+ n 1))))");
+    let e = s.eval("(deeper 0)").unwrap_err();
+    assert_eq!(e.kind, EvalErrorKind::Scheme, "{}", e.report);
+    assert!(
+        e.message
+            .starts_with("stack depth exceeded in `deeper`: more than 10,000,000 nested calls"),
+        "{}",
+        e.message
+    );
+    assert!(e.report.contains("tail call"), "{}", e.report);
+    assert_eq!(eval(&mut s, "(+ 1 2)"), "3");
 }

@@ -455,6 +455,18 @@ impl Session {
                 message = better;
             }
         }
+        // Steel 0.8.3 stops a program at STEEL_STACK_LIMIT nested calls with "stack
+        // overflowed!" and the call underlined: say which function and what to do.
+        if message == "stack overflowed!" {
+            let f = call_under_caret(&report).unwrap_or_else(|| "a function".to_string());
+            let better = format!(
+                "stack depth exceeded in `{f}`: more than {STEEL_STACK_LIMIT} nested calls; a \
+                 function that calls itself without end? Give it a case that returns, or make \
+                 the call the last thing it does (a tail call runs in constant space)"
+            );
+            report = report.replace(&message, &better);
+            message = better;
+        }
         // The report lists the failing call and the calls around it; the user's code is the
         // first place that is not inside spatula's own Scheme libraries.
         let places: Vec<String> = report
@@ -477,6 +489,29 @@ impl Session {
             report,
         }
     }
+}
+
+/// Steel 0.8.3's `STACK_LIMIT` (vm.rs): the nested calls after which it stops a program.
+const STEEL_STACK_LIMIT: &str = "10,000,000";
+
+/// The function called by the call a Steel report points at (its caret under the call's
+/// opening parenthesis): `f` for `(f (+ n 1))`.
+fn call_under_caret(report: &str) -> Option<String> {
+    let lines: Vec<&str> = report.lines().collect();
+    lines.windows(2).find_map(|w| {
+        let (source, carets) = (w[0], w[1]);
+        let start = carets.find('^')?;
+        let rest: String = source
+            .chars()
+            .skip(carets[..start].chars().count())
+            .collect();
+        let name: String = rest
+            .trim_start_matches('(')
+            .chars()
+            .take_while(|c| !c.is_whitespace() && *c != '(' && *c != ')')
+            .collect();
+        (!name.is_empty()).then_some(name)
+    })
 }
 
 /// The text a Steel report underlines with `^^^` in the source line above the carets.
