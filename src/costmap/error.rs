@@ -44,3 +44,17 @@ impl From<crate::robot::RobotError> for CostmapError {
         CostmapError::World(e.into())
     }
 }
+
+impl CostmapError {
+    /// The constraints are well formed but leave no place in this world (no overlap, an
+    /// empty region, a support without a surface the object fits on): for a designator,
+    /// a failure a plan may recover from, not a mistake in what it says.
+    pub fn is_no_place(&self) -> bool {
+        matches!(
+            self,
+            CostmapError::ZeroProduct { .. }
+                | CostmapError::EmptyRegion(_)
+                | CostmapError::NoSurface(_)
+        )
+    }
+}

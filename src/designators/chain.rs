@@ -6,7 +6,7 @@ use std::sync::{Arc, Mutex, MutexGuard};
 
 use super::description::Value;
 use super::plan::LocationPlan;
-use crate::costmap::CostmapSampler;
+use crate::costmap::{Costmap, CostmapSampler};
 use crate::world::{Pose, World};
 
 /// How far the search under way has got, for a progress display polling it from another
@@ -104,6 +104,10 @@ fn trace_line(line: &str) {
     let _ = out.flush();
 }
 
+/// Two worlds this close (metres and radians) are one world to a chain: its candidate
+/// stream goes on.
+pub const SAME_WORLD: f64 = 1e-6;
+
 /// How many rejected candidates a search keeps per reason.
 pub const EXAMPLES_PER_REASON: usize = 3;
 
@@ -171,6 +175,27 @@ impl ChainState {
         self.sampler = Some(sampler);
         self.pending.clear();
         self.world = Some(world);
+    }
+
+    /// Makes the chain search `world` by `plan`, drawing from `map`: the candidate stream
+    /// continues across `next-solution` while the world stays the same (within
+    /// [`SAME_WORLD`]); in another world, or for a first search, it starts over from `map`
+    /// with the seed `seed` gives (called only then).
+    pub fn search_in(
+        &mut self,
+        world: &World,
+        plan: LocationPlan,
+        map: &Arc<Costmap>,
+        seed: impl FnOnce() -> u64,
+    ) {
+        let same = self
+            .world
+            .as_ref()
+            .is_some_and(|old| old.similar(world, SAME_WORLD));
+        if self.sampler.is_none() || !same {
+            self.set_sampler(map.sampler(seed()), world.clone());
+        }
+        self.plan = Some(plan);
     }
 
     /// Records a solution (printed when tracing).

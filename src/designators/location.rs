@@ -6,7 +6,11 @@ use super::description::{Designator, Kind, Value};
 use super::plan::LocationPlan;
 use super::validators::Validator;
 use super::DesignatorError;
-use crate::costmap::{default_robot, Anchor, Constraint, Frame, Relation, YawMode, ANY_ARM};
+use std::sync::Arc;
+
+use crate::costmap::{
+    default_robot, Anchor, Constraint, Costmap, CostmapOptions, Frame, Relation, YawMode, ANY_ARM,
+};
 use crate::predicates;
 use crate::world::World;
 
@@ -91,6 +95,36 @@ impl Parts {
                 "{why} needs a robot, and the world has none with arms; add (robot name)"
             ))
         })
+    }
+}
+
+/// A location designator made ready to search a world.
+#[derive(Clone, Debug)]
+pub enum Prepared {
+    /// Its plan, and the costmap its candidates are drawn from.
+    Ready {
+        /// What it compiled into.
+        plan: LocationPlan,
+        /// The costmap of its constraints in that world.
+        map: Arc<Costmap>,
+    },
+    /// No place in that world can satisfy its constraints, and this says why: the
+    /// designator has no solution there, a failure a plan may recover from.
+    NoPlace(String),
+}
+
+/// Compiles `d` in `w` ([`plan`]) and builds the costmap of its constraints. A costmap
+/// that leaves no place ([`crate::costmap::CostmapError::is_no_place`]) is
+/// [`Prepared::NoPlace`]; anything else wrong is an error in the designator.
+pub fn prepare(d: &Designator, w: &World, names: &[String]) -> Result<Prepared, DesignatorError> {
+    let plan = plan(d, w, names)?;
+    match Costmap::build(w, &plan.constraints, &CostmapOptions::default()) {
+        Ok(map) => Ok(Prepared::Ready {
+            plan,
+            map: Arc::new(map),
+        }),
+        Err(e) if e.is_no_place() => Ok(Prepared::NoPlace(e.to_string())),
+        Err(e) => Err(e.into()),
     }
 }
 

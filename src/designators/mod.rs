@@ -5,9 +5,10 @@
 //! |---|---|
 //! | [`description`] | `Designator`, `Kind`, `Value`: what a designator says, checked key by key |
 //! | [`location`] | a location designator compiled into a [`plan::LocationPlan`] |
-//! | [`plan`] | what a location compiles into: constraints and validators |
+//! | [`mod@plan`] | what a location compiles into: constraints and validators |
 //! | [`validators`] | each check of a candidate: its name, check, reason and sentence |
 //! | [`chain`] | the solutions a designator shares with its `next-solution` successors |
+//! | [`record`] | the costmaps searches drew from, kept for pictures |
 //! | [`explain`] | why a designator has its solution, or none |
 //! | [`resolve`] | a location's search in Rust, candidates checked on all cores |
 //!
@@ -23,13 +24,15 @@ pub mod description;
 pub mod explain;
 pub mod location;
 pub mod plan;
+pub mod record;
 pub mod resolve;
 pub mod validators;
 
 pub use chain::{Chain, ChainState, SearchProgress};
 pub use description::{Designator, Expect, Kind, Property, Value};
-pub use location::{nested, plan};
+pub use location::{nested, plan, prepare, Prepared};
 pub use plan::LocationPlan;
+pub use record::{CostmapRecord, RecordedCostmap};
 pub use validators::{Checks, Validator};
 
 use thiserror::Error;
@@ -49,6 +52,10 @@ pub enum DesignatorError {
     /// A predicate underneath failed.
     #[error(transparent)]
     Predicate(#[from] PredicateError),
+    /// Its costmap could not be built (a bad parameter; not "no place", see
+    /// [`location::Prepared::NoPlace`]).
+    #[error(transparent)]
+    Costmap(#[from] crate::costmap::CostmapError),
     /// The world lacks what the designator needs (a robot, a camera).
     #[error("{0}")]
     Unresolvable(String),

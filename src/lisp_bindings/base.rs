@@ -5,82 +5,115 @@ use std::io::Write;
 use steel::rvals::SteelVal;
 use steel::steel_vm::builtin::BuiltInModule;
 
-use super::convert::{error, number, string};
+use super::convert::{add_functions, error, number, string, Native, SResult};
 use super::print::{display_value, write_value};
 use super::state::{current_state, Deadline, DeadlineKind};
 
 /// The `spatula/base` module.
 pub fn module() -> BuiltInModule {
     let mut m = BuiltInModule::new("spatula/base");
-    // Steel's own `error` prefixes its message with a space and prints irritants its own
-    // way; spatula's libraries raise through this for clean messages.
-    scheme_fn!(m, "raise-error", "message", |a| {
-        Err(error(string("raise-error", "the message", &a[0])?))
-    });
-    scheme_fn!(m, "temp-directory", "", |_a| {
-        use steel::rvals::IntoSteelVal;
-        std::env::temp_dir()
-            .to_string_lossy()
-            .trim_end_matches('/')
-            .to_string()
-            .into_steelval()
-    });
-    // Limits (lib/designators.scm's `with-timeout`): deadlines nest, innermost last.
-    scheme_fn!(m, "%push-deadline!", "seconds", |a| {
-        const F: &str = "with-timeout";
-        let secs = number(F, "the limit (seconds)", &a[0])?;
-        if !(secs.is_finite() && secs > 0.0 && secs <= 1e6) {
-            return Err(error(format!(
-                "{F}: the limit must be a positive number of seconds (at most 1e6), got {}",
-                super::convert::show(&a[0])
-            )));
-        }
-        current_state().lock().deadlines.push(Deadline {
-            at: std::time::Instant::now() + std::time::Duration::from_secs_f64(secs),
-            seconds: secs,
-            what: DeadlineKind::WithTimeout,
-        });
-        Ok(SteelVal::Void)
-    });
-    scheme_fn!(m, "%pop-deadline!", "", |_a| {
-        let shared = current_state();
-        let mut s = shared.lock();
-        if let Some(k) = s
-            .deadlines
-            .iter()
-            .rposition(|d| d.what == DeadlineKind::WithTimeout)
-        {
-            s.deadlines.remove(k);
-        }
-        Ok(SteelVal::Void)
-    });
-    scheme_fn!(m, "check-time", "", |_a| {
-        match current_state().lock().overdue() {
-            Some(why) => Err(error(why)),
-            None => Ok(SteelVal::Void),
-        }
-    });
-    scheme_fn!(m, "value->string", "value", |a| {
-        Ok(SteelVal::StringV(write_value(&a[0]).into()))
-    });
-    scheme_fn!(m, "display->string", "value", |a| {
-        Ok(SteelVal::StringV(display_value(&a[0]).into()))
-    });
-    // Printing with Scheme's spelling (#t, #f) and spatula's values (#<world ...>).
-    // `display` and `write` take one value (R7RS, without ports); `displayln` takes any
-    // number of values and prints them without separators, then a newline.
-    scheme_fn!(m, "display", "value", |a| print_to(a, false, ""));
-    scheme_fn!(m, "write", "value", |a| print_to(a, true, ""));
-    scheme_fn!(m, "newline", "", |_a| print_to(&[], false, "\n"));
-    scheme_fn!(m, "displayln", ". values", |a| {
-        let mut out = String::new();
-        for v in a {
-            out.push_str(&display_value(v));
-        }
-        out.push('\n');
-        print_text(&out)
-    });
+    add_functions(&mut m, FUNCTIONS);
     m
+}
+
+/// The module's functions: Scheme name, parameters, the Rust function.
+const FUNCTIONS: &[Native] = &[
+    native!("raise-error", "message", raise_error),
+    native!("temp-directory", "", temp_directory),
+    native!("%push-deadline!", "seconds", push_deadline),
+    native!("%pop-deadline!", "", pop_deadline),
+    native!("check-time", "", check_time),
+    native!("value->string", "value", value_to_string),
+    native!("display->string", "value", display_to_string),
+    native!("display", "value", display),
+    native!("write", "value", write),
+    native!("newline", "", newline),
+    native!("displayln", ". values", displayln),
+];
+
+/// Steel's own `error` prefixes its message with a space and prints irritants its own
+/// way; spatula's libraries raise through this for clean messages.
+fn raise_error(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    Err(error(string(fname, "the message", &a[0])?))
+}
+
+fn temp_directory(_fname: &str, _a: &[SteelVal]) -> SResult<SteelVal> {
+    use steel::rvals::IntoSteelVal;
+    std::env::temp_dir()
+        .to_string_lossy()
+        .trim_end_matches('/')
+        .to_string()
+        .into_steelval()
+}
+
+/// Limits (lib/designators.scm's `with-timeout`): deadlines nest, innermost last.
+fn push_deadline(_fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    const F: &str = "with-timeout";
+    let secs = number(F, "the limit (seconds)", &a[0])?;
+    if !(secs.is_finite() && secs > 0.0 && secs <= 1e6) {
+        return Err(error(format!(
+            "{F}: the limit must be a positive number of seconds (at most 1e6), got {}",
+            super::convert::show(&a[0])
+        )));
+    }
+    current_state().lock().deadlines.push(Deadline {
+        at: std::time::Instant::now() + std::time::Duration::from_secs_f64(secs),
+        seconds: secs,
+        what: DeadlineKind::WithTimeout,
+    });
+    Ok(SteelVal::Void)
+}
+
+fn pop_deadline(_fname: &str, _a: &[SteelVal]) -> SResult<SteelVal> {
+    let shared = current_state();
+    let mut s = shared.lock();
+    if let Some(k) = s
+        .deadlines
+        .iter()
+        .rposition(|d| d.what == DeadlineKind::WithTimeout)
+    {
+        s.deadlines.remove(k);
+    }
+    Ok(SteelVal::Void)
+}
+
+fn check_time(_fname: &str, _a: &[SteelVal]) -> SResult<SteelVal> {
+    match current_state().lock().overdue() {
+        Some(why) => Err(error(why)),
+        None => Ok(SteelVal::Void),
+    }
+}
+
+fn value_to_string(_fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    Ok(SteelVal::StringV(write_value(&a[0]).into()))
+}
+
+fn display_to_string(_fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    Ok(SteelVal::StringV(display_value(&a[0]).into()))
+}
+
+/// Printing with Scheme's spelling (#t, #f) and spatula's values (#<world ...>).
+/// `display` and `write` take one value (R7RS, without ports); `displayln` takes any
+/// number of values and prints them without separators, then a newline.
+fn display(_fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    print_to(a, false, "")
+}
+
+fn write(_fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    print_to(a, true, "")
+}
+
+fn newline(_fname: &str, _a: &[SteelVal]) -> SResult<SteelVal> {
+    print_to(&[], false, "\n")
+}
+
+fn displayln(_fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    let mut out = String::new();
+    for v in a {
+        out.push_str(&display_value(v));
+    }
+    out.push('\n');
+    print_text(&out)
 }
 
 pub(super) fn print_text(text: &str) -> super::convert::SResult<SteelVal> {

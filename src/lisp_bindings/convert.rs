@@ -60,15 +60,23 @@ pub fn check_arity(args: &[SteelVal], name: &str, params: &str) -> SResult<()> {
     ))
 }
 
-/// Registers a native function (its arity is checked by the function itself).
-pub fn register_native(
-    module: &mut BuiltInModule,
-    name: &'static str,
-    params: &'static str,
-    f: fn(&[SteelVal]) -> SResult<SteelVal>,
-) {
-    super::signatures::record(module.name().as_ref(), name, params);
-    module.register_native_fn(name, f, Arity::AtLeast(0));
+/// One Scheme-visible Rust function of a binding module (rows are written with `native!`).
+pub struct Native {
+    /// The Scheme name.
+    pub name: &'static str,
+    /// The parameters, as [`check_arity`] reads them.
+    pub params: &'static str,
+    /// The function, arity checked.
+    pub call: fn(&[SteelVal]) -> SResult<SteelVal>,
+}
+
+/// Registers a module's table of functions (and their signatures, for `help` and the
+/// bad-input tables).
+pub fn add_functions(module: &mut BuiltInModule, functions: &[Native]) {
+    for f in functions {
+        super::signatures::record(module.name().as_ref(), f.name, f.params);
+        module.register_native_fn(f.name, f.call, Arity::AtLeast(0));
+    }
 }
 
 fn arity_of(params: &str) -> (usize, Option<usize>) {

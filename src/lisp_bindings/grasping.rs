@@ -2,9 +2,10 @@
 //! `tool-pose`, `park`: what the plans need to move a robot's arm and hand in projection.
 
 use steel::rvals::SteelVal;
-use steel::steel_vm::builtin::BuiltInModule;
 
-use super::convert::{error, fail, fail_robot, make_list, name, pose_value, symbol, SResult};
+use super::convert::{
+    error, fail, fail_robot, make_list, name, pose_value, symbol, Native, SResult,
+};
 use super::robot::robot_arg;
 use super::state::current_state;
 use super::world::world_value;
@@ -16,20 +17,19 @@ fn pair(k: &str, v: f64) -> SteelVal {
 
 /// `(grasp-of world robot object [arm])`: the first arm (or `arm`) and grasp that reach the
 /// object, as `(arm grasp tcp-pose ((joint . value) ...))`, or `#f`.
-fn grasp_of(a: &[SteelVal]) -> SResult<SteelVal> {
-    const F: &str = "grasp-of";
-    let (w, r, art) = robot_arg(F, a)?;
-    let o = name(F, "the object", &a[2])?;
-    let arm = a.get(3).map(|v| name(F, "the arm", v)).transpose()?;
+fn grasp_of(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    let (w, r, art) = robot_arg(fname, a)?;
+    let o = name(fname, "the object", &a[2])?;
+    let arm = a.get(3).map(|v| name(fname, "the arm", v)).transpose()?;
     let params = current_state().lock().checks.reach;
-    let attempts =
-        predicates::reach_attempts(&w, &r, &o, arm.as_deref(), &params, true).map_err(fail(F))?;
+    let attempts = predicates::reach_attempts(&w, &r, &o, arm.as_deref(), &params, true)
+        .map_err(fail(fname))?;
     let Some(hit) = attempts.iter().find(|x| x.result.success) else {
         return Ok(SteelVal::BoolV(false));
     };
-    let arm = art.arm(&hit.arm).map_err(fail_robot(F, &r))?;
+    let arm = art.arm(&hit.arm).map_err(fail_robot(fname, &r))?;
     let kind = hit.grasp.expect("object grasps have a kind");
-    let grasps = predicates::grasps_of(&w, &r, &o, arm, &params.grasp).map_err(fail(F))?;
+    let grasps = predicates::grasps_of(&w, &r, &o, arm, &params.grasp).map_err(fail(fname))?;
     let (_, tcp, _) = grasps
         .iter()
         .find(|g| g.0 == kind)
@@ -50,25 +50,24 @@ fn grasp_of(a: &[SteelVal]) -> SResult<SteelVal> {
 }
 
 /// `(set-gripper world robot arm 'open|'closed)`.
-fn set_gripper(a: &[SteelVal]) -> SResult<SteelVal> {
-    const F: &str = "set-gripper";
-    let (w, r, art) = robot_arg(F, a)?;
+fn set_gripper(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    let (w, r, art) = robot_arg(fname, a)?;
     let arm = art
-        .arm(&name(F, "the arm", &a[2])?)
-        .map_err(fail_robot(F, &r))?
+        .arm(&name(fname, "the arm", &a[2])?)
+        .map_err(fail_robot(fname, &r))?
         .clone();
-    let open = match name(F, "'open or 'closed", &a[3])?.as_str() {
+    let open = match name(fname, "'open or 'closed", &a[3])?.as_str() {
         "open" => true,
         "closed" => false,
         other => {
             return Err(error(format!(
-                "{F}: the gripper is 'open or 'closed, got '{other}"
+                "{fname}: the gripper is 'open or 'closed, got '{other}"
             )))
         }
     };
     if arm.gripper.is_empty() {
         return Err(error(format!(
-            "{F}: arm `{}` of `{r}` has no gripper joints; its description names none (gripper (joint open closed))",
+            "{fname}: arm `{}` of `{r}` has no gripper joints; its description names none (gripper (joint open closed))",
             arm.name
         )));
     }
@@ -78,18 +77,17 @@ fn set_gripper(a: &[SteelVal]) -> SResult<SteelVal> {
     }
     world_value(
         w.update_articulation(&r, |x| x.with_state(state.clone()))
-            .map_err(fail(F))?,
+            .map_err(fail(fname))?,
     )
 }
 
 /// `(tool-pose world robot arm)`: the world pose of the arm's tool centre point.
-fn tool_pose(a: &[SteelVal]) -> SResult<SteelVal> {
-    const F: &str = "tool-pose";
-    let (w, r, art) = robot_arg(F, a)?;
+fn tool_pose(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    let (w, r, art) = robot_arg(fname, a)?;
     let arm = art
-        .arm(&name(F, "the arm", &a[2])?)
-        .map_err(fail_robot(F, &r))?;
-    let o = w.object(&r).map_err(fail(F))?;
+        .arm(&name(fname, "the arm", &a[2])?)
+        .map_err(fail_robot(fname, &r))?;
+    let o = w.object(&r).map_err(fail(fname))?;
     Ok(pose_value(
         &o.pose()
             .compose(&art.link_poses()[arm.tool])
@@ -98,19 +96,18 @@ fn tool_pose(a: &[SteelVal]) -> SResult<SteelVal> {
 }
 
 /// `(park world robot)`: the robot with its description's park joint state.
-fn park(a: &[SteelVal]) -> SResult<SteelVal> {
-    const F: &str = "park";
-    let (w, r, _) = robot_arg(F, a)?;
-    world_value(w.update_articulation(&r, |x| x.parked()).map_err(fail(F))?)
+fn park(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    let (w, r, _) = robot_arg(fname, a)?;
+    world_value(
+        w.update_articulation(&r, |x| x.parked())
+            .map_err(fail(fname))?,
+    )
 }
 
-/// Registers the hand functions in `spatula/robot`.
-pub fn register(module: &mut BuiltInModule) {
-    let mut m = module;
-    scheme_fn!(m, "grasp-of", "world robot object [arm]", |a| grasp_of(a));
-    scheme_fn!(m, "set-gripper", "world robot arm state", |a| set_gripper(
-        a
-    ));
-    scheme_fn!(m, "tool-pose", "world robot arm", |a| tool_pose(a));
-    scheme_fn!(m, "park", "world robot", |a| park(a));
-}
+/// The grasping functions of `spatula/robot`: Scheme name, parameters, the Rust function.
+pub(super) const FUNCTIONS: &[Native] = &[
+    native!("grasp-of", "world robot object [arm]", grasp_of),
+    native!("set-gripper", "world robot arm state", set_gripper),
+    native!("tool-pose", "world robot arm", tool_pose),
+    native!("park", "world robot", park),
+];

@@ -16,7 +16,7 @@ use steel::rvals::SteelVal;
 use super::convert::SResult;
 use steel::steel_vm::builtin::BuiltInModule;
 
-use super::convert::{error, name, show, symbols, world};
+use super::convert::{add_functions, error, name, show, symbols, world, Native};
 use super::designators::DesignatorValue;
 use super::state::current_state;
 use crate::predicates::explain::{explain_reachable, explain_stable, explain_visible};
@@ -244,87 +244,100 @@ fn help_text(query: &SteelVal) -> Result<String, String> {
 /// replaces Steel's own `help` macro), `apropos`, and what `explain` prints.
 pub fn module() -> BuiltInModule {
     let mut m = BuiltInModule::new("spatula/help");
-    scheme_fn!(m, "%help", "[name-or-text]", |a| {
-        let text = match a.first() {
-            None => overview(),
-            Some(q) => help_text(q).map_err(error)?,
-        };
-        super::base::print_text(&text)?;
-        Ok(SteelVal::Void)
-    });
-    scheme_fn!(m, "apropos", "text", |a| {
-        let SteelVal::StringV(s) = &a[0] else {
-            return Err(error(format!(
-                "apropos: expected a string to search for, got {}",
-                show(&a[0])
-            )));
-        };
-        let names: Vec<&str> = apropos(s).into_iter().map(|e| e.name.as_str()).collect();
-        Ok(symbols(&names))
-    });
-    // `(explain expr)` (lib/explain.scm) hands the predicate's name and its evaluated
-    // arguments here.
-    scheme_fn!(m, "%explanation", "predicate arguments", |a| {
-        const F: &str = "explain";
-        let SteelVal::SymbolV(p) = &a[0] else {
-            return Err(error(format!(
-                "{F}: expected a predicate name, got {}",
-                show(&a[0])
-            )));
-        };
-        let args = super::convert::list(F, "the arguments", &a[1])?;
-        let need = |n: usize| -> SResult<()> {
-            if args.len() == n {
-                Ok(())
-            } else {
-                Err(error(format!(
-                    "{F}: ({p} ...) takes {n} arguments here, got {}",
-                    args.len()
-                )))
-            }
-        };
-        let text = match p.as_str() {
-            "stable?" => {
-                need(2)?;
-                let w = world(F, &args[0])?;
-                let o = name(F, "the object", &args[1])?;
-                let params = current_state().lock().checks.physics;
-                explain_stable(&w, &o, &params)
-            }
-            "visible?" => {
-                need(3)?;
-                let w = world(F, &args[0])?;
-                let c = super::render::camera_arg(F, &args[1])?;
-                let o = name(F, "the object", &args[2])?;
-                let params = current_state().lock().checks.visibility;
-                explain_visible(&w, &c, &o, &params)
-            }
-            "reachable?" => {
-                if !(3..=4).contains(&args.len()) {
-                    need(3)?;
-                }
-                let w = world(F, &args[0])?;
-                let r = name(F, "the robot", &args[1])?;
-                let o = name(F, "the object", &args[2])?;
-                let arm = args.get(3).map(|v| name(F, "the arm", v)).transpose()?;
-                let params = current_state().lock().checks.reach;
-                explain_reachable(&w, &r, &o, arm.as_deref(), &params)
-            }
-            _ => return Ok(SteelVal::BoolV(false)),
-        };
-        let text = text.map_err(|e| error(format!("{F}: {e}")))?;
-        Ok(SteelVal::StringV(text.into()))
-    });
-    scheme_fn!(m, "%explain-designator", "designator", |a| {
-        let Some(d) = super::convert::custom::<DesignatorValue>(&a[0]) else {
-            return Err(error(format!(
-                "explain: expected a designator, got {}",
-                show(&a[0])
-            )));
-        };
-        Ok(SteelVal::StringV(
-            crate::designators::explain::explain(&d.0).into(),
-        ))
-    });
+    add_functions(&mut m, FUNCTIONS);
     m
+}
+
+/// The module's functions: Scheme name, parameters, the Rust function.
+const FUNCTIONS: &[Native] = &[
+    native!("%help", "[name-or-text]", help),
+    native!("apropos", "text", apropos_names),
+    native!("%explanation", "predicate arguments", explanation),
+    native!("%explain-designator", "designator", explain_designator),
+];
+
+fn help(_fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    let text = match a.first() {
+        None => overview(),
+        Some(q) => help_text(q).map_err(error)?,
+    };
+    super::base::print_text(&text)?;
+    Ok(SteelVal::Void)
+}
+
+fn apropos_names(_fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    let SteelVal::StringV(s) = &a[0] else {
+        return Err(error(format!(
+            "apropos: expected a string to search for, got {}",
+            show(&a[0])
+        )));
+    };
+    let names: Vec<&str> = apropos(s).into_iter().map(|e| e.name.as_str()).collect();
+    Ok(symbols(&names))
+}
+
+/// `(explain expr)` (lib/explain.scm) hands the predicate's name and its evaluated
+/// arguments here.
+fn explanation(_fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    const F: &str = "explain";
+    let SteelVal::SymbolV(p) = &a[0] else {
+        return Err(error(format!(
+            "{F}: expected a predicate name, got {}",
+            show(&a[0])
+        )));
+    };
+    let args = super::convert::list(F, "the arguments", &a[1])?;
+    let need = |n: usize| -> SResult<()> {
+        if args.len() == n {
+            Ok(())
+        } else {
+            Err(error(format!(
+                "{F}: ({p} ...) takes {n} arguments here, got {}",
+                args.len()
+            )))
+        }
+    };
+    let text = match p.as_str() {
+        "stable?" => {
+            need(2)?;
+            let w = world(F, &args[0])?;
+            let o = name(F, "the object", &args[1])?;
+            let params = current_state().lock().checks.physics;
+            explain_stable(&w, &o, &params)
+        }
+        "visible?" => {
+            need(3)?;
+            let w = world(F, &args[0])?;
+            let c = super::render::camera_arg(F, &args[1])?;
+            let o = name(F, "the object", &args[2])?;
+            let params = current_state().lock().checks.visibility;
+            explain_visible(&w, &c, &o, &params)
+        }
+        "reachable?" => {
+            if !(3..=4).contains(&args.len()) {
+                need(3)?;
+            }
+            let w = world(F, &args[0])?;
+            let r = name(F, "the robot", &args[1])?;
+            let o = name(F, "the object", &args[2])?;
+            let arm = args.get(3).map(|v| name(F, "the arm", v)).transpose()?;
+            let params = current_state().lock().checks.reach;
+            explain_reachable(&w, &r, &o, arm.as_deref(), &params)
+        }
+        _ => return Ok(SteelVal::BoolV(false)),
+    };
+    let text = text.map_err(|e| error(format!("{F}: {e}")))?;
+    Ok(SteelVal::StringV(text.into()))
+}
+
+fn explain_designator(_fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    let Some(d) = super::convert::custom::<DesignatorValue>(&a[0]) else {
+        return Err(error(format!(
+            "explain: expected a designator, got {}",
+            show(&a[0])
+        )));
+    };
+    Ok(SteelVal::StringV(
+        crate::designators::explain::explain(&d.0).into(),
+    ))
 }

@@ -17,7 +17,7 @@ use steel::gc::ShareableMut;
 use steel::rvals::{Custom, CustomType, IntoSteelVal, SteelVal};
 use steel::steel_vm::builtin::BuiltInModule;
 
-use super::convert::{cons, error, make_list, show, SResult};
+use super::convert::{add_functions, cons, error, make_list, show, Native, SResult};
 
 /// A logic variable: an identity and nothing else.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -250,71 +250,100 @@ fn reify_s(v: &SteelVal, r: &mut OrdMap<u64, SteelVal>) {
 /// The `spatula/logic` module.
 pub fn module() -> BuiltInModule {
     let mut m = BuiltInModule::new("spatula/logic");
-    scheme_fn!(m, "%mk-var", "", |_a| {
-        let id = COUNTER.with(|c| {
-            let n = c.get() + 1;
-            c.set(n);
-            n
-        });
-        var_value(id)
-    });
-    scheme_fn!(m, "%mk-var?", "value", |a| Ok(SteelVal::BoolV(
-        lvar(&a[0]).is_some()
-    )));
-    scheme_fn!(m, "%mk-var-id", "var", |a| {
-        Ok(SteelVal::IntV(key("%mk-var-id", &a[0])? as isize))
-    });
-    scheme_fn!(m, "%mk-var-eq?", "var1 var2", |a| {
-        Ok(SteelVal::BoolV(matches!(
-            (lvar(&a[0]), lvar(&a[1])),
-            (Some(x), Some(y)) if x == y
-        )))
-    });
-    scheme_fn!(m, "%mk-map", "", |_a| map_value(OrdMap::new()));
-    scheme_fn!(m, "%mk-map-size", "map", |a| {
-        Ok(SteelVal::IntV(intmap("%mk-map-size", &a[0])?.len() as isize))
-    });
-    scheme_fn!(m, "%mk-map-ref", "map key default", |a| {
-        let m = intmap("%mk-map-ref", &a[0])?;
-        let k = key("%mk-map-ref", &a[1])?;
-        Ok(m.get(&k).cloned().unwrap_or_else(|| a[2].clone()))
-    });
-    scheme_fn!(m, "%mk-map-set", "map key value", |a| {
-        let m = intmap("%mk-map-set", &a[0])?;
-        let k = key("%mk-map-set", &a[1])?;
-        map_value(m.update(k, a[2].clone()))
-    });
-    scheme_fn!(m, "%mk-walk", "term subst", |a| {
-        Ok(walk(a[0].clone(), &intmap("%mk-walk", &a[1])?))
-    });
-    scheme_fn!(m, "walk*", "term subst", |a| {
-        Ok(walk_star(a[0].clone(), &intmap("walk*", &a[1])?))
-    });
-    scheme_fn!(m, "%mk-occurs?", "var term subst", |a| {
-        let x = key("%mk-occurs?", &a[0])?;
-        Ok(SteelVal::BoolV(occurs(
-            x,
-            &a[1],
-            &intmap("%mk-occurs?", &a[2])?,
-        )))
-    });
-    // (%mk-unify u v S) -> (S' . ((var . value) ...)) or #f
-    scheme_fn!(m, "%mk-unify", "u v subst", |a| {
-        let mut s = intmap("%mk-unify", &a[2])?;
-        let mut added = Vec::new();
-        if !unify(&a[0], &a[1], &mut s, &mut added) {
-            return Ok(SteelVal::BoolV(false));
-        }
-        let assoc = added
-            .into_iter()
-            .map(|(x, v)| Ok(cons(var_value(x)?, v)))
-            .collect::<SResult<Vec<_>>>()?;
-        Ok(cons(map_value(s)?, make_list(assoc)))
-    });
-    scheme_fn!(m, "%mk-reify-s", "term subst", |a| {
-        let mut r = intmap("%mk-reify-s", &a[1])?;
-        reify_s(&a[0], &mut r);
-        map_value(r)
-    });
+    add_functions(&mut m, FUNCTIONS);
     m
+}
+
+/// The module's functions: Scheme name, parameters, the Rust function.
+const FUNCTIONS: &[Native] = &[
+    native!("%mk-var", "", mk_var),
+    native!("%mk-var?", "value", is_mk_var),
+    native!("%mk-var-id", "var", mk_var_id),
+    native!("%mk-var-eq?", "var1 var2", is_mk_var_eq),
+    native!("%mk-map", "", mk_map),
+    native!("%mk-map-size", "map", mk_map_size),
+    native!("%mk-map-ref", "map key default", mk_map_ref),
+    native!("%mk-map-set", "map key value", mk_map_set),
+    native!("%mk-walk", "term subst", mk_walk),
+    native!("walk*", "term subst", walk_all),
+    native!("%mk-occurs?", "var term subst", is_mk_occurs),
+    native!("%mk-unify", "u v subst", mk_unify),
+    native!("%mk-reify-s", "term subst", mk_reify_s),
+];
+
+fn mk_var(_fname: &str, _a: &[SteelVal]) -> SResult<SteelVal> {
+    let id = COUNTER.with(|c| {
+        let n = c.get() + 1;
+        c.set(n);
+        n
+    });
+    var_value(id)
+}
+
+fn is_mk_var(_fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    Ok(SteelVal::BoolV(lvar(&a[0]).is_some()))
+}
+
+fn mk_var_id(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    Ok(SteelVal::IntV(key(fname, &a[0])? as isize))
+}
+
+fn is_mk_var_eq(_fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    Ok(SteelVal::BoolV(matches!(
+        (lvar(&a[0]), lvar(&a[1])),
+        (Some(x), Some(y)) if x == y
+    )))
+}
+
+fn mk_map(_fname: &str, _a: &[SteelVal]) -> SResult<SteelVal> {
+    map_value(OrdMap::new())
+}
+
+fn mk_map_size(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    Ok(SteelVal::IntV(intmap(fname, &a[0])?.len() as isize))
+}
+
+fn mk_map_ref(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    let m = intmap(fname, &a[0])?;
+    let k = key(fname, &a[1])?;
+    Ok(m.get(&k).cloned().unwrap_or_else(|| a[2].clone()))
+}
+
+fn mk_map_set(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    let m = intmap(fname, &a[0])?;
+    let k = key(fname, &a[1])?;
+    map_value(m.update(k, a[2].clone()))
+}
+
+fn mk_walk(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    Ok(walk(a[0].clone(), &intmap(fname, &a[1])?))
+}
+
+fn walk_all(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    Ok(walk_star(a[0].clone(), &intmap(fname, &a[1])?))
+}
+
+fn is_mk_occurs(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    let x = key(fname, &a[0])?;
+    Ok(SteelVal::BoolV(occurs(x, &a[1], &intmap(fname, &a[2])?)))
+}
+
+/// (%mk-unify u v S) -> (S' . ((var . value) ...)) or #f
+fn mk_unify(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    let mut s = intmap(fname, &a[2])?;
+    let mut added = Vec::new();
+    if !unify(&a[0], &a[1], &mut s, &mut added) {
+        return Ok(SteelVal::BoolV(false));
+    }
+    let assoc = added
+        .into_iter()
+        .map(|(x, v)| Ok(cons(var_value(x)?, v)))
+        .collect::<SResult<Vec<_>>>()?;
+    Ok(cons(map_value(s)?, make_list(assoc)))
+}
+
+fn mk_reify_s(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    let mut r = intmap(fname, &a[1])?;
+    reify_s(&a[0], &mut r);
+    map_value(r)
 }

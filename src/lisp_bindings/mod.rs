@@ -21,19 +21,27 @@
 //! | `spatula/explain` | `lib/explain.scm` | `(explain expr)`: why a predicate or designator answered so |
 //! | `spatula/test` | `lib/test.scm` | the `(test name expr expected)` form |
 
-/// Defines a native Scheme function: `scheme_fn!(module, "name", "arg1 arg2", |a| body)`.
-/// The body sees the arguments as `a: &[SteelVal]` after the arity check.
-macro_rules! scheme_fn {
-    ($m:expr, $name:expr, $params:expr, |$a:ident| $body:expr $(,)?) => {{
-        fn native(
-            $a: &[steel::rvals::SteelVal],
-        ) -> $crate::lisp_bindings::convert::SResult<steel::rvals::SteelVal> {
-            $crate::lisp_bindings::convert::check_arity($a, $name, $params)?;
-            #[allow(clippy::redundant_closure_call)]
-            (|| $body)()
+/// A row of a binding module's table of functions: `native!("link-pose", "world robot
+/// link", link_pose)` is the Scheme function `link-pose` with those parameters (one word an
+/// argument, `[x]` optional, `. rest` any number more; the arity check and `(help)` read
+/// them), served by `fn link_pose(fname: &str, a: &[SteelVal]) -> SResult<SteelVal>`, which
+/// gets its Scheme name for its messages and the arguments after the arity check.
+macro_rules! native {
+    ($name:literal, $params:expr, $f:path) => {
+        $crate::lisp_bindings::convert::Native {
+            name: $name,
+            params: $params,
+            call: {
+                fn checked(
+                    a: &[steel::rvals::SteelVal],
+                ) -> $crate::lisp_bindings::convert::SResult<steel::rvals::SteelVal> {
+                    $crate::lisp_bindings::convert::check_arity(a, $name, $params)?;
+                    $f($name, a)
+                }
+                checked
+            },
         }
-        $crate::lisp_bindings::convert::register_native(&mut $m, $name, $params, native);
-    }};
+    };
 }
 
 mod base;
@@ -78,8 +86,9 @@ pub mod vocabulary {
     pub mod help {}
 }
 
+pub use crate::designators::RecordedCostmap;
 pub use session::{EvalError, EvalErrorKind, Interrupter, Session, Value};
-pub use state::{RecordedCostmap, SessionState};
+pub use state::SessionState;
 
 /// Embedded Scheme libraries, in load order: (module name, file name, source).
 pub const SCHEME_LIBRARIES: &[(&str, &str, &str)] = &[

@@ -3,7 +3,10 @@
 use steel::rvals::SteelVal;
 use steel::steel_vm::builtin::BuiltInModule;
 
-use super::convert::{error, fail, finite, make_list, name, show, symbol, symbols, world};
+use super::convert::{
+    add_functions, error, fail, finite, make_list, name, show, symbol, symbols, world, Native,
+    SResult,
+};
 use super::state::current_state;
 use crate::physics::{Judge, StabilityParams};
 use crate::predicates;
@@ -88,174 +91,198 @@ fn set(p: &mut StabilityParams, key: &str, v: f64) {
 /// The `spatula/physics` module.
 pub fn module() -> BuiltInModule {
     let mut m = BuiltInModule::new("spatula/physics");
-    scheme_fn!(m, "contact?", "world a b", |a| {
-        const F: &str = "contact?";
-        let w = world(F, &a[0])?;
-        let (x, y) = (name(F, "object a", &a[1])?, name(F, "object b", &a[2])?);
-        let params = current_state().lock().checks.physics.contact;
-        Ok(SteelVal::BoolV(
-            predicates::contact(&w, &x, &y, &params).map_err(fail(F))?,
-        ))
-    });
-    scheme_fn!(m, "stands-on?", "world object support", |a| {
-        const F: &str = "stands-on?";
-        let w = world(F, &a[0])?;
-        let (o, s) = (
-            name(F, "the object", &a[1])?,
-            name(F, "the support", &a[2])?,
-        );
-        let params = current_state().lock().checks.physics.contact;
-        Ok(SteelVal::BoolV(
-            predicates::stands_on(&w, &o, &s, &params).map_err(fail(F))?,
-        ))
-    });
-    scheme_fn!(m, "contact-point", "world a b", |a| {
-        const F: &str = "contact-point";
-        let w = world(F, &a[0])?;
-        let (x, y) = (name(F, "object a", &a[1])?, name(F, "object b", &a[2])?);
-        let params = current_state().lock().checks.physics.contact;
-        Ok(
-            match predicates::contact_point(&w, &x, &y, &params).map_err(fail(F))? {
-                None => SteelVal::BoolV(false),
-                Some(c) => make_list(vec![
-                    point(c.point1),
-                    point(c.point2),
-                    SteelVal::NumV(c.distance),
-                ]),
-            },
-        )
-    });
-    scheme_fn!(m, "contacts", "world object", |a| {
-        const F: &str = "contacts";
-        let w = world(F, &a[0])?;
-        let o = name(F, "the object", &a[1])?;
-        let params = current_state().lock().checks.physics.contact;
-        Ok(symbols(
-            &predicates::contacts(&w, &o, &params).map_err(fail(F))?,
-        ))
-    });
-    scheme_fn!(m, "contact-pairs", "world", |a| {
-        let w = world("contact-pairs", &a[0])?;
-        let params = current_state().lock().checks.physics.contact;
-        Ok(make_list(
-            predicates::contact_pairs(&w, &params)
-                .into_iter()
-                .map(|(x, y)| make_list(vec![symbol(&x), symbol(&y)]))
-                .collect(),
-        ))
-    });
-    scheme_fn!(m, "stable?", "world object", |a| {
-        const F: &str = "stable?";
-        let w = world(F, &a[0])?;
-        let o = name(F, "the object", &a[1])?;
-        let params = current_state().lock().checks.physics;
-        Ok(SteelVal::BoolV(
-            predicates::stable(&w, &o, &params).map_err(fail(F))?,
-        ))
-    });
-    scheme_fn!(m, "stable-objects", "world", |a| {
-        const F: &str = "stable-objects";
-        let w = world(F, &a[0])?;
-        let params = current_state().lock().checks.physics;
-        Ok(symbols(
-            &predicates::stable_objects(&w, &params).map_err(fail(F))?,
-        ))
-    });
-    scheme_fn!(m, "world-stable?", "world", |a| {
-        const F: &str = "world-stable?";
-        let w = world(F, &a[0])?;
-        let params = current_state().lock().checks.physics;
-        Ok(SteelVal::BoolV(
-            predicates::world_stable(&w, &params).map_err(fail(F))?,
-        ))
-    });
-    scheme_fn!(m, "stability-report", "world object", |a| {
-        const F: &str = "stability-report";
-        let w = world(F, &a[0])?;
-        let o = name(F, "the object", &a[1])?;
-        let params = current_state().lock().checks.physics;
-        let r = predicates::stability_report(&w, &o, &params).map_err(fail(F))?;
-        let names = w.names();
-        let rows = r
-            .motions
-            .iter()
-            .map(|mo| {
-                make_list(vec![
-                    symbol(&names[mo.object]),
-                    make_list(vec![symbol("moved"), SteelVal::BoolV(mo.moved)]),
-                    make_list(vec![symbol("translation"), SteelVal::NumV(mo.translation)]),
-                    make_list(vec![symbol("rotation"), SteelVal::NumV(mo.rotation)]),
-                    make_list(vec![
-                        symbol("moved-at"),
-                        mo.moved_at.map_or(SteelVal::BoolV(false), SteelVal::NumV),
-                    ]),
-                ])
-            })
-            .collect();
-        Ok(make_list(vec![
-            make_list(vec![symbol("simulated"), SteelVal::NumV(r.time)]),
-            make_list(vec![symbol("steps"), SteelVal::IntV(r.steps as isize)]),
-            make_list(vec![symbol("objects"), make_list(rows)]),
-        ]))
-    });
-    scheme_fn!(m, "physics-parameters", "", |_a| {
-        let p = current_state().lock().checks.physics;
-        let mut rows: Vec<SteelVal> = PARAMETERS
-            .iter()
-            .map(|(k, _)| {
-                let v = match *k {
-                    "solver-iterations" => SteelVal::IntV(p.solver_iterations as isize),
-                    _ => SteelVal::NumV(get(&p, k)),
-                };
-                make_list(vec![symbol(k), v])
-            })
-            .collect();
-        rows.push(make_list(vec![
-            symbol("judge"),
-            symbol(judge_name(p.judge)),
-        ]));
-        Ok(make_list(rows))
-    });
-    scheme_fn!(m, "set-physics-parameter!", "key value", |a| {
-        const F: &str = "set-physics-parameter!";
-        let key = name(F, "the key", &a[0])?;
-        if key == "judge" {
-            let j = match &a[1] {
-                SteelVal::SymbolV(s) if s.as_str() == "largest" => Judge::Largest,
-                SteelVal::SymbolV(s) if s.as_str() == "final" => Judge::Final,
-                v => {
-                    return Err(error(format!(
-                        "{F}: 'judge is 'largest (the largest motion seen, the default) or 'final (where the object ends, the paper's); got {}",
-                        show(v)
-                    )))
-                }
-            };
-            current_state().lock().checks.physics.judge = j;
-            return Ok(SteelVal::Void);
-        }
-        if !PARAMETERS.iter().any(|(k, _)| *k == key) {
-            let mut known: Vec<String> = PARAMETERS.iter().map(|(k, _)| format!("'{k}")).collect();
-            known.push("'judge".to_string());
-            return Err(error(format!(
-                "{F}: unknown parameter '{key}; known: {}",
-                known.join(" ")
-            )));
-        }
-        let v = finite(F, "the value", &a[1])?;
-        if key == "solver-iterations" && v.fract() != 0.0 {
-            return Err(error(format!(
-                "{F}: 'solver-iterations must be a whole number from 1 to 64; got {}",
-                show(&a[1])
-            )));
-        }
-        let shared = current_state();
-        let mut s = shared.lock();
-        let mut p = s.checks.physics;
-        set(&mut p, &key, v);
-        p.validate()
-            .map_err(|e| error(format!("{F}: {e}; got {}", show(&a[1]))))?;
-        s.checks.physics = p;
-        Ok(SteelVal::Void)
-    });
+    add_functions(&mut m, FUNCTIONS);
     m
+}
+
+/// The module's functions: Scheme name, parameters, the Rust function.
+const FUNCTIONS: &[Native] = &[
+    native!("contact?", "world a b", is_contact),
+    native!("stands-on?", "world object support", is_stands_on),
+    native!("contact-point", "world a b", contact_point),
+    native!("contacts", "world object", contacts),
+    native!("contact-pairs", "world", contact_pairs),
+    native!("stable?", "world object", is_stable),
+    native!("stable-objects", "world", stable_objects),
+    native!("world-stable?", "world", is_world_stable),
+    native!("stability-report", "world object", stability_report),
+    native!("physics-parameters", "", physics_parameters),
+    native!("set-physics-parameter!", "key value", set_physics_parameter),
+];
+
+fn is_contact(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    let w = world(fname, &a[0])?;
+    let (x, y) = (
+        name(fname, "object a", &a[1])?,
+        name(fname, "object b", &a[2])?,
+    );
+    let params = current_state().lock().checks.physics.contact;
+    Ok(SteelVal::BoolV(
+        predicates::contact(&w, &x, &y, &params).map_err(fail(fname))?,
+    ))
+}
+
+fn is_stands_on(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    let w = world(fname, &a[0])?;
+    let (o, s) = (
+        name(fname, "the object", &a[1])?,
+        name(fname, "the support", &a[2])?,
+    );
+    let params = current_state().lock().checks.physics.contact;
+    Ok(SteelVal::BoolV(
+        predicates::stands_on(&w, &o, &s, &params).map_err(fail(fname))?,
+    ))
+}
+
+fn contact_point(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    let w = world(fname, &a[0])?;
+    let (x, y) = (
+        name(fname, "object a", &a[1])?,
+        name(fname, "object b", &a[2])?,
+    );
+    let params = current_state().lock().checks.physics.contact;
+    Ok(
+        match predicates::contact_point(&w, &x, &y, &params).map_err(fail(fname))? {
+            None => SteelVal::BoolV(false),
+            Some(c) => make_list(vec![
+                point(c.point1),
+                point(c.point2),
+                SteelVal::NumV(c.distance),
+            ]),
+        },
+    )
+}
+
+fn contacts(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    let w = world(fname, &a[0])?;
+    let o = name(fname, "the object", &a[1])?;
+    let params = current_state().lock().checks.physics.contact;
+    Ok(symbols(
+        &predicates::contacts(&w, &o, &params).map_err(fail(fname))?,
+    ))
+}
+
+fn contact_pairs(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    let w = world(fname, &a[0])?;
+    let params = current_state().lock().checks.physics.contact;
+    Ok(make_list(
+        predicates::contact_pairs(&w, &params)
+            .into_iter()
+            .map(|(x, y)| make_list(vec![symbol(&x), symbol(&y)]))
+            .collect(),
+    ))
+}
+
+fn is_stable(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    let w = world(fname, &a[0])?;
+    let o = name(fname, "the object", &a[1])?;
+    let params = current_state().lock().checks.physics;
+    Ok(SteelVal::BoolV(
+        predicates::stable(&w, &o, &params).map_err(fail(fname))?,
+    ))
+}
+
+fn stable_objects(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    let w = world(fname, &a[0])?;
+    let params = current_state().lock().checks.physics;
+    Ok(symbols(
+        &predicates::stable_objects(&w, &params).map_err(fail(fname))?,
+    ))
+}
+
+fn is_world_stable(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    let w = world(fname, &a[0])?;
+    let params = current_state().lock().checks.physics;
+    Ok(SteelVal::BoolV(
+        predicates::world_stable(&w, &params).map_err(fail(fname))?,
+    ))
+}
+
+fn stability_report(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    let w = world(fname, &a[0])?;
+    let o = name(fname, "the object", &a[1])?;
+    let params = current_state().lock().checks.physics;
+    let r = predicates::stability_report(&w, &o, &params).map_err(fail(fname))?;
+    let names = w.names();
+    let rows = r
+        .motions
+        .iter()
+        .map(|mo| {
+            make_list(vec![
+                symbol(&names[mo.object]),
+                make_list(vec![symbol("moved"), SteelVal::BoolV(mo.moved)]),
+                make_list(vec![symbol("translation"), SteelVal::NumV(mo.translation)]),
+                make_list(vec![symbol("rotation"), SteelVal::NumV(mo.rotation)]),
+                make_list(vec![
+                    symbol("moved-at"),
+                    mo.moved_at.map_or(SteelVal::BoolV(false), SteelVal::NumV),
+                ]),
+            ])
+        })
+        .collect();
+    Ok(make_list(vec![
+        make_list(vec![symbol("simulated"), SteelVal::NumV(r.time)]),
+        make_list(vec![symbol("steps"), SteelVal::IntV(r.steps as isize)]),
+        make_list(vec![symbol("objects"), make_list(rows)]),
+    ]))
+}
+
+fn physics_parameters(_fname: &str, _a: &[SteelVal]) -> SResult<SteelVal> {
+    let p = current_state().lock().checks.physics;
+    let mut rows: Vec<SteelVal> = PARAMETERS
+        .iter()
+        .map(|(k, _)| {
+            let v = match *k {
+                "solver-iterations" => SteelVal::IntV(p.solver_iterations as isize),
+                _ => SteelVal::NumV(get(&p, k)),
+            };
+            make_list(vec![symbol(k), v])
+        })
+        .collect();
+    rows.push(make_list(vec![
+        symbol("judge"),
+        symbol(judge_name(p.judge)),
+    ]));
+    Ok(make_list(rows))
+}
+
+fn set_physics_parameter(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    let key = name(fname, "the key", &a[0])?;
+    if key == "judge" {
+        let j = match &a[1] {
+            SteelVal::SymbolV(s) if s.as_str() == "largest" => Judge::Largest,
+            SteelVal::SymbolV(s) if s.as_str() == "final" => Judge::Final,
+            v => {
+                return Err(error(format!(
+                    "{fname}: 'judge is 'largest (the largest motion seen, the default) or 'final (where the object ends, the paper's); got {}",
+                    show(v)
+                )))
+            }
+        };
+        current_state().lock().checks.physics.judge = j;
+        return Ok(SteelVal::Void);
+    }
+    if !PARAMETERS.iter().any(|(k, _)| *k == key) {
+        let mut known: Vec<String> = PARAMETERS.iter().map(|(k, _)| format!("'{k}")).collect();
+        known.push("'judge".to_string());
+        return Err(error(format!(
+            "{fname}: unknown parameter '{key}; known: {}",
+            known.join(" ")
+        )));
+    }
+    let v = finite(fname, "the value", &a[1])?;
+    if key == "solver-iterations" && v.fract() != 0.0 {
+        return Err(error(format!(
+            "{fname}: 'solver-iterations must be a whole number from 1 to 64; got {}",
+            show(&a[1])
+        )));
+    }
+    let shared = current_state();
+    let mut s = shared.lock();
+    let mut p = s.checks.physics;
+    set(&mut p, &key, v);
+    p.validate()
+        .map_err(|e| error(format!("{fname}: {e}; got {}", show(&a[1]))))?;
+    s.checks.physics = p;
+    Ok(SteelVal::Void)
 }

@@ -6,8 +6,8 @@ use steel::rvals::{Custom, CustomType, IntoSteelVal, SteelVal};
 use steel::steel_vm::builtin::BuiltInModule;
 
 use super::convert::{
-    count, custom, error, fail, fail_robot, finite, make_list, name, options, pose, pose_value,
-    show, string, symbol, symbols, world, SResult,
+    add_functions, count, custom, error, fail, fail_robot, finite, make_list, name, options, pose,
+    pose_value, show, string, symbol, symbols, world, Native, SResult,
 };
 use super::state::current_state;
 use crate::predicates::{self, VisibilityParams};
@@ -134,268 +134,337 @@ fn occluder_rows(r: &predicates::VisibilityReport) -> SteelVal {
 pub fn module() -> BuiltInModule {
     let mut m = BuiltInModule::new("spatula/render");
 
-    scheme_fn!(m, "make-camera", "pose . options", |a| {
-        const F: &str = "make-camera";
-        let p = pose(F, "the pose of the optical frame", &a[0])?;
-        camera_value(Camera::new(p, intrinsics_with(F, &a[1..])?).map_err(fail(F))?)
-    });
-    scheme_fn!(m, "camera-at-link", "world robot link . options", |a| {
-        const F: &str = "camera-at-link";
-        let w = world(F, &a[0])?;
-        let r = name(F, "the robot", &a[1])?;
-        let link = name(F, "the link", &a[2])?;
-        let i = w
-            .index_of(&r)
-            .ok_or_else(|| error(format!("{F}: {}", w.unknown(&r))))?;
-        let o = w.object(&r).map_err(fail(F))?;
-        let art = o
-            .articulation()
-            .ok_or_else(|| error(format!("{F}: `{r}` is a `{}`, not a robot", o.type_name())))?;
-        let l = art.model().link(&link).map_err(fail_robot(F, &r))?;
-        let p = w.entity_pose(Entity::Link(i, l));
-        camera_value(Camera::new(p, intrinsics_with(F, &a[3..])?).map_err(fail(F))?)
-    });
-    scheme_fn!(m, "camera?", "value", |a| {
-        Ok(SteelVal::BoolV(custom::<CameraValue>(&a[0]).is_some()))
-    });
-    scheme_fn!(m, "camera-looking-at", "camera world object", |a| {
-        const F: &str = "camera-looking-at";
-        let c = camera_arg(F, &a[0])?;
-        let w = world(F, &a[1])?;
-        let e = entity_arg(F, &w, &a[2])?;
-        let (lo, hi) = w.entity_aabb(e);
-        let centre = [0, 1, 2].map(|k| (lo[k] + hi[k]) / 2.0);
-        camera_value(c.looking_at(centre))
-    });
-    scheme_fn!(m, "camera-pose", "camera", |a| {
-        Ok(pose_value(&camera_arg("camera-pose", &a[0])?.pose))
-    });
-    scheme_fn!(m, "camera-intrinsics", "camera", |a| {
-        let i = camera_arg("camera-intrinsics", &a[0])?.intrinsics;
-        Ok(intrinsics_value(&i))
-    });
-    scheme_fn!(m, "camera-defaults", "", |_a| {
-        Ok(intrinsics_value(&current_state().lock().checks.camera))
-    });
-    scheme_fn!(m, "set-camera-default!", "key value", |a| {
-        const F: &str = "set-camera-default!";
-        let key = name(F, "the key", &a[0])?;
-        if !CAMERA_KEYS.contains(&key.as_str()) {
-            return Err(error(format!(
-                "{F}: unknown key '{key}; known: 'hfov 'width 'height 'near 'far"
-            )));
-        }
-        let shared = current_state();
-        let mut s = shared.lock();
-        let mut i = s.checks.camera;
-        set_intrinsic(F, &mut i, &key, &a[1])?;
-        i.validate().map_err(fail(F))?;
-        s.checks.camera = i;
-        Ok(SteelVal::Void)
-    });
-    scheme_fn!(m, "visibility-threshold", "", |_a| {
-        Ok(SteelVal::NumV(params().threshold))
-    });
-    scheme_fn!(m, "set-visibility-threshold!", "ratio", |a| {
-        const F: &str = "set-visibility-threshold!";
-        let t = finite(F, "the threshold", &a[0])?;
-        if !(0.0..=1.0).contains(&t) {
-            return Err(error(format!(
-                "{F}: the threshold is a ratio of pixels, 0 to 1; got {t}"
-            )));
-        }
-        current_state().lock().checks.visibility.threshold = t;
-        Ok(SteelVal::Void)
-    });
-    scheme_fn!(m, "set-perspective-correction!", "on?", |a| {
-        let on = super::convert::boolean("set-perspective-correction!", "the flag", &a[0])?;
-        current_state()
-            .lock()
-            .checks
-            .visibility
-            .perspective_correction = on;
-        Ok(SteelVal::Void)
-    });
-    scheme_fn!(m, "render-backend", "", |_a| Ok(symbol(
-        params().backend.name()
-    )));
-    scheme_fn!(m, "set-render-backend!", "backend", |a| {
-        const F: &str = "set-render-backend!";
-        let n = name(F, "the backend", &a[0])?;
-        let b = Backend::parse(&n)
-            .ok_or_else(|| error(format!("{F}: unknown backend '{n}; known: 'auto 'cpu 'gpu")))?;
-        current_state().lock().checks.visibility.backend = b;
-        Ok(SteelVal::Void)
-    });
-    scheme_fn!(m, "gpu-status", "", |_a| {
-        Ok(SteelVal::StringV(crate::render::gpu_status().into()))
-    });
-    scheme_fn!(m, "visible?", "world camera object", |a| {
-        const F: &str = "visible?";
-        let w = world(F, &a[0])?;
-        let c = camera_arg(F, &a[1])?;
-        let o = name(F, "the object", &a[2])?;
-        Ok(SteelVal::BoolV(
-            predicates::visible(&w, &c, &o, &params()).map_err(fail(F))?,
-        ))
-    });
-    scheme_fn!(m, "visibility", "world camera object", |a| {
-        const F: &str = "visibility";
-        let w = world(F, &a[0])?;
-        let c = camera_arg(F, &a[1])?;
-        let o = name(F, "the object", &a[2])?;
-        Ok(SteelVal::NumV(
-            predicates::visibility(&w, &c, &o, &params()).map_err(fail(F))?,
-        ))
-    });
-    scheme_fn!(m, "visibility-report", "world camera object", |a| {
-        const F: &str = "visibility-report";
-        let w = world(F, &a[0])?;
-        let c = camera_arg(F, &a[1])?;
-        let o = name(F, "the object", &a[2])?;
-        let r = predicates::visibility_report(&w, &c, &o, &params()).map_err(fail(F))?;
-        Ok(make_list(vec![
-            make_list(vec![symbol("visible"), SteelVal::BoolV(r.visible)]),
-            make_list(vec![symbol("ratio"), SteelVal::NumV(r.ratio)]),
-            make_list(vec![
-                symbol("seen-pixels"),
-                SteelVal::IntV(r.visible_pixels as isize),
-            ]),
-            make_list(vec![
-                symbol("expected-pixels"),
-                SteelVal::IntV(r.expected_pixels as isize),
-            ]),
-            make_list(vec![
-                symbol("expected-here"),
-                SteelVal::NumV(r.expected_here),
-            ]),
-            make_list(vec![
-                symbol("mask-pixels"),
-                SteelVal::IntV(r.mask_pixels as isize),
-            ]),
-            make_list(vec![
-                symbol("occluded-fraction"),
-                SteelVal::NumV(r.occluded_fraction),
-            ]),
-            make_list(vec![symbol("occluders"), occluder_rows(&r)]),
-        ]))
-    });
-    scheme_fn!(m, "visible-objects", "world camera", |a| {
-        const F: &str = "visible-objects";
-        let w = world(F, &a[0])?;
-        let c = camera_arg(F, &a[1])?;
-        Ok(symbols(
-            &predicates::visible_objects(&w, &c, &params()).map_err(fail(F))?,
-        ))
-    });
-    scheme_fn!(m, "occluders", "world camera object", |a| {
-        const F: &str = "occluders";
-        let w = world(F, &a[0])?;
-        let c = camera_arg(F, &a[1])?;
-        let o = name(F, "the object", &a[2])?;
-        Ok(symbols(
-            &predicates::occluders(&w, &c, &o, &params()).map_err(fail(F))?,
-        ))
-    });
-    scheme_fn!(m, "render-png", "world camera file", |a| {
-        const F: &str = "render-png";
-        let w = world(F, &a[0])?;
-        let c = camera_arg(F, &a[1])?;
-        let p = path_arg(F, &a[2])?;
-        scene_png(&w, &c, &p, params().backend).map_err(fail(F))?;
-        Ok(SteelVal::StringV(p.to_string_lossy().to_string().into()))
-    });
-    scheme_fn!(m, "render-ids-png", "world camera file", |a| {
-        const F: &str = "render-ids-png";
-        let w = world(F, &a[0])?;
-        let c = camera_arg(F, &a[1])?;
-        let p = path_arg(F, &a[2])?;
-        let legend = ids_png(&w, &c, &p, params().backend).map_err(fail(F))?;
-        Ok(make_list(
-            legend
-                .iter()
-                .map(|(n, rgb)| {
-                    make_list(vec![
-                        symbol(n),
-                        make_list(rgb.iter().map(|&c| SteelVal::IntV(c as isize)).collect()),
-                    ])
-                })
-                .collect(),
-        ))
-    });
-    scheme_fn!(
-        m,
+    add_functions(&mut m, FUNCTIONS);
+    m
+}
+
+/// The module's functions: Scheme name, parameters, the Rust function.
+const FUNCTIONS: &[Native] = &[
+    native!("make-camera", "pose . options", make_camera),
+    native!(
+        "camera-at-link",
+        "world robot link . options",
+        camera_at_link
+    ),
+    native!("camera?", "value", is_camera),
+    native!(
+        "camera-looking-at",
+        "camera world object",
+        camera_looking_at
+    ),
+    native!("camera-pose", "camera", camera_pose),
+    native!("camera-intrinsics", "camera", camera_intrinsics),
+    native!("camera-defaults", "", camera_defaults),
+    native!("set-camera-default!", "key value", set_camera_default),
+    native!("visibility-threshold", "", visibility_threshold),
+    native!(
+        "set-visibility-threshold!",
+        "ratio",
+        set_visibility_threshold
+    ),
+    native!(
+        "set-perspective-correction!",
+        "on?",
+        set_perspective_correction
+    ),
+    native!("render-backend", "", render_backend),
+    native!("set-render-backend!", "backend", set_render_backend),
+    native!("gpu-status", "", gpu_status),
+    native!("visible?", "world camera object", is_visible),
+    native!("visibility", "world camera object", visibility),
+    native!(
+        "visibility-report",
+        "world camera object",
+        visibility_report
+    ),
+    native!("visible-objects", "world camera", visible_objects),
+    native!("occluders", "world camera object", occluders),
+    native!("render-png", "world camera file", render_png),
+    native!("render-ids-png", "world camera file", render_ids_png),
+    native!(
         "render-visibility-pngs",
         "world camera object folder",
-        |a| {
-            const F: &str = "render-visibility-pngs";
-            let w = world(F, &a[0])?;
-            let c = camera_arg(F, &a[1])?;
-            let e = entity_arg(F, &w, &a[2])?;
-            let dir = path_arg(F, &a[3])?;
-            let files =
-                visibility_pictures(&w, &c, e, &dir).map_err(|m| error(format!("{F}: {m}")))?;
-            Ok(make_list(
-                files
-                    .iter()
-                    .map(|p| SteelVal::StringV(p.to_string_lossy().to_string().into()))
-                    .collect(),
-            ))
-        }
-    );
-    scheme_fn!(m, "render-depth", "world camera", |a| {
-        const F: &str = "render-depth";
-        let w = world(F, &a[0])?;
-        let c = camera_arg(F, &a[1])?;
-        let img = id_image(&w, &c, None, params().backend).map_err(fail(F))?;
-        DepthValue {
-            image: img,
-            near: c.intrinsics.near,
-            far: c.intrinsics.far,
-        }
-        .into_steelval()
-    });
-    scheme_fn!(m, "depth-image-size", "depth-image", |a| {
-        let d = depth_arg("depth-image-size", &a[0])?;
-        Ok(make_list(vec![
-            SteelVal::IntV(d.image.width as isize),
-            SteelVal::IntV(d.image.height as isize),
-        ]))
-    });
-    scheme_fn!(m, "depth-image-ref", "depth-image u v", |a| {
-        const F: &str = "depth-image-ref";
-        let d = depth_arg(F, &a[0])?;
-        let u = count(F, "u (column)", &a[1])?;
-        let v = count(F, "v (row)", &a[2])?;
-        if u >= d.image.width as u64 || v >= d.image.height as u64 {
-            return Err(error(format!(
-                "{F}: pixel ({u}, {v}) is outside the {}x{} image",
-                d.image.width, d.image.height
-            )));
-        }
-        let z = d.image.depth[(v * d.image.width as u64 + u) as usize];
-        Ok(if z.is_finite() {
-            SteelVal::NumV(z as f64)
-        } else {
-            SteelVal::BoolV(false)
-        })
-    });
-    scheme_fn!(m, "depth->png", "depth-image file", |a| {
-        const F: &str = "depth->png";
-        let d = depth_arg(F, &a[0])?;
-        let p = path_arg(F, &a[1])?;
-        depth_png(&d.image, d.near, d.far, &p).map_err(fail(F))?;
-        Ok(SteelVal::StringV(p.to_string_lossy().to_string().into()))
-    });
-    scheme_fn!(m, "expected-point-cloud", "world camera file", |a| {
-        const F: &str = "expected-point-cloud";
-        let w = world(F, &a[0])?;
-        let c = camera_arg(F, &a[1])?;
-        let p = path_arg(F, &a[2])?;
-        let n = point_cloud_ply(&w, &c, &p, params().backend).map_err(fail(F))?;
-        Ok(SteelVal::IntV(n as isize))
-    });
-    m
+        render_visibility_pngs
+    ),
+    native!("render-depth", "world camera", render_depth),
+    native!("depth-image-size", "depth-image", depth_image_size),
+    native!("depth-image-ref", "depth-image u v", depth_image_ref),
+    native!("depth->png", "depth-image file", depth_to_png),
+    native!(
+        "expected-point-cloud",
+        "world camera file",
+        expected_point_cloud
+    ),
+];
+
+fn make_camera(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    let p = pose(fname, "the pose of the optical frame", &a[0])?;
+    camera_value(Camera::new(p, intrinsics_with(fname, &a[1..])?).map_err(fail(fname))?)
+}
+
+fn camera_at_link(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    let w = world(fname, &a[0])?;
+    let r = name(fname, "the robot", &a[1])?;
+    let link = name(fname, "the link", &a[2])?;
+    let i = w
+        .index_of(&r)
+        .ok_or_else(|| error(format!("{fname}: {}", w.unknown(&r))))?;
+    let o = w.object(&r).map_err(fail(fname))?;
+    let art = o.articulation().ok_or_else(|| {
+        error(format!(
+            "{fname}: `{r}` is a `{}`, not a robot",
+            o.type_name()
+        ))
+    })?;
+    let l = art.model().link(&link).map_err(fail_robot(fname, &r))?;
+    let p = w.entity_pose(Entity::Link(i, l));
+    camera_value(Camera::new(p, intrinsics_with(fname, &a[3..])?).map_err(fail(fname))?)
+}
+
+fn is_camera(_fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    Ok(SteelVal::BoolV(custom::<CameraValue>(&a[0]).is_some()))
+}
+
+fn camera_looking_at(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    let c = camera_arg(fname, &a[0])?;
+    let w = world(fname, &a[1])?;
+    let e = entity_arg(fname, &w, &a[2])?;
+    let (lo, hi) = w.entity_aabb(e);
+    let centre = [0, 1, 2].map(|k| (lo[k] + hi[k]) / 2.0);
+    camera_value(c.looking_at(centre))
+}
+
+fn camera_pose(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    Ok(pose_value(&camera_arg(fname, &a[0])?.pose))
+}
+
+fn camera_intrinsics(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    let i = camera_arg(fname, &a[0])?.intrinsics;
+    Ok(intrinsics_value(&i))
+}
+
+fn camera_defaults(_fname: &str, _a: &[SteelVal]) -> SResult<SteelVal> {
+    Ok(intrinsics_value(&current_state().lock().checks.camera))
+}
+
+fn set_camera_default(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    let key = name(fname, "the key", &a[0])?;
+    if !CAMERA_KEYS.contains(&key.as_str()) {
+        return Err(error(format!(
+            "{fname}: unknown key '{key}; known: 'hfov 'width 'height 'near 'far"
+        )));
+    }
+    let shared = current_state();
+    let mut s = shared.lock();
+    let mut i = s.checks.camera;
+    set_intrinsic(fname, &mut i, &key, &a[1])?;
+    i.validate().map_err(fail(fname))?;
+    s.checks.camera = i;
+    Ok(SteelVal::Void)
+}
+
+fn visibility_threshold(_fname: &str, _a: &[SteelVal]) -> SResult<SteelVal> {
+    Ok(SteelVal::NumV(params().threshold))
+}
+
+fn set_visibility_threshold(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    let t = finite(fname, "the threshold", &a[0])?;
+    if !(0.0..=1.0).contains(&t) {
+        return Err(error(format!(
+            "{fname}: the threshold is a ratio of pixels, 0 to 1; got {t}"
+        )));
+    }
+    current_state().lock().checks.visibility.threshold = t;
+    Ok(SteelVal::Void)
+}
+
+fn set_perspective_correction(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    let on = super::convert::boolean(fname, "the flag", &a[0])?;
+    current_state()
+        .lock()
+        .checks
+        .visibility
+        .perspective_correction = on;
+    Ok(SteelVal::Void)
+}
+
+fn render_backend(_fname: &str, _a: &[SteelVal]) -> SResult<SteelVal> {
+    Ok(symbol(params().backend.name()))
+}
+
+fn set_render_backend(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    let n = name(fname, "the backend", &a[0])?;
+    let b = Backend::parse(&n).ok_or_else(|| {
+        error(format!(
+            "{fname}: unknown backend '{n}; known: 'auto 'cpu 'gpu"
+        ))
+    })?;
+    current_state().lock().checks.visibility.backend = b;
+    Ok(SteelVal::Void)
+}
+
+fn gpu_status(_fname: &str, _a: &[SteelVal]) -> SResult<SteelVal> {
+    Ok(SteelVal::StringV(crate::render::gpu_status().into()))
+}
+
+fn is_visible(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    let w = world(fname, &a[0])?;
+    let c = camera_arg(fname, &a[1])?;
+    let o = name(fname, "the object", &a[2])?;
+    Ok(SteelVal::BoolV(
+        predicates::visible(&w, &c, &o, &params()).map_err(fail(fname))?,
+    ))
+}
+
+fn visibility(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    let w = world(fname, &a[0])?;
+    let c = camera_arg(fname, &a[1])?;
+    let o = name(fname, "the object", &a[2])?;
+    Ok(SteelVal::NumV(
+        predicates::visibility(&w, &c, &o, &params()).map_err(fail(fname))?,
+    ))
+}
+
+fn visibility_report(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    let w = world(fname, &a[0])?;
+    let c = camera_arg(fname, &a[1])?;
+    let o = name(fname, "the object", &a[2])?;
+    let r = predicates::visibility_report(&w, &c, &o, &params()).map_err(fail(fname))?;
+    Ok(make_list(vec![
+        make_list(vec![symbol("visible"), SteelVal::BoolV(r.visible)]),
+        make_list(vec![symbol("ratio"), SteelVal::NumV(r.ratio)]),
+        make_list(vec![
+            symbol("seen-pixels"),
+            SteelVal::IntV(r.visible_pixels as isize),
+        ]),
+        make_list(vec![
+            symbol("expected-pixels"),
+            SteelVal::IntV(r.expected_pixels as isize),
+        ]),
+        make_list(vec![
+            symbol("expected-here"),
+            SteelVal::NumV(r.expected_here),
+        ]),
+        make_list(vec![
+            symbol("mask-pixels"),
+            SteelVal::IntV(r.mask_pixels as isize),
+        ]),
+        make_list(vec![
+            symbol("occluded-fraction"),
+            SteelVal::NumV(r.occluded_fraction),
+        ]),
+        make_list(vec![symbol("occluders"), occluder_rows(&r)]),
+    ]))
+}
+
+fn visible_objects(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    let w = world(fname, &a[0])?;
+    let c = camera_arg(fname, &a[1])?;
+    Ok(symbols(
+        &predicates::visible_objects(&w, &c, &params()).map_err(fail(fname))?,
+    ))
+}
+
+fn occluders(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    let w = world(fname, &a[0])?;
+    let c = camera_arg(fname, &a[1])?;
+    let o = name(fname, "the object", &a[2])?;
+    Ok(symbols(
+        &predicates::occluders(&w, &c, &o, &params()).map_err(fail(fname))?,
+    ))
+}
+
+fn render_png(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    let w = world(fname, &a[0])?;
+    let c = camera_arg(fname, &a[1])?;
+    let p = path_arg(fname, &a[2])?;
+    scene_png(&w, &c, &p, params().backend).map_err(fail(fname))?;
+    Ok(SteelVal::StringV(p.to_string_lossy().to_string().into()))
+}
+
+fn render_ids_png(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    let w = world(fname, &a[0])?;
+    let c = camera_arg(fname, &a[1])?;
+    let p = path_arg(fname, &a[2])?;
+    let legend = ids_png(&w, &c, &p, params().backend).map_err(fail(fname))?;
+    Ok(make_list(
+        legend
+            .iter()
+            .map(|(n, rgb)| {
+                make_list(vec![
+                    symbol(n),
+                    make_list(rgb.iter().map(|&c| SteelVal::IntV(c as isize)).collect()),
+                ])
+            })
+            .collect(),
+    ))
+}
+
+fn render_visibility_pngs(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    let w = world(fname, &a[0])?;
+    let c = camera_arg(fname, &a[1])?;
+    let e = entity_arg(fname, &w, &a[2])?;
+    let dir = path_arg(fname, &a[3])?;
+    let files = visibility_pictures(&w, &c, e, &dir).map_err(|m| error(format!("{fname}: {m}")))?;
+    Ok(make_list(
+        files
+            .iter()
+            .map(|p| SteelVal::StringV(p.to_string_lossy().to_string().into()))
+            .collect(),
+    ))
+}
+
+fn render_depth(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    let w = world(fname, &a[0])?;
+    let c = camera_arg(fname, &a[1])?;
+    let img = id_image(&w, &c, None, params().backend).map_err(fail(fname))?;
+    DepthValue {
+        image: img,
+        near: c.intrinsics.near,
+        far: c.intrinsics.far,
+    }
+    .into_steelval()
+}
+
+fn depth_image_size(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    let d = depth_arg(fname, &a[0])?;
+    Ok(make_list(vec![
+        SteelVal::IntV(d.image.width as isize),
+        SteelVal::IntV(d.image.height as isize),
+    ]))
+}
+
+fn depth_image_ref(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    let d = depth_arg(fname, &a[0])?;
+    let u = count(fname, "u (column)", &a[1])?;
+    let v = count(fname, "v (row)", &a[2])?;
+    if u >= d.image.width as u64 || v >= d.image.height as u64 {
+        return Err(error(format!(
+            "{fname}: pixel ({u}, {v}) is outside the {}x{} image",
+            d.image.width, d.image.height
+        )));
+    }
+    let z = d.image.depth[(v * d.image.width as u64 + u) as usize];
+    Ok(if z.is_finite() {
+        SteelVal::NumV(z as f64)
+    } else {
+        SteelVal::BoolV(false)
+    })
+}
+
+fn depth_to_png(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    let d = depth_arg(fname, &a[0])?;
+    let p = path_arg(fname, &a[1])?;
+    depth_png(&d.image, d.near, d.far, &p).map_err(fail(fname))?;
+    Ok(SteelVal::StringV(p.to_string_lossy().to_string().into()))
+}
+
+fn expected_point_cloud(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    let w = world(fname, &a[0])?;
+    let c = camera_arg(fname, &a[1])?;
+    let p = path_arg(fname, &a[2])?;
+    let n = point_cloud_ply(&w, &c, &p, params().backend).map_err(fail(fname))?;
+    Ok(SteelVal::IntV(n as isize))
 }
 
 fn depth_arg(fname: &str, v: &SteelVal) -> SResult<DepthValue> {

@@ -4,7 +4,10 @@ use steel::gc::ShareableMut;
 use steel::rvals::{Custom, IntoSteelVal, SteelVal};
 use steel::steel_vm::builtin::BuiltInModule;
 
-use super::convert::{count, error, fail, finite, name, options, pose, pose_value, show, world};
+use super::convert::{
+    add_functions, count, error, fail, finite, name, options, pose, pose_value, show, world,
+    Native, SResult,
+};
 use super::state::current_state;
 use crate::costmap::{is_pose_on, PoseOnOptions, PoseOnSampler, YawMode};
 
@@ -53,69 +56,86 @@ fn sampler_options(
 pub fn module() -> BuiltInModule {
     let mut m = BuiltInModule::new("spatula/sampling");
 
-    scheme_fn!(
-        m,
+    add_functions(&mut m, FUNCTIONS);
+    m
+}
+
+/// The module's functions: Scheme name, parameters, the Rust function.
+const FUNCTIONS: &[Native] = &[
+    native!(
         "make-pose-sampler",
         "world support object seed . options",
-        |a| {
-            const F: &str = "make-pose-sampler";
-            let w = world(F, &a[0])?;
-            let support = name(F, "the support", &a[1])?;
-            let object = name(F, "the object", &a[2])?;
-            let seed = count(F, "the seed", &a[3])?;
-            let opts = sampler_options(F, &a[4..], seed)?;
-            SamplerValue(PoseOnSampler::new(&w, &support, &object, opts).map_err(fail(F))?)
-                .into_steelval()
-        },
-    );
-    scheme_fn!(m, "sampler-next!", "sampler", |a| {
-        const F: &str = "sampler-next!";
-        let not_a_sampler = || {
-            error(format!(
-                "{F}: the sampler must come from make-pose-sampler or make-costmap-sampler, got {}",
-                show(&a[0])
-            ))
-        };
-        if let Some(p) = super::costmap::next_costmap_sample(&a[0]) {
-            return Ok(p);
-        }
-        let SteelVal::Custom(c) = &a[0] else {
-            return Err(not_a_sampler());
-        };
-        let mut guard = c.write();
-        let s = guard
-            .as_any_ref_mut()
-            .downcast_mut::<SamplerValue>()
-            .ok_or_else(not_a_sampler)?;
-        Ok(pose_value(&s.0.next_pose().map_err(fail(F))?))
-    });
-    scheme_fn!(m, "pose-on?", "world support object pose . options", |a| {
-        const F: &str = "pose-on?";
-        let w = world(F, &a[0])?;
-        let support = name(F, "the support", &a[1])?;
-        let object = name(F, "the object", &a[2])?;
-        let p = pose(F, "the pose", &a[3])?;
-        let opts = sampler_options(F, &a[4..], 0)?;
-        Ok(SteelVal::BoolV(
-            is_pose_on(&w, &support, &object, &p, &opts).map_err(fail(F))?,
+        make_pose_sampler
+    ),
+    native!("sampler-next!", "sampler", sampler_next),
+    native!(
+        "pose-on?",
+        "world support object pose . options",
+        pose_on_support
+    ),
+    native!("session-seed", "", session_seed),
+    native!("set-seed!", "seed", set_seed),
+    native!("next-seed!", "", next_seed),
+];
+
+fn make_pose_sampler(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    let w = world(fname, &a[0])?;
+    let support = name(fname, "the support", &a[1])?;
+    let object = name(fname, "the object", &a[2])?;
+    let seed = count(fname, "the seed", &a[3])?;
+    let opts = sampler_options(fname, &a[4..], seed)?;
+    SamplerValue(PoseOnSampler::new(&w, &support, &object, opts).map_err(fail(fname))?)
+        .into_steelval()
+}
+
+fn sampler_next(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    let not_a_sampler = || {
+        error(format!(
+            "{fname}: the sampler must come from make-pose-sampler or make-costmap-sampler, got {}",
+            show(&a[0])
         ))
-    },);
-    scheme_fn!(m, "session-seed", "", |_a| {
-        Ok(SteelVal::IntV(current_state().lock().seed as isize))
-    });
-    scheme_fn!(m, "set-seed!", "seed", |a| {
-        let seed = count("set-seed!", "the seed", &a[0])?;
-        let shared = current_state();
-        let mut s = shared.lock();
-        s.seed = seed;
-        s.seeds_drawn = 0;
-        Ok(SteelVal::Void)
-    });
-    scheme_fn!(m, "next-seed!", "", |_a| {
-        // Steel integers are isize: keep seeds in the positive i63 range.
-        Ok(SteelVal::IntV(
-            (current_state().lock().next_seed() >> 1) as isize,
-        ))
-    });
-    m
+    };
+    if let Some(p) = super::costmap::next_costmap_sample(&a[0]) {
+        return Ok(p);
+    }
+    let SteelVal::Custom(c) = &a[0] else {
+        return Err(not_a_sampler());
+    };
+    let mut guard = c.write();
+    let s = guard
+        .as_any_ref_mut()
+        .downcast_mut::<SamplerValue>()
+        .ok_or_else(not_a_sampler)?;
+    Ok(pose_value(&s.0.next_pose().map_err(fail(fname))?))
+}
+
+fn pose_on_support(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    let w = world(fname, &a[0])?;
+    let support = name(fname, "the support", &a[1])?;
+    let object = name(fname, "the object", &a[2])?;
+    let p = pose(fname, "the pose", &a[3])?;
+    let opts = sampler_options(fname, &a[4..], 0)?;
+    Ok(SteelVal::BoolV(
+        is_pose_on(&w, &support, &object, &p, &opts).map_err(fail(fname))?,
+    ))
+}
+
+fn session_seed(_fname: &str, _a: &[SteelVal]) -> SResult<SteelVal> {
+    Ok(SteelVal::IntV(current_state().lock().seed as isize))
+}
+
+fn set_seed(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    let seed = count(fname, "the seed", &a[0])?;
+    let shared = current_state();
+    let mut s = shared.lock();
+    s.seed = seed;
+    s.seeds_drawn = 0;
+    Ok(SteelVal::Void)
+}
+
+fn next_seed(_fname: &str, _a: &[SteelVal]) -> SResult<SteelVal> {
+    // Steel integers are isize: keep seeds in the positive i63 range.
+    Ok(SteelVal::IntV(
+        (current_state().lock().next_seed() >> 1) as isize,
+    ))
 }

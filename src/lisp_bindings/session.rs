@@ -33,9 +33,9 @@ use steel::steel_vm::ThreadStateController;
 
 use super::convert::{custom, pose};
 use super::print::write_value;
-use super::state::RecordedCostmap;
 use super::state::{enter, Deadline, DeadlineKind, SessionState, Shared};
 use super::{builtin_modules, PRELUDE, SCHEME_LIBRARIES};
+use crate::designators::RecordedCostmap;
 use crate::world::{Pose, World};
 
 /// What kind of failure an evaluation had.
@@ -375,7 +375,7 @@ impl Session {
     /// Starts (or stops) keeping the costmap of every location designator's search, for
     /// pictures of them (`spatula render`).
     pub fn record_costmaps(&mut self, on: bool) {
-        self.state.lock().recorded_costmaps = on.then(Vec::new);
+        self.state.lock().recorded_costmaps = on.then(Default::default);
     }
 
     /// Print notices (see [`Session::take_notices`]) on standard error as they arise, as the
@@ -395,25 +395,12 @@ impl Session {
     /// The costmaps kept since [`record_costmaps`](Self::record_costmaps), in order, each
     /// with the solutions its designator has found by now; recording goes on.
     pub fn recorded_costmaps(&self) -> Vec<RecordedCostmap> {
-        let mut out = self
-            .state
+        self.state
             .lock()
             .recorded_costmaps
-            .clone()
-            .unwrap_or_default();
-        for r in &mut out {
-            r.solutions = r
-                .chain
-                .lock()
-                .solutions
-                .iter()
-                .filter_map(|v| match v {
-                    crate::designators::Value::Pose(p) => Some(*p),
-                    _ => None,
-                })
-                .collect();
-        }
-        out
+            .as_ref()
+            .map(|r| r.read())
+            .unwrap_or_default()
     }
 
     /// From now on, designator searches report how far they got here (what a progress

@@ -37,7 +37,7 @@ pub struct SessionState {
     /// Where designator searches report how far they got, when something displays it.
     pub progress: Option<Arc<Mutex<crate::designators::SearchProgress>>>,
     /// When recording (`spatula render`), the costmap of every location search, in order.
-    pub recorded_costmaps: Option<Vec<RecordedCostmap>>,
+    pub recorded_costmaps: Option<crate::designators::CostmapRecord>,
     /// URDF files whose warnings were already reported in this session.
     pub urdfs_reported: std::collections::HashSet<std::path::PathBuf>,
     /// Warnings not yet shown: one line per file (`FILE: N warnings`) and its warnings,
@@ -46,21 +46,6 @@ pub struct SessionState {
     /// Print notices on standard error as they arise instead of keeping them (the REPL,
     /// `spatula run`).
     pub notices_to_stderr: bool,
-}
-
-/// The costmap a location designator's search drew its candidates from.
-#[derive(Clone, Debug)]
-pub struct RecordedCostmap {
-    /// The designator, as written.
-    pub description: String,
-    /// The world it was built in.
-    pub world: World,
-    /// The costmap.
-    pub map: Arc<crate::costmap::Costmap>,
-    /// The solutions the designator's chain had when the session was asked for them.
-    pub solutions: Vec<crate::world::Pose>,
-    /// The chain, to read its solutions later.
-    pub(crate) chain: Arc<crate::designators::Chain>,
 }
 
 /// The message of the first of `deadlines` already past, if one is.
