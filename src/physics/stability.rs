@@ -21,7 +21,7 @@ use rapier3d::prelude::{
 };
 
 use super::collision::{CollisionScene, ContactParams};
-use crate::world::{to_parry_pose, World};
+use crate::world::{to_parry_pose, Object, Pose, World};
 
 /// Parameters of the stability simulation. Defaults are the measured ones of the notes.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -222,40 +222,9 @@ pub fn simulate(
     stop: StopWhen,
 ) -> SimulationReport {
     let scene = CollisionScene::of(world);
-    let objects: Vec<_> = world.objects().collect();
-    let np = scene.len();
-
-    // Grow the island over parts, through dynamic ones, asking each part reached for what
-    // touches it: nothing elsewhere in the scene is tested. Every dynamic part of the
-    // island gets its neighbours (which is all `stack_levels` reads).
-    let mut adjacency: Vec<Vec<usize>> = vec![Vec::new(); np];
-    let mut in_island = vec![false; np];
-    let mut queue: VecDeque<usize> = VecDeque::new();
-    for &w in watch {
-        if objects[w].is_dynamic() {
-            for p in scene.object_parts(w) {
-                if !in_island[p] {
-                    in_island[p] = true;
-                    queue.push_back(p);
-                }
-            }
-        }
-    }
-    while let Some(p) = queue.pop_front() {
-        adjacency[p] = scene.touching_part(p, &params.contact);
-        for &q in &adjacency[p] {
-            if !in_island[q] {
-                in_island[q] = true;
-                if scene.part_dynamic(q) {
-                    queue.push_back(q);
-                }
-            }
-        }
-    }
-    let dynamic: Vec<usize> = (0..np)
-        .filter(|&p| in_island[p] && scene.part_dynamic(p))
-        .collect();
-    if dynamic.is_empty() {
+    let objects: Vec<&Object> = world.objects().map(|o| o.as_ref()).collect();
+    let island = Island::grow(&scene, &objects, watch, &params.contact);
+    if island.dynamic.is_empty() {
         return SimulationReport {
             motions: Vec::new(),
             steps: 0,
@@ -263,21 +232,96 @@ pub fn simulate(
             fixed: 0,
         };
     }
-    // Fixed colliders: static parts of the island plus every part near a dynamic one.
-    let margin = params.neighbourhood as f32;
-    let fixed: Vec<usize> = (0..np)
-        .filter(|&p| {
-            (in_island[p] && !scene.part_dynamic(p))
-                || (!in_island[p]
-                    && dynamic.iter().any(|&d| {
-                        use parry3d::bounding_volume::BoundingVolume;
-                        scene.aabb(d).loosened(margin).intersects(&scene.aabb(p))
-                    }))
-        })
-        .collect();
+    let fixed = island.fixed_parts(&scene, params.neighbourhood);
+    let lift = stack_levels(&scene, &island.dynamic, &island.adjacency);
+    let mut phys = physics_world(world, params);
+    let bodies = insert_dynamic(&mut phys, &scene, &objects, &island.dynamic, &lift, params);
+    insert_fixed(&mut phys, &scene, &objects, &fixed);
+    let (motions, steps) = run(&mut phys, &bodies, &objects, watch, params, stop);
+    SimulationReport {
+        motions,
+        steps,
+        time: steps as f64 * params.dt,
+        fixed: fixed.len(),
+    }
+}
 
-    let lift = stack_levels(&scene, &dynamic, &adjacency);
+/// The parts a check simulates: the watched objects' parts and what touches them,
+/// transitively through dynamic parts.
+struct Island {
+    /// What touches each part reached (empty for parts not reached and static ones).
+    adjacency: Vec<Vec<usize>>,
+    /// Whether each part is in the island.
+    member: Vec<bool>,
+    /// The island's dynamic parts, in part order.
+    dynamic: Vec<usize>,
+}
 
+impl Island {
+    /// Grows the island over parts, through dynamic ones, asking each part reached for
+    /// what touches it: nothing elsewhere in the scene is tested. Every dynamic part of
+    /// the island gets its neighbours (which is all [`stack_levels`] reads).
+    fn grow(
+        scene: &CollisionScene,
+        objects: &[&Object],
+        watch: &[usize],
+        contact: &ContactParams,
+    ) -> Island {
+        let np = scene.len();
+        let mut adjacency: Vec<Vec<usize>> = vec![Vec::new(); np];
+        let mut member = vec![false; np];
+        let mut queue: VecDeque<usize> = VecDeque::new();
+        for &w in watch {
+            if objects[w].is_dynamic() {
+                for p in scene.object_parts(w) {
+                    if !member[p] {
+                        member[p] = true;
+                        queue.push_back(p);
+                    }
+                }
+            }
+        }
+        while let Some(p) = queue.pop_front() {
+            adjacency[p] = scene.touching_part(p, contact);
+            for &q in &adjacency[p] {
+                if !member[q] {
+                    member[q] = true;
+                    if scene.part_dynamic(q) {
+                        queue.push_back(q);
+                    }
+                }
+            }
+        }
+        let dynamic = (0..np)
+            .filter(|&p| member[p] && scene.part_dynamic(p))
+            .collect();
+        Island {
+            adjacency,
+            member,
+            dynamic,
+        }
+    }
+
+    /// The fixed colliders: the island's static parts, and every part within `margin`
+    /// metres of a dynamic one (so a falling object lands on what is next to it).
+    fn fixed_parts(&self, scene: &CollisionScene, margin: f64) -> Vec<usize> {
+        use parry3d::bounding_volume::BoundingVolume;
+        let margin = margin as f32;
+        (0..scene.len())
+            .filter(|&p| {
+                (self.member[p] && !scene.part_dynamic(p))
+                    || (!self.member[p]
+                        && self
+                            .dynamic
+                            .iter()
+                            .any(|&d| scene.aabb(d).loosened(margin).intersects(&scene.aabb(p))))
+            })
+            .collect()
+    }
+}
+
+/// An empty rapier world with `world`'s gravity and the check's time step and solver.
+fn physics_world(world: &World, params: &StabilityParams) -> PhysicsWorld {
     let mut phys = PhysicsWorld::new();
     phys.gravity = {
         let g = world.gravity();
@@ -288,8 +332,20 @@ pub fn simulate(
         num_solver_iterations: params.solver_iterations.max(1),
         ..IntegrationParameters::default()
     };
-    // Dynamic parts are whole rigid objects.
-    let mut handles: Vec<(usize, RigidBodyHandle)> = Vec::with_capacity(dynamic.len());
+    phys
+}
+
+/// Inserts each dynamic part as a whole rigid object, lifted by the placement gap per
+/// stack level (`lift`, in the order of `dynamic`); returns (object index, body) pairs.
+fn insert_dynamic(
+    phys: &mut PhysicsWorld,
+    scene: &CollisionScene,
+    objects: &[&Object],
+    dynamic: &[usize],
+    lift: &[u32],
+    params: &StabilityParams,
+) -> Vec<(usize, RigidBodyHandle)> {
+    let mut handles = Vec::with_capacity(dynamic.len());
     for (k, &p) in dynamic.iter().enumerate() {
         let i = scene.part_object(p);
         let o = objects[i];
@@ -316,9 +372,18 @@ pub fn simulate(
         }
         handles.push((i, h));
     }
-    // Fixed parts: their shapes placed in the world on one fixed body.
+    handles
+}
+
+/// Inserts the fixed parts' shapes, placed in the world, on one fixed body.
+fn insert_fixed(
+    phys: &mut PhysicsWorld,
+    scene: &CollisionScene,
+    objects: &[&Object],
+    fixed: &[usize],
+) {
     let ground = phys.insert_body(RigidBodyBuilder::fixed());
-    for &p in &fixed {
+    for &p in fixed {
         let friction = objects[scene.part_object(p)].friction() as f32;
         for (shape, at) in &scene.parts[p].shapes {
             // Fixed colliders carry no mass: density 0 spares rapier computing a triangle
@@ -331,23 +396,35 @@ pub fn simulate(
             phys.insert_collider(c, Some(ground));
         }
     }
+}
 
+/// Steps `phys` until the answer is known (`stop`) or the horizon ends, following each
+/// body's motion; returns the motions, in object order, and the steps taken.
+fn run(
+    phys: &mut PhysicsWorld,
+    bodies: &[(usize, RigidBodyHandle)],
+    objects: &[&Object],
+    watch: &[usize],
+    params: &StabilityParams,
+    stop: StopWhen,
+) -> (Vec<ObjectMotion>, usize) {
     let mut is_watched = vec![false; objects.len()];
     for &w in watch {
         is_watched[w] = true;
     }
-    let mut motions: Vec<ObjectMotion> = handles
+    let start: Vec<Pose> = bodies.iter().map(|&(i, _)| *objects[i].pose()).collect();
+    let mut motions: Vec<ObjectMotion> = bodies
         .iter()
-        .map(|&(i, _)| ObjectMotion {
+        .zip(&start)
+        .map(|(&(i, _), &at)| ObjectMotion {
             object: i,
             translation: 0.0,
             rotation: 0.0,
-            end: *objects[i].pose(),
+            end: at,
             moved: false,
             moved_at: None,
         })
         .collect();
-    let start: Vec<_> = handles.iter().map(|&(i, _)| *objects[i].pose()).collect();
     let max_steps = (params.duration / params.dt).round().max(1.0) as usize;
     let mut steps = 0;
     while steps < max_steps {
@@ -357,39 +434,17 @@ pub fn simulate(
         let mut all_asleep = true;
         let mut all_moved = true;
         let mut watched_moved = false;
-        for (k, &(i, h)) in handles.iter().enumerate() {
+        for (k, &(i, h)) in bodies.iter().enumerate() {
             let body = &phys.bodies[h];
-            let p = crate::world::from_parry_pose(body.position());
             let m = &mut motions[k];
-            m.end = p;
-            let (d, a) = (p.distance(&start[k]), p.angle_to(&start[k]));
-            let beyond = |d: f64, a: f64| d > params.max_translation || a > params.max_rotation;
-            match params.judge {
-                Judge::Largest => {
-                    m.translation = m.translation.max(d);
-                    m.rotation = m.rotation.max(a);
-                    if !m.moved && beyond(m.translation, m.rotation) {
-                        m.moved = true;
-                        m.moved_at = Some(t);
-                    }
-                }
-                Judge::Final => {
-                    // The motion so far is where it is now; `moved` may change back.
-                    m.translation = d;
-                    m.rotation = a;
-                    let now = beyond(d, a);
-                    if now && !m.moved {
-                        m.moved_at = Some(t);
-                    }
-                    if !now {
-                        m.moved_at = None;
-                    }
-                    m.moved = now;
-                }
-            }
-            if m.moved && is_watched[i] {
-                watched_moved = true;
-            }
+            follow(
+                m,
+                crate::world::from_parry_pose(body.position()),
+                &start[k],
+                t,
+                params,
+            );
+            watched_moved |= m.moved && is_watched[i];
             all_asleep &= body.is_sleeping();
             all_moved &= m.moved;
         }
@@ -405,11 +460,37 @@ pub fn simulate(
         }
     }
     motions.sort_by_key(|m| m.object);
-    SimulationReport {
-        motions,
-        steps,
-        time: steps as f64 * params.dt,
-        fixed: fixed.len(),
+    (motions, steps)
+}
+
+/// Updates `m` with the body now at `p` (it started at `start`) at time `t`, judged as
+/// `params.judge` says.
+fn follow(m: &mut ObjectMotion, p: Pose, start: &Pose, t: f64, params: &StabilityParams) {
+    m.end = p;
+    let (d, a) = (p.distance(start), p.angle_to(start));
+    let beyond = |d: f64, a: f64| d > params.max_translation || a > params.max_rotation;
+    match params.judge {
+        Judge::Largest => {
+            m.translation = m.translation.max(d);
+            m.rotation = m.rotation.max(a);
+            if !m.moved && beyond(m.translation, m.rotation) {
+                m.moved = true;
+                m.moved_at = Some(t);
+            }
+        }
+        Judge::Final => {
+            // The motion so far is where it is now; `moved` may change back.
+            m.translation = d;
+            m.rotation = a;
+            let now = beyond(d, a);
+            if now && !m.moved {
+                m.moved_at = Some(t);
+            }
+            if !now {
+                m.moved_at = None;
+            }
+            m.moved = now;
+        }
     }
 }
 

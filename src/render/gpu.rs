@@ -307,157 +307,14 @@ impl GpuRenderer {
         scene: &Arc<RenderScene>,
         requests: &[GpuRequest<'_>],
     ) -> Result<Vec<IdImage>, RenderError> {
-        use wgpu::util::DeviceExt;
         let gpu_scene = self.scene(scene);
         let mut encoder = self
             .device
             .create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("ids") });
-        struct Readback {
-            buffers: [wgpu::Buffer; 3],
-            width: u32,
-            height: u32,
-            padded: u32,
-        }
-        let mut readbacks = Vec::with_capacity(requests.len());
-        for r in requests {
-            let (w, h) = (r.camera.intrinsics.width, r.camera.intrinsics.height);
-            let size = wgpu::Extent3d {
-                width: w,
-                height: h,
-                depth_or_array_layers: 1,
-            };
-            let texture = |format, usage| {
-                self.device.create_texture(&wgpu::TextureDescriptor {
-                    label: None,
-                    size,
-                    mip_level_count: 1,
-                    sample_count: 1,
-                    dimension: wgpu::TextureDimension::D2,
-                    format,
-                    usage,
-                    view_formats: &[],
-                })
-            };
-            let color = wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC;
-            let targets = [0, 1, 2].map(|_| texture(wgpu::TextureFormat::R32Uint, color));
-            let depth = texture(
-                wgpu::TextureFormat::Depth32Float,
-                wgpu::TextureUsages::RENDER_ATTACHMENT,
-            );
-            let views: Vec<wgpu::TextureView> = targets
-                .iter()
-                .map(|t| t.create_view(&Default::default()))
-                .collect();
-            let depth_view = depth.create_view(&Default::default());
-            let uniforms = uniforms_for(&r.camera);
-            let ubuf = self
-                .device
-                .create_buffer_init(&wgpu::util::BufferInitDescriptor {
-                    label: Some("uniforms"),
-                    contents: bytemuck::bytes_of(&uniforms),
-                    usage: wgpu::BufferUsages::UNIFORM,
-                });
-            let bind = self.device.create_bind_group(&wgpu::BindGroupDescriptor {
-                label: None,
-                layout: &self.layout,
-                entries: &[wgpu::BindGroupEntry {
-                    binding: 0,
-                    resource: ubuf.as_entire_binding(),
-                }],
-            });
-            {
-                let clear = |c: f64| wgpu::Operations {
-                    load: wgpu::LoadOp::Clear(wgpu::Color {
-                        r: c,
-                        g: 0.0,
-                        b: 0.0,
-                        a: 0.0,
-                    }),
-                    store: wgpu::StoreOp::Store,
-                };
-                let attachments: Vec<Option<wgpu::RenderPassColorAttachment>> = views
-                    .iter()
-                    .map(|v| {
-                        Some(wgpu::RenderPassColorAttachment {
-                            view: v,
-                            depth_slice: None,
-                            resolve_target: None,
-                            ops: clear(0.0),
-                        })
-                    })
-                    .collect();
-                let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-                    label: Some("ids"),
-                    color_attachments: &attachments,
-                    depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
-                        view: &depth_view,
-                        depth_ops: Some(wgpu::Operations {
-                            load: wgpu::LoadOp::Clear(1.0),
-                            store: wgpu::StoreOp::Discard,
-                        }),
-                        stencil_ops: None,
-                    }),
-                    timestamp_writes: None,
-                    occlusion_query_set: None,
-                    multiview_mask: None,
-                });
-                pass.set_pipeline(&self.pipeline);
-                pass.set_bind_group(0, &bind, &[]);
-                pass.set_vertex_buffer(0, gpu_scene.vertices.slice(..));
-                pass.set_index_buffer(gpu_scene.indices.slice(..), wgpu::IndexFormat::Uint32);
-                match r.only {
-                    Some(parts) => {
-                        for &p in parts {
-                            let range = gpu_scene.ranges[p].clone();
-                            if !range.is_empty() {
-                                pass.draw_indexed(range, 0, 0..1);
-                            }
-                        }
-                    }
-                    None => {
-                        let end = gpu_scene.ranges.last().map_or(0, |r| r.end);
-                        if end > 0 {
-                            pass.draw_indexed(0..end, 0, 0..1);
-                        }
-                    }
-                }
-            }
-            // Rows padded to 256 bytes for the copy.
-            let padded = (w * 4).div_ceil(256) * 256;
-            let buffers = [0, 1, 2].map(|_| {
-                self.device.create_buffer(&wgpu::BufferDescriptor {
-                    label: Some("readback"),
-                    size: (padded * h) as u64,
-                    usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
-                    mapped_at_creation: false,
-                })
-            });
-            for (t, b) in targets.iter().zip(&buffers) {
-                encoder.copy_texture_to_buffer(
-                    wgpu::TexelCopyTextureInfo {
-                        texture: t,
-                        mip_level: 0,
-                        origin: wgpu::Origin3d::ZERO,
-                        aspect: wgpu::TextureAspect::All,
-                    },
-                    wgpu::TexelCopyBufferInfo {
-                        buffer: b,
-                        layout: wgpu::TexelCopyBufferLayout {
-                            offset: 0,
-                            bytes_per_row: Some(padded),
-                            rows_per_image: Some(h),
-                        },
-                    },
-                    size,
-                );
-            }
-            readbacks.push(Readback {
-                buffers,
-                width: w,
-                height: h,
-                padded,
-            });
-        }
+        let readbacks: Vec<Readback> = requests
+            .iter()
+            .map(|r| self.encode(&mut encoder, &gpu_scene, r))
+            .collect();
         self.queue.submit([encoder.finish()]);
         for rb in &readbacks {
             for b in &rb.buffers {
@@ -470,45 +327,240 @@ impl GpuRenderer {
                 timeout: None,
             })
             .map_err(|e| RenderError::Gpu(format!("waiting for the GPU: {e}")))?;
-        let mut images = Vec::with_capacity(readbacks.len());
-        for rb in readbacks {
-            let mut img = IdImage::empty(rb.width, rb.height);
-            let rows = |b: &wgpu::Buffer,
-                        out: &mut dyn FnMut(usize, [u8; 4])|
-             -> Result<(), RenderError> {
-                let data = b
-                    .slice(..)
-                    .get_mapped_range()
-                    .map_err(|e| RenderError::Gpu(format!("reading the image back: {e:?}")))?;
-                for v in 0..rb.height as usize {
-                    let row = &data[v * rb.padded as usize..][..rb.width as usize * 4];
-                    for (u, px) in row.chunks_exact(4).enumerate() {
-                        out(v * rb.width as usize + u, [px[0], px[1], px[2], px[3]]);
+        readbacks.iter().map(Readback::image).collect()
+    }
+
+    /// Records one request into `encoder`: its three targets cleared, the scene (or the
+    /// request's parts) drawn with a depth test, the targets copied to buffers to map.
+    fn encode(
+        &self,
+        encoder: &mut wgpu::CommandEncoder,
+        scene: &GpuScene,
+        r: &GpuRequest<'_>,
+    ) -> Readback {
+        let (w, h) = (r.camera.intrinsics.width, r.camera.intrinsics.height);
+        let size = wgpu::Extent3d {
+            width: w,
+            height: h,
+            depth_or_array_layers: 1,
+        };
+        let texture = |format, usage| {
+            self.device.create_texture(&wgpu::TextureDescriptor {
+                label: None,
+                size,
+                mip_level_count: 1,
+                sample_count: 1,
+                dimension: wgpu::TextureDimension::D2,
+                format,
+                usage,
+                view_formats: &[],
+            })
+        };
+        let color = wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC;
+        let targets = [0, 1, 2].map(|_| texture(wgpu::TextureFormat::R32Uint, color));
+        let depth = texture(
+            wgpu::TextureFormat::Depth32Float,
+            wgpu::TextureUsages::RENDER_ATTACHMENT,
+        );
+        let bind = self.camera_bindings(&r.camera);
+        Self::draw(
+            encoder,
+            &self.pipeline,
+            &bind,
+            scene,
+            r.only,
+            &targets,
+            &depth,
+        );
+        self.copy_out(encoder, &targets, size)
+    }
+
+    /// The bind group of the camera's uniforms.
+    fn camera_bindings(&self, camera: &Camera) -> wgpu::BindGroup {
+        use wgpu::util::DeviceExt;
+        let uniforms = uniforms_for(camera);
+        let ubuf = self
+            .device
+            .create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                label: Some("uniforms"),
+                contents: bytemuck::bytes_of(&uniforms),
+                usage: wgpu::BufferUsages::UNIFORM,
+            });
+        self.device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: None,
+            layout: &self.layout,
+            entries: &[wgpu::BindGroupEntry {
+                binding: 0,
+                resource: ubuf.as_entire_binding(),
+            }],
+        })
+    }
+
+    /// One render pass: the targets cleared to 0 and the depth to 1, then `only`'s parts
+    /// (or every part) drawn.
+    fn draw(
+        encoder: &mut wgpu::CommandEncoder,
+        pipeline: &wgpu::RenderPipeline,
+        bind: &wgpu::BindGroup,
+        scene: &GpuScene,
+        only: Option<&[usize]>,
+        targets: &[wgpu::Texture; 3],
+        depth: &wgpu::Texture,
+    ) {
+        let views: Vec<wgpu::TextureView> = targets
+            .iter()
+            .map(|t| t.create_view(&Default::default()))
+            .collect();
+        let depth_view = depth.create_view(&Default::default());
+        let attachments: Vec<Option<wgpu::RenderPassColorAttachment>> = views
+            .iter()
+            .map(|v| {
+                Some(wgpu::RenderPassColorAttachment {
+                    view: v,
+                    depth_slice: None,
+                    resolve_target: None,
+                    ops: wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT),
+                        store: wgpu::StoreOp::Store,
+                    },
+                })
+            })
+            .collect();
+        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("ids"),
+            color_attachments: &attachments,
+            depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                view: &depth_view,
+                depth_ops: Some(wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(1.0),
+                    store: wgpu::StoreOp::Discard,
+                }),
+                stencil_ops: None,
+            }),
+            timestamp_writes: None,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        });
+        pass.set_pipeline(pipeline);
+        pass.set_bind_group(0, bind, &[]);
+        pass.set_vertex_buffer(0, scene.vertices.slice(..));
+        pass.set_index_buffer(scene.indices.slice(..), wgpu::IndexFormat::Uint32);
+        match only {
+            Some(parts) => {
+                for &p in parts {
+                    let range = scene.ranges[p].clone();
+                    if !range.is_empty() {
+                        pass.draw_indexed(range, 0, 0..1);
                     }
                 }
-                Ok(())
-            };
-            rows(&rb.buffers[0], &mut |i, b| {
-                img.ids[i] = u32::from_le_bytes(b)
-            })?;
-            rows(&rb.buffers[1], &mut |i, b| {
-                img.depth[i] = f32::from_le_bytes(b)
-            })?;
-            rows(&rb.buffers[2], &mut |i, b| {
-                img.shade[i] = f32::from_le_bytes(b)
-            })?;
-            for i in 0..img.ids.len() {
-                if img.ids[i] == 0 {
-                    img.depth[i] = f32::INFINITY;
-                    img.shade[i] = 0.0;
+            }
+            None => {
+                let end = scene.ranges.last().map_or(0, |r| r.end);
+                if end > 0 {
+                    pass.draw_indexed(0..end, 0, 0..1);
                 }
             }
-            for b in &rb.buffers {
-                b.unmap();
-            }
-            images.push(img);
         }
-        Ok(images)
+    }
+
+    /// Copies the three targets into buffers that can be mapped, rows padded to 256 bytes.
+    fn copy_out(
+        &self,
+        encoder: &mut wgpu::CommandEncoder,
+        targets: &[wgpu::Texture; 3],
+        size: wgpu::Extent3d,
+    ) -> Readback {
+        let (w, h) = (size.width, size.height);
+        let padded = (w * 4).div_ceil(256) * 256;
+        let buffers = [0, 1, 2].map(|_| {
+            self.device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some("readback"),
+                size: (padded * h) as u64,
+                usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+                mapped_at_creation: false,
+            })
+        });
+        for (t, b) in targets.iter().zip(&buffers) {
+            encoder.copy_texture_to_buffer(
+                wgpu::TexelCopyTextureInfo {
+                    texture: t,
+                    mip_level: 0,
+                    origin: wgpu::Origin3d::ZERO,
+                    aspect: wgpu::TextureAspect::All,
+                },
+                wgpu::TexelCopyBufferInfo {
+                    buffer: b,
+                    layout: wgpu::TexelCopyBufferLayout {
+                        offset: 0,
+                        bytes_per_row: Some(padded),
+                        rows_per_image: Some(h),
+                    },
+                },
+                size,
+            );
+        }
+        Readback {
+            buffers,
+            width: w,
+            height: h,
+            padded,
+        }
+    }
+}
+
+/// The buffers one request's targets are copied into: id, depth bits, shade bits.
+struct Readback {
+    buffers: [wgpu::Buffer; 3],
+    width: u32,
+    height: u32,
+    /// Bytes per row, padded to 256.
+    padded: u32,
+}
+
+impl Readback {
+    /// The mapped buffers as an ID image (depth infinite and shade 0 where nothing was
+    /// drawn); unmaps them.
+    fn image(&self) -> Result<IdImage, RenderError> {
+        let mut img = IdImage::empty(self.width, self.height);
+        self.rows(&self.buffers[0], &mut |i, b| {
+            img.ids[i] = u32::from_le_bytes(b)
+        })?;
+        self.rows(&self.buffers[1], &mut |i, b| {
+            img.depth[i] = f32::from_le_bytes(b)
+        })?;
+        self.rows(&self.buffers[2], &mut |i, b| {
+            img.shade[i] = f32::from_le_bytes(b)
+        })?;
+        for i in 0..img.ids.len() {
+            if img.ids[i] == 0 {
+                img.depth[i] = f32::INFINITY;
+                img.shade[i] = 0.0;
+            }
+        }
+        for b in &self.buffers {
+            b.unmap();
+        }
+        Ok(img)
+    }
+
+    /// Hands each pixel's four bytes of mapped buffer `b` to `out`, by pixel index.
+    fn rows(
+        &self,
+        b: &wgpu::Buffer,
+        out: &mut dyn FnMut(usize, [u8; 4]),
+    ) -> Result<(), RenderError> {
+        let data = b
+            .slice(..)
+            .get_mapped_range()
+            .map_err(|e| RenderError::Gpu(format!("reading the image back: {e:?}")))?;
+        let (w, h) = (self.width as usize, self.height as usize);
+        for v in 0..h {
+            let row = &data[v * self.padded as usize..][..w * 4];
+            for (u, px) in row.chunks_exact(4).enumerate() {
+                out(v * w + u, [px[0], px[1], px[2], px[3]]);
+            }
+        }
+        Ok(())
     }
 }
 
