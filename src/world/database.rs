@@ -192,10 +192,12 @@ impl World {
 
     /// A new world with `object` added. Fails when its name is taken.
     pub fn insert(&self, object: Object) -> Result<World, WorldError> {
-        if let Ok(existing) = self.object(object.name()) {
+        // By index: a lookup that fails would build the unknown-name error and its
+        // suggestions (an edit distance to every name) for every insertion.
+        if let Some(i) = self.index_of(object.name()) {
             return Err(WorldError::DuplicateName {
                 name: object.name().to_string(),
-                existing_type: existing.type_name().to_string(),
+                existing_type: self.data.objects[i].type_name().to_string(),
             });
         }
         let mut objects = (*self.data.objects).clone();
