@@ -195,11 +195,6 @@
   (let ((v (designator-get action key)))
     (if (designator? v) (reference v (current-world)) v)))
 
-(define (need-param action key)
-  (or (param action key)
-      (fail-with 'plan-failure action
-        (string-append "the action needs (" (symbol->string key) " ...)"))))
-
 (define (describe-pose p)
   (let ((xyz (car p)))
     (string-append "(" (fixed3 (car xyz)) " " (fixed3 (cadr xyz)) " " (fixed3 (caddr xyz)) ")")))
@@ -238,8 +233,9 @@
          p))
       ((pose? v) v)
       ((symbol? v) (pose (current-world) v))
-      (else (fail-with 'location-not-found action
-              (string-append "the action needs (" (symbol->string key) " <location>)"))))))
+      (else (raise-error (string-append "perform: (" (symbol->string key)
+                                        " ...) takes a location designator, a pose or an object's name, got "
+                                        (value->string v)))))))
 
 ;; Moves the robot's base; what it holds moves with it.
 (define (move-robot w robot p)
@@ -293,6 +289,9 @@
   (when (not (and (designator? action) (equal? (designator-kind action) 'action)))
     (raise-error (string-append "perform: expected an action designator, e.g. (an action ((type picking-up) (object cup-1))), got "
                                 (value->string action))))
+  ;; A malformed action is the program's mistake, not the world's refusal: an error, before
+  ;; the step is counted or traced, that no failure handler retries.
+  (%check-action action)
   (check-time)
   (set-box! %step (+ (unbox %step) 1))
   (set-box! %current-step
@@ -320,18 +319,50 @@
         (render-png w (robot-camera w robot 'width 320 'height 240) file)
         (trace! "    picture: " file)))))
 
+;; The action types: each one's name, what performs it, the keys it needs and the keys it
+;; may have besides (`robot` for all). Both the dispatch and the check read this table.
+(define %actions
+  (list (list 'navigating (lambda (a) (navigate a)) '(location) '())
+        (list 'looking-at (lambda (a) (look-at-action a)) '(target) '())
+        (list 'picking-up (lambda (a) (pick-up a)) '(object) '(arm))
+        (list 'putting-down (lambda (a) (put-down a)) '(object location) '(arm))
+        (list 'placing (lambda (a) (put-down a)) '(object location) '(arm))
+        (list 'pouring (lambda (a) (pour a)) '(object target) '())
+        (list 'flipping (lambda (a) (flip a)) '(object) '(tool))
+        (list 'turning (lambda (a) (turn a)) '(object) '(angle))))
+
+(define (%action-entry type) (assoc type %actions))
+
+(define (%keys-text keys)
+  (join-strings (map (lambda (k) (string-append "(" (symbol->string k) " ...)")) keys) " "))
+
+;; An unknown type, a missing key or a key the type does not take is an error naming it and
+;; what the type takes.
+(define (%check-action action)
+  (let* ((type (designator-get action 'type))
+         (entry (%action-entry type)))
+    (when (not entry)
+      (raise-error (string-append "perform: unknown action type " (value->string type) "; known: "
+                                  (join-strings (map (lambda (e) (symbol->string (car e))) %actions) ", "))))
+    (let* ((needs (caddr entry))
+           (may (cadddr entry))
+           (keys (map car (designator-properties action)))
+           (missing (filter (lambda (k) (not (member k keys))) needs))
+           (extra (filter (lambda (k) (not (or (member k needs) (member k may) (member k '(type robot)))))
+                          keys))
+           (takes (string-append "a " (symbol->string type) " action takes " (%keys-text needs)
+                                 (if (null? may) "" (string-append ", optionally " (%keys-text may)))
+                                 " and (robot ...)")))
+      (when (pair? missing)
+        (raise-error (string-append "perform: " (designator-description action) " needs "
+                                    (%keys-text missing) "; " takes)))
+      (when (pair? extra)
+        (raise-error (string-append "perform: " (designator-description action) ": "
+                                    (%keys-text extra) " is not a key of " (symbol->string type)
+                                    "; " takes))))))
+
 (define (perform-action action)
-  (let ((type (designator-get action 'type)))
-    (cond
-      ((equal? type 'navigating) (navigate action))
-      ((equal? type 'looking-at) (look-at-action action))
-      ((equal? type 'picking-up) (pick-up action))
-      ((or (equal? type 'putting-down) (equal? type 'placing)) (put-down action))
-      ((equal? type 'pouring) (pour action))
-      ((equal? type 'flipping) (flip action))
-      ((equal? type 'turning) (turn action))
-      (else (raise-error (string-append "perform: unknown action type " (value->string type)
-                                        "; known: navigating, looking-at, picking-up, putting-down, placing, pouring, flipping, turning"))))))
+  ((cadr (%action-entry (designator-get action 'type))) action))
 
 ;; "no object `cup1` in the world; did you mean cup-1?"
 (define (%no-object w o what)
@@ -366,7 +397,7 @@
 (define (look-at-action action)
   (let* ((w (current-world))
          (robot (robot-of w action))
-         (target (need-param action 'target)))
+         (target (param action 'target)))
     (when (not (object? w target))
       (fail-with 'object-not-found action
         (%no-object w target "to look at")))
@@ -385,7 +416,7 @@
 (define (pick-up action)
   (let* ((w (current-world))
          (robot (robot-of w action))
-         (o (need-param action 'object))
+         (o (param action 'object))
          (d (designator-get action 'object)))
     (when (not (object? w o))
       (fail-with 'object-not-found (if (designator? d) d action)
@@ -459,7 +490,7 @@
 
 (define (put-down action)
   (let* ((w (current-world))
-         (o (need-param action 'object)))
+         (o (param action 'object)))
     (when (not (holding? o))
       (fail-with 'manipulation-failure action
         (string-append "not holding " (value->string o) "; pick it up first")))
@@ -483,24 +514,48 @@
 (define (%holder o) (list-ref (car (filter (lambda (h) (equal? (car h) o)) (unbox %held))) 4))
 (define (%holding-arm o) (cadr (car (filter (lambda (h) (equal? (car h) o)) (unbox %held)))))
 
-;; A fixed arm puts the object down by reaching there (the object at p in its hand), opening
-;; the gripper and going back to its park pose; a mobile robot's arms stay as they are.
+;; Putting o down at p needs the arm holding it to reach there: IK to a grasp of o standing
+;; at p, as `reachable?` does (its grasps, tolerances and collision checks). A fixed arm then
+;; puts it down (its joints at that grasp, the gripper opened) and parks; a mobile robot's
+;; arms stay as they are in the projection.
 (define (%reach-to-place w robot arm o p action)
-  (if (not (%fixed-base? w robot))
-      w
-      (let* ((there (assert-pose w o p))
-             (g (grasp-of there robot o arm)))
-        (when (not g)
-          (fail-with 'object-not-reachable action
-            (string-append (value->string robot) "'s " (value->string arm) " arm cannot put "
-                           (value->string o) " at " (describe-pose p))))
-        (park (%open-gripper (set-joint-state w robot (cadddr g)) robot arm) robot))))
+  (let* ((there (assert-pose w o p))
+         (g (grasp-of there robot o arm)))
+    (when (not g)
+      (fail-with 'manipulation-failure action (%out-of-reach there robot arm o p)))
+    (if (%fixed-base? w robot)
+        (park (%open-gripper (set-joint-state w robot (cadddr g)) robot arm) robot)
+        w)))
+
+;; "the left arm of pr2 cannot put bowl-2 at (1.196 0.770 0.900): out of reach from where
+;; it stands at (0.154 -1.543 0.000), 2.694 m away; the closest grasp misses by 1.805 m"
+(define (%out-of-reach w robot arm o p)
+  (let* ((base (pose w robot))
+         (rows (filter (lambda (r) (equal? (car r) arm)) (reach-report w robot o)))
+         (misses (map (lambda (r) (cadr (cadddr r))) rows))
+         (closest (if (null? misses) #f (%least misses))))
+    (string-append "the " (value->string arm) " arm of " (value->string robot) " cannot put "
+                   (value->string o) " at " (describe-pose p) ": out of reach from where it stands at "
+                   (describe-pose base) ", " (fixed3 (%horizontal-distance base p)) " m away"
+                   (if closest
+                       (string-append "; the closest grasp misses by " (fixed3 closest) " m")
+                       ""))))
+
+(define (%least xs) (%least-from (car xs) (cdr xs)))
+(define (%least-from m xs)
+  (cond ((null? xs) m)
+        ((< (car xs) m) (%least-from (car xs) (cdr xs)))
+        (else (%least-from m (cdr xs)))))
+
+(define (%horizontal-distance a b)
+  (let ((dx (- (car (car a)) (car (car b)))) (dy (- (cadr (car a)) (cadr (car b)))))
+    (sqrt (+ (* dx dx) (* dy dy)))))
 
 (define (pour action)
   (let* ((w (current-world))
          (robot (robot-of w action))
-         (o (need-param action 'object))
-         (target (need-param action 'target)))
+         (o (param action 'object))
+         (target (param action 'target)))
     (when (not (holding? o))
       (fail-with 'manipulation-failure action
         (string-append "not holding " (value->string o) " to pour from")))
@@ -527,7 +582,7 @@
 (define (flip action)
   (let* ((w (current-world))
          (robot (robot-of w action))
-         (o (need-param action 'object))
+         (o (param action 'object))
          (tool (param action 'tool)))
     (when (not (object? w o))
       (fail-with 'object-not-found action (%no-object w o "to flip")))
@@ -550,7 +605,7 @@
 
 (define (turn action)
   (let* ((w (current-world))
-         (o (need-param action 'object))
+         (o (param action 'object))
          (angle (or (param action 'angle) 1.5707963267948966))
          (p (pose w o))
          (w2 (assert-pose w o (pose-compose p (make-pose 0 0 0 angle)))))

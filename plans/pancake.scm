@@ -10,9 +10,10 @@
 (define plate (an object ((type plate))))
 (define spatula (an object ((type spatula))))
 
-;; Where the mix goes back: the paper's putting-down location.
+;; Where the mix goes back: the paper's putting-down location, within reach of the robot
+;; where it stands (putting down needs the arm to get there).
 (define (put-back-location obj)
-  (a location ((on counter) (for ,obj)
+  (a location ((on counter) (for ,obj) (in-reach ,obj)
                (visible ,spatula) (in-reach ,spatula) (not-blocking ,spatula) (not-occluding ,spatula))))
 
 (define (go-to-reach obj)
@@ -23,7 +24,8 @@
   (perform (an action ((type looking-at) (target ,obj))))
   (perform (an action ((type picking-up) (object ,obj)))))
 
-;; Puts obj down at loc; if it would not stay there, tries the location's next solution.
+;; Puts obj down at loc; if it would not stay there, or the arm holding it cannot get there
+;; (`in-reach` asks for any arm), tries the location's next solution.
 (define (put-down obj loc)
   (let ((here (box loc)))
     (with-retry-counters ((tries 3))
@@ -51,7 +53,7 @@
       (perform (an action ((type looking-at) (target ,pancake))))
       (perform (an action ((type picking-up) (object ,pancake))))
       (go-to-reach (reference plate))
-      (put-down pancake (a location ((on ,(reference plate)) (for ,pancake))))
+      (put-down pancake (a location ((on ,(reference plate)) (for ,pancake) (in-reach ,pancake))))
       pancake)))
 
 (define final (car result))

@@ -17,17 +17,19 @@
 (define (go-to-reach obj)
   (perform (an action ((type navigating) (location (a location ((to reach) (object ,obj))))))))
 
-(define (move obj loc)
+;; Picks obj up, goes where `support` can be reached and puts obj down at loc there.
+(define (move obj support loc)
   (go-to-reach obj)
   (perform (an action ((type looking-at) (target ,obj))))
   (perform (an action ((type picking-up) (object ,obj))))
+  (go-to-reach support)
   (perform (an action ((type putting-down) (object ,obj) (location ,loc)))))
 
 (define result
   (top-level
     ;; Both mugs on the tray; the second may not hide the first.
-    (move 'mug-1 (a location ((on tray-1) (for mug-1))))
-    (move 'mug-2 (a location ((on tray-1) (for mug-2) (not-occluding mug-1))))
+    (move 'mug-1 'tray-1 (a location ((on tray-1) (for mug-1) (in-reach mug-1))))
+    (move 'mug-2 'tray-1 (a location ((on tray-1) (for mug-2) (in-reach mug-2) (not-occluding mug-1))))
     ;; The tray, mugs and all, to the table.
     (go-to-reach 'tray-1)
     (perform (an action ((type looking-at) (target tray-1))))
@@ -38,11 +40,12 @@
     (perform (an action ((type looking-at) (target plate-1))))
     (perform (an action ((type picking-up) (object plate-1))))
     (perform (an action ((type putting-down) (object tray-1)
-                         (location (a location ((on table) (for tray-1)))))))
+                         (location (a location ((on table) (for tray-1) (in-reach tray-1)))))))
     (perform (an action ((type putting-down) (object plate-1)
-                         (location (a location ((on table) (for plate-1) (not-occluding mug-1)))))))
+                         (location (a location ((on table) (for plate-1) (in-reach plate-1)
+                                                (not-occluding mug-1)))))))
     ;; The cup beside the plate.
-    (move 'cup-1 (a location ((on table) (for cup-1) (near plate-1))))
+    (move 'cup-1 'plate-1 (a location ((on table) (for cup-1) (in-reach cup-1) (near plate-1))))
     'done))
 
 (define final (car result))

@@ -103,6 +103,40 @@
 (test-error "an unknown action type" (perform (an action ((type juggling) (object cup-1))))
   "unknown action type juggling; known: navigating")
 (test-error "perform takes action designators" (perform (an object ((type cup)))) "expected an action designator")
+(test-error "an action without a key its type needs is an error, not a failure"
+  (with-failure-handling ((failure (f) (return 'retried)))
+    (perform (an action ((type picking-up)))))
+  "perform: (an action ((type picking-up))) needs (object ...); a picking-up action takes (object ...), optionally (arm ...) and (robot ...)")
+(test-error "putting down needs a location"
+  (perform (an action ((type putting-down) (object cup-1))))
+  "needs (location ...); a putting-down action takes (object ...) (location ...)")
+(test-error "a key the action type does not take"
+  (perform (an action ((type turning) (object spatula-1) (location cup-1))))
+  "(location ...) is not a key of turning; a turning action takes (object ...), optionally (angle ...)")
+(test "a malformed action is not traced or counted as a step"
+  (caddr (top-level
+           (with-handler (lambda (e) 'caught) (perform (an action ((type juggling) (object cup-1)))))
+           (plan-trace)))
+  '())
+
+;; Putting down needs the arm holding the object to reach the place: from a second pose,
+;; 2 m from the counter, the PR2 cannot put the cup back where it was.
+(define cup-home (pose k 'cup-1))
+(define (put-back-from-afar)
+  (top-level
+    (perform (an action ((type picking-up) (object cup-1))))
+    (perform (an action ((type navigating) (location ((0.2 -1.2 0.0) (0 0 0 1))))))
+    (perform (an action ((type putting-down) (object cup-1) (location ,cup-home))))))
+(test-error "a place out of the holding arm's reach is a manipulation failure"
+  (put-back-from-afar) "manipulation-failure: the left arm of pr2 cannot put cup-1 at (1.300 0.550 ")
+(test-error "it says from where and how far"
+  (put-back-from-afar) "out of reach from where it stands at (0.200 -1.200 0.000), 2.067 m away; the closest grasp misses by ")
+(test "the same place from where the cup was picked up is fine"
+  (let ((r (top-level
+             (perform (an action ((type picking-up) (object cup-1))))
+             (perform (an action ((type putting-down) (object cup-1) (location ,cup-home)))))))
+    (equal? (pose (car r) 'cup-1) cup-home))
+  #t)
 
 (define place-loc (a location ((on counter) (for cup-1) (in-reach cup-1))))
 (define placed
