@@ -299,8 +299,8 @@
 ;; Each validator (its name is Rust's `Validator::name`): the goal it is over the world w2 (a
 ;; logic variable bound by assert-poseo), and the same goal as it prints in a query over the
 ;; world named `world` -- one entry each, so the two cannot drift apart. Both take the
-;; validator's object o (or, for collision-free, the names it may touch), the robot and the
-;; object placed.
+;; validator's object o (collision-free has none: it is about the object placed), the robot
+;; and the object placed.
 (define %validators
   (list
    (list 'stable
@@ -327,11 +327,11 @@
          (lambda (w2 o robot placed) (not-blockingo w2 robot o placed))
          (lambda (world o robot placed) `(not-blockingo ,world ',robot ',o ',placed)))
    (list 'collision-free
-         (lambda (w2 allowed robot placed) (only-toucheso w2 placed allowed))
-         (lambda (world allowed robot placed) `(only-toucheso ,world ',placed ',allowed)))))
+         (lambda (w2 _ robot placed) (collision-freeo w2 placed))
+         (lambda (world _ robot placed) `(collision-freeo ,world ',placed)))))
 
-;; The entry of a validator spec (name arguments...); collision-free takes the list of
-;; its arguments, the others their one object.
+;; The entry of a validator spec (name arguments...); collision-free has no argument, the
+;; others their one object.
 (define (%validator-entry spec)
   (let ((entry (assoc (car spec) %validators)))
     (when (not entry)
@@ -339,7 +339,7 @@
     entry))
 
 (define (%validator-argument spec)
-  (if (equal? (car spec) 'collision-free) (cdr spec) (cadr spec)))
+  (if (null? (cdr spec)) #f (cadr spec)))
 
 ;; One validator as a relation over the world w2.
 (define (validator-goal spec plan w2)

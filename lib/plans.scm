@@ -384,7 +384,8 @@
                 (string-append (value->string robot) " has a fixed base: it cannot navigate; it works from where it stands"))))
          (p (location-of action 'location))
          (w2 (move-robot w robot p)))
-    (let ((hit (filter (lambda (x) (not (equal? x 'floor))) (contacts w2 robot))))
+    ;; The same test a (to reach) or (to see) location applies to its candidates.
+    (let ((hit (collisions w2 robot)))
       (when (pair? hit)
         (fail-with 'navigation-failure action
           (string-append "the robot would collide with " (value->string hit)))))

@@ -17,7 +17,7 @@
 
 (provide objecto typeo poseo assert-poseo similar-worldo contacto on-topo stableo world-stableo
          pose-ono costmap-poseo link-poseo reachableo reachable-armo blockingo not-blockingo
-         visibleo occludingo not-occludingo only-toucheso)
+         visibleo occludingo not-occludingo only-toucheso collision-freeo)
 
 ;; Term -> Boolean: no logic variable anywhere inside.
 (define (ground? t)
@@ -253,6 +253,14 @@
            (o (need-ground "not-blockingo" "the object O" (walked st o)))
            (x (need-ground "not-blockingo" "the object X" (walked st x))))
       (if (member x (blocking w r o)) #f st))))
+
+;; collision-freeo: W and O bound: O collides with nothing (`collisions`: it touches nothing
+;; but what it stands on), the test navigating applies to a robot's goal.
+(define (collision-freeo w o)
+  (lambda (st)
+    (let* ((w (need-world "collision-freeo" (walked st w)))
+           (o (need-ground "collision-freeo" "the object O" (walked st o))))
+      (if (null? (collisions w o)) st #f))))
 
 ;; only-toucheso: W, O and the list ALLOWED bound: O touches nothing but what ALLOWED names.
 (define (only-toucheso w o allowed)

@@ -37,10 +37,11 @@
                (when (unbox here) (retry)))))
         (perform (an action ((type putting-down) (object ,obj) (location ,(unbox here)))))))))
 
-(define result
+;; The whole plan, projected: (final-world trace pancake). `cargo bench --bench plans`
+;; times it.
+(define (serve-pancake)
   (top-level
     (let ((m (reference mix)))
-      (displayln "the pancake mix is " m)
       (fetch m)
       (go-to-reach (reference maker))
       (define pancake (perform (an action ((type pouring) (object ,m) (target ,(reference maker))))))
@@ -56,6 +57,8 @@
       (put-down pancake (a location ((on ,(reference plate)) (for ,pancake) (in-reach ,pancake))))
       pancake)))
 
+(displayln "the pancake mix is " (reference mix))
+(define result (serve-pancake))
 (define final (car result))
 (displayln "")
 (displayln "served: " (contacts final 'pancake-1))

@@ -242,8 +242,7 @@ fn standing(
             sigma: (DRIVE_SIGMA, DRIVE_SIGMA),
         },
     ];
-    let touching = predicates::contacts(w, &r, &Default::default())?;
-    let mut validators = vec![Validator::CollisionFree(touching)];
+    let mut validators = vec![Validator::CollisionFree];
     let mut camera = false;
     if purpose == "reach" {
         validators.push(Validator::Reachable(obj));
@@ -458,7 +457,7 @@ mod test {
         assert_eq!(
             p.validators,
             vec![
-                Validator::CollisionFree(vec!["floor".into()]),
+                Validator::CollisionFree,
                 Validator::Reachable("cup-1".into())
             ]
         );

@@ -22,8 +22,9 @@ pub enum Validator {
     NotOccluding(String),
     /// The placed object blocks no grasp of the object (`blocking`).
     NotBlocking(String),
-    /// The placed object touches nothing but these (a robot base on its floor).
-    CollisionFree(Vec<String>),
+    /// The placed object (a robot) touches nothing but what it stands on
+    /// ([`predicates::collisions`], the test `navigating` applies).
+    CollisionFree,
     /// The robot's camera, turned towards the object (when it has a head), sees it.
     Seen(String),
 }
@@ -100,15 +101,16 @@ impl Validator {
             Validator::Reachable(_) => "reachable",
             Validator::NotOccluding(_) => "not-occluding",
             Validator::NotBlocking(_) => "not-blocking",
-            Validator::CollisionFree(_) => "collision-free",
+            Validator::CollisionFree => "collision-free",
             Validator::Seen(_) => "seen",
         }
     }
 
-    /// The names it is about: the object checked, or the names a collision may touch.
+    /// The names it is about: the object checked (none for `collision-free`, which is about
+    /// the placed object).
     pub fn arguments(&self) -> Vec<&str> {
         match self {
-            Validator::CollisionFree(allowed) => allowed.iter().map(String::as_str).collect(),
+            Validator::CollisionFree => Vec::new(),
             Validator::Stable(o)
             | Validator::Visible(o)
             | Validator::Reachable(o)
@@ -126,7 +128,7 @@ impl Validator {
             Validator::Reachable(o) => format!("left {o} out of reach"),
             Validator::NotOccluding(o) => format!("occluded {o}"),
             Validator::NotBlocking(o) => format!("blocked a grasp of {o}"),
-            Validator::CollisionFree(_) => "in collision".to_string(),
+            Validator::CollisionFree => "in collision".to_string(),
             Validator::Seen(o) => format!("could not see {o}"),
         }
     }
@@ -139,10 +141,7 @@ impl Validator {
             Validator::Reachable(o) => format!("{o} in reach"),
             Validator::NotOccluding(o) => format!("{o} not occluded"),
             Validator::NotBlocking(o) => format!("no grasp of {o} blocked"),
-            Validator::CollisionFree(allowed) if allowed.is_empty() => "touching nothing".into(),
-            Validator::CollisionFree(allowed) => {
-                format!("touching nothing but {}", allowed.join(", "))
-            }
+            Validator::CollisionFree => "touching nothing but what it stands on".into(),
             Validator::Seen(o) => format!("{o} seen when looked at"),
         }
     }
@@ -181,10 +180,8 @@ impl Validator {
                     .iter()
                     .any(|x| x == placed)
             }
-            Validator::CollisionFree(allowed) => {
-                predicates::contacts(w, ctx.placed()?, &c.physics.contact)?
-                    .iter()
-                    .all(|x| allowed.contains(x))
+            Validator::CollisionFree => {
+                predicates::collisions(w, ctx.placed()?, &c.physics.contact)?.is_empty()
             }
         })
     }

@@ -172,7 +172,7 @@ fn validator_value(v: &Validator) -> SResult<SteelVal> {
     ))
 }
 
-/// A validator as Scheme data: `(stable cup-1)`, `(collision-free floor)`.
+/// A validator as Scheme data: `(stable cup-1)`, `(collision-free)`.
 fn validator_spec(v: &Validator) -> SteelVal {
     make_list(
         std::iter::once(symbol(v.name()))

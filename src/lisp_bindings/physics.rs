@@ -101,6 +101,7 @@ const FUNCTIONS: &[Native] = &[
     native!("stands-on?", "world object support", is_stands_on),
     native!("contact-point", "world a b", contact_point),
     native!("contacts", "world object", contacts),
+    native!("collisions", "world object", collisions),
     native!("contact-pairs", "world", contact_pairs),
     native!("stable?", "world object", is_stable),
     native!("stable-objects", "world", stable_objects),
@@ -159,6 +160,15 @@ fn contacts(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
     let params = current_state().lock().checks.physics.contact;
     Ok(symbols(
         &predicates::contacts(&w, &o, &params).map_err(fail(fname))?,
+    ))
+}
+
+fn collisions(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    let w = world(fname, &a[0])?;
+    let o = name(fname, "the object", &a[1])?;
+    let params = current_state().lock().checks.physics.contact;
+    Ok(symbols(
+        &predicates::collisions(&w, &o, &params).map_err(fail(fname))?,
     ))
 }
 

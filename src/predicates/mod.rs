@@ -22,7 +22,7 @@ pub use reachability::{
     ReachAttempt, ReachParams,
 };
 pub use stability::{stability_report, stable, stable_objects, world_stable};
-pub use support::stands_on;
+pub use support::{collisions, stands_on};
 pub use visibility::{
     occluders, visibility, visibility_report, visible, visible_objects, VisibilityParams,
     VisibilityReport,

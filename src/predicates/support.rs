@@ -4,6 +4,24 @@ use super::{contact, PredicateError};
 use crate::physics::{CollisionScene, ContactParams};
 use crate::world::{Entity, World};
 
+/// What `o` would collide with where it is: everything it touches but what it stands on (a
+/// robot's base on the floor; a kitchen's floor link, not its counter). The one test of a
+/// robot pose: `navigating` refuses a goal with collisions, and a `(to reach)` or `(to see)`
+/// location turns such candidates down.
+pub fn collisions(
+    w: &World,
+    o: &str,
+    params: &ContactParams,
+) -> Result<Vec<String>, PredicateError> {
+    let mut hit = Vec::new();
+    for x in contact::contacts(w, o, params)? {
+        if !stands_on(w, o, &x, params)? {
+            hit.push(x);
+        }
+    }
+    Ok(hit)
+}
+
 /// How far an object's lowest point may lie from the support surface under it and still
 /// stand on it, metres.
 const RESTING: f64 = 0.01;

@@ -120,6 +120,7 @@
 (test-error "typeo with a fresh type" (run 1 (q) (typeo k 'cup-1 q)) "typeo: the type T must be bound")
 (test-error "on-topo over a number" (run 1 (q) (on-topo 42 'cup-1 q)) "W must be a world, got 42")
 (test-error "only-toucheso with a fresh object" (run 1 (q) (only-toucheso k q '())) "only-toucheso: the object O must be bound")
+(test-error "collision-freeo with a fresh object" (run 1 (q) (collision-freeo k q)) "collision-freeo: the object O must be bound")
 (test-error "not-blockingo of a non-robot" (run 1 (q) (not-blockingo k 'cup-1 'plate-1 'mondamin)) "not-blockingo:")
 (test-error "not-occludingo with a fresh camera" (run 1 (q) (not-occludingo k q 'mondamin 'cup-1)) "not-occludingo: the camera must be bound")
 (test-error "poseo over a number" (run 1 (q) (poseo 42 'cup-1 q)) "poseo: W must be a world, got 42")

@@ -146,3 +146,19 @@
   '(#t #t))
 (test "an object designator on the kitchen finds it"
   (reference (an object ((type box) (on kitchen))) (assert-pose kw 'milk counter-place)) 'milk)
+;; The real kitchen and PR2: every place a (to reach) location finds for the milk is one
+;; navigating accepts (the same collision test), and no such place has the robot in a
+;; counter.
+(define (navigates-to-all? w d n)
+  (or (= n 0)
+      (let ((p (reference d w)))
+        (and (with-handler (lambda (e) (displayln "  " (error-object-message e)) #f)
+               (top-level
+                 (set-current-world! w)
+                 (perform (an action ((type navigating) (location ,p)))))
+               #t)
+             (navigates-to-all? w (next-solution d w) (- n 1))))))
+(test "on the real kitchen, every place to reach the milk is one navigating accepts"
+  (navigates-to-all? kw (a location ((to reach) (object milk))) 3) #t)
+(test "a place to reach the milk touches nothing but what the robot stands on"
+  (collisions (assert-pose kw 'pr2 (reference (a location ((to reach) (object milk))) kw)) 'pr2) '())

@@ -218,3 +218,36 @@
 (test "a failure prints as what it says"
   (value->string (make-failure 'location-not-found #f "no pose in 3 samples"))
   "#<failure location-not-found: no pose in 3 samples>")
+
+;; ---------------------------------------------------------------------------
+;; Whatever a (to reach) or (to see) location accepts, navigating there accepts too: both
+;; apply `collisions`. Here the robot starts against a crate, standing where it would
+;; stand to reach the cup (a candidate may not touch what the robot happens to touch now).
+
+;; Navigates to the first n solutions of d in w, each from w; #t when every one succeeds.
+(define (navigates-to-all? w d n)
+  (or (= n 0)
+      (let ((p (reference d w)))
+        (and (with-handler (lambda (e) (displayln "  " (error-object-message e)) #f)
+               (top-level
+                 (set-current-world! w)
+                 (perform (an action ((type navigating) (location ,p)))))
+               #t)
+             (navigates-to-all? w (next-solution d w) (- n 1))))))
+
+(define crated
+  (assert-object k 'box 'crate (make-pose 0.92 0.6 0.0) 'mass 5.0 'static #t
+    'shapes (list (shape-at (box-shape 0.1 0.6 0.3) (make-pose 0 0 0.15)))))
+(test "the robot starts against the crate" (member 'crate (collisions crated 'pr2)) '(crate))
+(test "every place to reach the cup is one navigating accepts"
+  (navigates-to-all? crated (a location ((to reach) (object cup-1))) 5) #t)
+(test "every place to see the bowl is one navigating accepts"
+  (navigates-to-all? crated (a location ((to see) (object bowl-1))) 5) #t)
+(test "on the default kitchen too, for each object on the counter"
+  (map (lambda (o) (navigates-to-all? k (a location ((to reach) (object ,o))) 3))
+       '(mondamin cup-1 spatula-1 pancake-maker))
+  '(#t #t #t #t))
+(test-error "navigating into the crate is a navigation failure naming it"
+  (top-level (set-current-world! crated)
+             (perform (an action ((type navigating) (location ((0.6 0.6 0.0) (0 0 0 1)))))))
+  "navigation-failure: the robot would collide with (crate)")

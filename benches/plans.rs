@@ -1,0 +1,30 @@
+//! The projection of whole plans, every check on, in a session that has already started
+//! and loaded the plan file (so without start-up): `plans/pancake.scm` (fifteen steps:
+//! navigating, picking up, pouring, putting down, flipping, serving).
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use std::path::PathBuf;
+
+fn pancake(c: &mut Criterion) {
+    let mut s = spatula::Session::with_seed(0).unwrap();
+    let plan = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("plans/pancake.scm");
+    s.eval_file(&plan).unwrap();
+    s.eval("(set-trace-output! #f)").unwrap();
+    let mut g = c.benchmark_group("plans");
+    g.sample_size(10);
+    g.bench_function("project plans/pancake.scm (fifteen steps)", |b| {
+        b.iter(|| {
+            // The same seed every time, so every run draws the same candidates. The object
+            // designators keep the answer of the first run (as they would in a session);
+            // the location designators are made anew by each run.
+            let v = s
+                .eval("(set-seed! 0) (car (contacts (car (serve-pancake)) 'pancake-1))")
+                .unwrap();
+            assert_eq!(v[0].to_string(), "plate-1");
+        })
+    });
+    g.finish();
+}
+
+criterion_group!(benches, pancake);
+criterion_main!(benches);
