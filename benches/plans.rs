@@ -20,7 +20,7 @@ fn pancake(c: &mut Criterion) {
             let v = s
                 .eval("(set-seed! 0) (car (contacts (car (serve-pancake)) 'pancake-1))")
                 .unwrap();
-            assert_eq!(v[0].to_string(), "plate-1");
+            assert_eq!(v.last().map(|x| x.to_string()).as_deref(), Some("plate-1"));
         })
     });
     g.finish();
