@@ -319,17 +319,22 @@
         (render-png w (robot-camera w robot 'width 320 'height 240) file)
         (trace! "    picture: " file)))))
 
-;; The action types: each one's name, what performs it, the keys it needs and the keys it
-;; may have besides (`robot` for all). Both the dispatch and the check read this table.
+;; The action types: each one's name, what performs it, the keys it needs, the keys it may
+;; have besides (`robot` for all) and, for some, a check of their values against the robot.
+;; Both the dispatch and the check read this table.
 (define %actions
   (list (list 'navigating (lambda (a) (navigate a)) '(location) '())
         (list 'looking-at (lambda (a) (look-at-action a)) '(target) '())
-        (list 'picking-up (lambda (a) (pick-up a)) '(object) '(arm))
-        (list 'putting-down (lambda (a) (put-down a)) '(object location) '(arm))
-        (list 'placing (lambda (a) (put-down a)) '(object location) '(arm))
+        (list 'picking-up (lambda (a) (pick-up a)) '(object) '(arm grasp) (lambda (w a) (%check-grasp w a)))
+        (list 'putting-down (lambda (a) (put-down a)) '(object location) '(arm) (lambda (w a) (%check-arm w a)))
+        (list 'placing (lambda (a) (put-down a)) '(object location) '(arm) (lambda (w a) (%check-arm w a)))
         (list 'pouring (lambda (a) (pour a)) '(object target) '())
         (list 'flipping (lambda (a) (flip a)) '(object) '(tool))
-        (list 'turning (lambda (a) (turn a)) '(object) '(angle))))
+        (list 'turning (lambda (a) (turn a)) '(object) '(angle))
+        (list 'park-arms (lambda (a) (park-arms a)) '() '(arm) (lambda (w a) (%check-arm w a)))
+        (list 'moving-torso (lambda (a) (move-torso a)) '(position) '() (lambda (w a) (%check-torso w a)))
+        (list 'opening-gripper (lambda (a) (gripper-action a 'open)) '() '(arm) (lambda (w a) (%check-arm w a)))
+        (list 'closing-gripper (lambda (a) (gripper-action a 'closed)) '() '(arm) (lambda (w a) (%check-arm w a)))))
 
 (define (%action-entry type) (assoc type %actions))
 
@@ -359,7 +364,43 @@
       (when (pair? extra)
         (raise-error (string-append "perform: " (designator-description action) ": "
                                     (%keys-text extra) " is not a key of " (symbol->string type)
-                                    "; " takes))))))
+                                    "; " takes)))
+      (when (pair? (cddddr entry))
+        ((car (cddddr entry)) (current-world) action)))))
+
+;; The value checks: an arm the robot has, a grasp spatula knows, a torso position within
+;; the joint's limits. Each raises an error naming the value and what is accepted.
+(define (%check-arm w action)
+  (let ((arm (designator-get action 'arm)))
+    (when arm
+      (let* ((robot (robot-of w action)) (arms (robot-arms w robot)))
+        (when (not (member arm arms))
+          (raise-error (string-append "perform: robot " (value->string robot) " has no arm "
+                                      (value->string arm) "; arms: " (value->string arms))))))))
+
+(define %grasps '(side top front back left right))
+(define (%check-grasp w action)
+  (%check-arm w action)
+  (let ((grasp (designator-get action 'grasp)))
+    (when (and grasp (not (member grasp %grasps)))
+      (raise-error (string-append "perform: unknown grasp " (value->string grasp) "; known: "
+                                  (join-strings (map symbol->string %grasps) ", "))))))
+
+(define (%check-torso w action)
+  (let* ((robot (robot-of w action))
+         (torso (%description-field w robot 'torso)))
+    (when (or (not torso) (null? (cdr torso)))
+      (raise-error (string-append "perform: moving-torso: " (value->string robot)
+                                  " has no torso joint; its description names none (torso joint)")))
+    (let* ((joint (cadr torso))
+           (limits (joint-limits w robot joint))
+           (position (designator-get action 'position)))
+      (when (and (number? position) limits
+                 (not (and (>= position (car limits)) (<= position (cadr limits)))))
+        (raise-error (string-append "perform: moving-torso: position " (value->string position)
+                                    " is outside " (value->string joint) "'s limits ["
+                                    (value->string (car limits)) ", " (value->string (cadr limits))
+                                    "]; give high, low or a value between them"))))))
 
 (define (perform-action action)
   ((cadr (%action-entry (designator-get action 'type))) action))
@@ -432,8 +473,9 @@
         (string-append (value->string o) " is not visible from " (value->string robot) "'s camera"
                        (if (robot-can-look? w robot) "; look at it first" ""))))
     (let* ((wanted (designator-get action 'arm))
+           (grasp (designator-get action 'grasp))
            (busy (map cadr (unbox %held)))
-           (arms (filter (lambda (a) (not (member a busy))) (reachable-arms w robot o)))
+           (arms (filter (lambda (a) (not (member a busy))) (%arms-reaching w robot o grasp)))
            (arm (cond ((null? arms) #f)
                       ((not wanted) (car arms))
                       ((member wanted arms) wanted)
@@ -443,18 +485,26 @@
           (string-append (value->string o) " is out of reach of "
                          (if wanted (string-append "the " (value->string wanted) " arm") "every free arm")
                          " of " (value->string robot)
+                         (if grasp (string-append " with a " (value->string grasp) " grasp") "")
                          (if (null? busy) "" (string-append " (holding " (value->string (held-objects)) ")")))))
       (let* ((load (load-of w o))
              (before (pose w o))
              (carried (if (%fixed-base? w robot)
-                          (%lift-in-hand w robot arm o)
+                          (%lift-in-hand w robot arm o grasp)
                           (%carry-beside w robot arm o)))
              (lifted (%move-load (car carried) load (cadr carried) before)))
         (hold! lifted robot o arm #f)
         (for-each (lambda (x) (hold! lifted robot x arm o)) load)
         (set-current-world! lifted)
-        (trace! "    " o " in the " arm " gripper" (if (null? load) "" (string-append ", carrying " (value->string load))))
+        (trace! "    " o " in the " arm " gripper" (if grasp (string-append " (" (value->string grasp) " grasp)") "")
+                (if (null? load) "" (string-append ", carrying " (value->string load))))
         arm))))
+
+;; The arms that reach o: with any of their grasps, or with `grasp` when one is asked for.
+(define (%arms-reaching w robot o grasp)
+  (if grasp
+      (filter (lambda (a) (grasp-of w robot o a grasp)) (robot-arms w robot))
+      (reachable-arms w robot o)))
 
 ;; The gripper of `arm` closed, when the arm has one.
 (define (%close-gripper w robot arm)
@@ -481,8 +531,8 @@
 
 ;; A fixed arm takes the object where it is (its joints at the grasp, the gripper closed on
 ;; it) and lifts it in its hand to the park pose: (world object-pose).
-(define (%lift-in-hand w robot arm o)
-  (let* ((g (grasp-of w robot o arm))
+(define (%lift-in-hand w robot arm o grasp)
+  (let* ((g (grasp-of w robot o arm grasp))
          (at-object (set-joint-state w robot (cadddr g)))
          (in-hand (pose-relative (caddr g) (pose w o)))
          (parked (park (%close-gripper at-object robot arm) robot))
@@ -495,6 +545,11 @@
     (when (not (holding? o))
       (fail-with 'manipulation-failure action
         (string-append "not holding " (value->string o) "; pick it up first")))
+    (let ((wanted (designator-get action 'arm)))
+      (when (and wanted (not (equal? wanted (%holding-arm o))))
+        (fail-with 'manipulation-failure action
+          (string-append (value->string o) " is in the " (value->string (%holding-arm o))
+                         " gripper, not the " (value->string wanted)))))
     (let* ((load (held-load o))
            (before (pose w o))
            (p (location-of action 'location))
@@ -551,6 +606,88 @@
 (define (%horizontal-distance a b)
   (let ((dx (- (car (car a)) (car (car b)))) (dy (- (cadr (car a)) (cadr (car b)))))
     (sqrt (+ (* dx dx) (* dy dy)))))
+
+;; The arms (or `arm`) to their park posture: the description's park values of their joints
+;; (the torso and head stay). What a fixed arm holds moves with its hand.
+(define (park-arms action)
+  (let* ((w (current-world))
+         (robot (robot-of w action))
+         (wanted (designator-get action 'arm))
+         (arms (if wanted (list wanted) (robot-arms w robot)))
+         (joints (%arm-joints w robot arms))
+         (park-values (let ((p (%description-field w robot 'park))) (if p (cdr p) '())))
+         (values (filter (lambda (jv) (member (car jv) joints)) park-values)))
+    (when (null? values)
+      (raise-error (string-append "perform: park-arms: the description of " (value->string robot)
+                                  " has no park posture for " (value->string arms)
+                                  "; add (park (joint value) ...) with set-robot-description")))
+    (set-current-world!
+      (%in-hand-follows w (set-joint-state w robot (map (lambda (jv) (cons (car jv) (cadr jv))) values))
+                        robot))
+    (trace! "    parked " (value->string arms))
+    arms))
+
+(define (%arm-joints w robot arms)
+  (if (null? arms)
+      '()
+      (append (cdr (assoc 'joints (cdr (arm-info w robot (car arms)))))
+              (%arm-joints w robot (cdr arms)))))
+
+;; After the arms of a fixed-base robot moved from `before` to `after`, what they hold moves
+;; with their hands (a mobile robot carries things beside it, on its base).
+(define (%in-hand-follows before after robot)
+  (if (%fixed-base? before robot)
+      (%follow-hands before after robot
+                     (filter (lambda (h) (and (equal? (list-ref h 4) robot) (not (cadddr h)))) (unbox %held)))
+      after))
+
+(define (%follow-hands before after robot hs)
+  (if (null? hs)
+      after
+      (let* ((o (car (car hs)))
+             (arm (cadr (car hs)))
+             (in-hand (pose-relative (tool-pose before robot arm) (pose before o)))
+             (moved (assert-pose after o (pose-compose (tool-pose after robot arm) in-hand))))
+        (%follow-hands before moved robot (cdr hs)))))
+
+;; The torso (the description's torso joint) to (position high), (position low) or a value
+;; within its limits (checked before the step: %check-torso).
+(define (move-torso action)
+  (let* ((w (current-world))
+         (robot (robot-of w action))
+         (torso (%description-field w robot 'torso))
+         (joint (cadr torso))
+         (limits (joint-limits w robot joint))
+         (position (designator-get action 'position))
+         (value (cond ((equal? position 'high) (cadr limits))
+                      ((equal? position 'low) (car limits))
+                      (else position))))
+    (set-current-world! (%in-hand-follows w (set-joint-state w robot (list (cons joint value))) robot))
+    (trace! "    torso at " (fixed3 value))
+    value))
+
+;; Opens or closes the gripper of `arm` (of every arm with a gripper when none is named).
+;; Opening a hand that holds something would drop it: a failure; put it down instead.
+(define (gripper-action action state)
+  (let* ((w (current-world))
+         (robot (robot-of w action))
+         (wanted (designator-get action 'arm))
+         (arms (if wanted
+                   (list wanted)
+                   (filter (lambda (a) (pair? (%gripper-of w robot a))) (robot-arms w robot))))
+         (holding (filter (lambda (h) (and (equal? (list-ref h 4) robot) (member (cadr h) arms)
+                                           (not (cadddr h))))
+                          (unbox %held))))
+    (when (and (equal? state 'open) (pair? holding))
+      (fail-with 'manipulation-failure action
+        (string-append "opening the " (value->string (cadr (car holding))) " gripper would drop "
+                       (value->string (car (car holding))) "; put it down instead")))
+    (set-current-world! (%set-grippers w robot arms state))
+    (trace! "    " (value->string arms) " gripper " (if (equal? state 'open) "open" "closed"))
+    arms))
+
+(define (%set-grippers w robot arms state)
+  (if (null? arms) w (%set-grippers (set-gripper w robot (car arms) state) robot (cdr arms) state)))
 
 (define (pour action)
   (let* ((w (current-world))

@@ -16,7 +16,9 @@
   (a location ((on counter) (for ,obj) (in-reach ,obj)
                (visible ,spatula) (in-reach ,spatula) (not-blocking ,spatula) (not-occluding ,spatula))))
 
+;; As a CRAM plan does: the arms parked before the robot drives.
 (define (go-to-reach obj)
+  (perform (an action ((type park-arms))))
   (perform (an action ((type navigating) (location (a location ((to reach) (object ,obj))))))))
 
 (define (fetch obj)

@@ -14,7 +14,9 @@
          (w (assert-object w 'mug 'mug-2 (make-pose 1.30 0.70 0.90))))
     w))
 
+;; As a CRAM plan does: the arms parked before the robot drives.
 (define (go-to-reach obj)
+  (perform (an action ((type park-arms))))
   (perform (an action ((type navigating) (location (a location ((to reach) (object ,obj))))))))
 
 ;; Picks obj up, goes where `support` can be reached and puts obj down at loc there.

@@ -90,6 +90,8 @@ impl Kind {
                 ("tool", Thing),
                 ("robot", Name),
                 ("angle", Number),
+                ("grasp", Name),
+                ("position", Height),
             ],
         }
     }
@@ -110,6 +112,8 @@ pub enum Expect {
     Place,
     /// A number.
     Number,
+    /// `high`, `low` or a number (a torso position).
+    Height,
 }
 
 impl Expect {
@@ -123,6 +127,7 @@ impl Expect {
             Expect::Purpose => "reach or see",
             Expect::Place => "a location designator, a pose or an object's name",
             Expect::Number => "a number",
+            Expect::Height => "high, low or a number (the torso joint's value)",
         }
     }
 }
@@ -204,7 +209,8 @@ impl Value {
             (Expect::Purpose, Value::Symbol(s)) => s == "reach" || s == "see",
             (Expect::Place, Value::Symbol(_) | Value::Pose(_)) => true,
             (Expect::Place, Value::Designator(d)) => d.kind() != Kind::Action,
-            (Expect::Number, Value::Number(_)) => true,
+            (Expect::Number | Expect::Height, Value::Number(_)) => true,
+            (Expect::Height, Value::Symbol(s)) => s == "high" || s == "low",
             _ => false,
         }
     }

@@ -10,17 +10,46 @@ use super::robot::robot_arg;
 use super::state::current_state;
 use super::world::world_value;
 use crate::predicates;
+use crate::robot::GraspKind;
 
 fn pair(k: &str, v: f64) -> SteelVal {
     super::convert::cons(symbol(k), SteelVal::NumV(v))
 }
 
-/// `(grasp-of world robot object [arm])`: the first arm (or `arm`) and grasp that reach the
-/// object, as `(arm grasp tcp-pose ((joint . value) ...))`, or `#f`.
+/// `(grasp-of world robot object [arm] [grasp])`: the first arm (or `arm`; `#f` for any) and
+/// grasp that reach the object, as `(arm grasp tcp-pose ((joint . value) ...))`, or `#f`.
+/// With `grasp` (`side`, `top`, `front`, `back`, `left`, `right`; `#f` for the arm's own)
+/// only that grasp is tried, whether or not the arm's description lists it among its usual
+/// ones.
 fn grasp_of(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
     let (w, r, art) = robot_arg(fname, a)?;
     let o = name(fname, "the object", &a[2])?;
-    let arm = a.get(3).map(|v| name(fname, "the arm", v)).transpose()?;
+    let arm = match a.get(3) {
+        None | Some(SteelVal::BoolV(false)) => None,
+        Some(v) => Some(name(fname, "the arm", v)?),
+    };
+    let grasp = match a.get(4) {
+        None | Some(SteelVal::BoolV(false)) => None,
+        Some(v) => Some(grasp_kind(fname, v)?),
+    };
+    // A grasp asked for: the arms offer just that one, for this call.
+    let (w, art) = match grasp {
+        None => (w, art),
+        Some(kind) => {
+            let mut only = art.as_ref().clone();
+            for x in art.arms() {
+                if arm.as_deref().is_none_or(|n| n == x.name) {
+                    let mut x = x.clone();
+                    x.grasps = vec![kind];
+                    only = only.with_arm(x);
+                }
+            }
+            let w = w
+                .update_articulation(&r, |_| Ok(only.clone()))
+                .map_err(fail(fname))?;
+            (w, std::sync::Arc::new(only))
+        }
+    };
     let params = current_state().lock().checks.reach;
     let attempts = predicates::reach_attempts(&w, &r, &o, arm.as_deref(), &params, true)
         .map_err(fail(fname))?;
@@ -47,6 +76,18 @@ fn grasp_of(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
                 .collect(),
         ),
     ]))
+}
+
+/// A grasp's name: `side`, `top`, `front`, `back`, `left` or `right`.
+fn grasp_kind(fname: &str, v: &SteelVal) -> SResult<GraspKind> {
+    let g = name(fname, "the grasp", v)?;
+    GraspKind::parse(&g).ok_or_else(|| {
+        let known: Vec<&str> = GraspKind::ALL.iter().map(|k| k.name()).collect();
+        error(format!(
+            "{fname}: unknown grasp '{g}; known: {}",
+            known.join(", ")
+        ))
+    })
 }
 
 /// `(set-gripper world robot arm 'open|'closed)`.
@@ -106,7 +147,7 @@ fn park(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
 
 /// The grasping functions of `spatula/robot`: Scheme name, parameters, the Rust function.
 pub(super) const FUNCTIONS: &[Native] = &[
-    native!("grasp-of", "world robot object [arm]", grasp_of),
+    native!("grasp-of", "world robot object [arm] [grasp]", grasp_of),
     native!("set-gripper", "world robot arm state", set_gripper),
     native!("tool-pose", "world robot arm", tool_pose),
     native!("park", "world robot", park),

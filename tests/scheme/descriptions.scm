@@ -160,5 +160,17 @@
              (navigates-to-all? w (next-solution d w) (- n 1))))))
 (test "on the real kitchen, every place to reach the milk is one navigating accepts"
   (navigates-to-all? kw (a location ((to reach) (object milk))) 3) #t)
+;; The real PR2 at its zero joint state sweeps its arms through the counter; park-arms folds
+;; them with its description's park posture.
+(define zero-pr2 (assert-urdf kw0 'pr2 (string-append pc "robots/pr2.urdf") (make-pose 0.75 1 0)))
+(test "at zero joint state the real PR2's arms are in the kitchen" (pair? (collisions zero-pr2 'pr2)) #t)
+(test "park-arms clears them"
+  (collisions (car (top-level (set-current-world! zero-pr2) (perform (an action ((type park-arms))))))
+              'pr2)
+  '())
+(test-error "a robot without a torso cannot move one"
+  (top-level (set-current-world! t1)
+             (perform (an action ((type moving-torso) (robot panda) (position high)))))
+  "perform: moving-torso: panda has no torso joint; its description names none (torso joint)")
 (test "a place to reach the milk touches nothing but what the robot stands on"
   (collisions (assert-pose kw 'pr2 (reference (a location ((to reach) (object milk))) kw)) 'pr2) '())

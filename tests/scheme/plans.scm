@@ -106,7 +106,7 @@
 (test-error "an action without a key its type needs is an error, not a failure"
   (with-failure-handling ((failure (f) (return 'retried)))
     (perform (an action ((type picking-up)))))
-  "perform: (an action ((type picking-up))) needs (object ...); a picking-up action takes (object ...), optionally (arm ...) and (robot ...)")
+  "perform: (an action ((type picking-up))) needs (object ...); a picking-up action takes (object ...), optionally (arm ...) (grasp ...) and (robot ...)")
 (test-error "putting down needs a location"
   (perform (an action ((type putting-down) (object cup-1))))
   "needs (location ...); a putting-down action takes (object ...) (location ...)")
@@ -251,3 +251,56 @@
   (top-level (set-current-world! crated)
              (perform (an action ((type navigating) (location ((0.6 0.6 0.0) (0 0 0 1)))))))
   "navigation-failure: the robot would collide with (crate)")
+
+;; ---------------------------------------------------------------------------
+;; Saying how: park-arms, moving-torso, the grippers, a grasp to pick up with.
+
+(define (joint w j) (cdr (assoc j (joint-state w 'pr2))))
+(define unparked (set-joint-state k 'pr2 '((l_shoulder_lift_joint . 0.5) (torso_lift_joint . 0.2))))
+(define parked-run (top-level (set-current-world! unparked) (perform (an action ((type park-arms))))))
+(test "park-arms puts the arms to the description's park posture"
+  (joint (car parked-run) 'l_shoulder_lift_joint) -0.264)
+(test "and leaves the torso where it was" (joint (car parked-run) 'torso_lift_joint) 0.2)
+(test "park-arms of one arm moves only that arm"
+  (let ((w (car (top-level (set-current-world! unparked)
+                           (perform (an action ((type park-arms) (arm right))))))))
+    (list (joint w 'l_shoulder_lift_joint) (joint w 'r_shoulder_lift_joint)))
+  '(0.5 -0.256))
+(test "moving-torso high, low and to a value"
+  (map (lambda (p) (joint (car (top-level (perform (an action ((type moving-torso) (position ,p))))))
+                          'torso_lift_joint))
+       '(high low 0.1))
+  '(0.33 0.0 0.1))
+(test-error "a torso position outside the joint's limits is an error naming them"
+  (top-level (perform (an action ((type moving-torso) (position 0.5)))))
+  "position 0.5 is outside torso_lift_joint's limits [0.0, 0.33]; give high, low or a value between them")
+(test "the bad torso position is refused before the step is traced"
+  (caddr (top-level (with-handler (lambda (e) 'caught)
+                      (perform (an action ((type moving-torso) (position 0.5)))))
+                    (plan-trace)))
+  '())
+(test "closing-gripper closes the gripper, opening-gripper opens it again"
+  (let* ((closed (car (top-level (perform (an action ((type closing-gripper) (arm left)))))))
+         (opened (car (top-level (set-current-world! closed)
+                                 (perform (an action ((type opening-gripper))))))))
+    (list (joint closed 'l_gripper_l_finger_joint) (joint opened 'l_gripper_l_finger_joint)))
+  '(0.0 0.548))
+(test-error "opening the hand that holds the cup would drop it"
+  (top-level (perform (an action ((type picking-up) (object cup-1))))
+             (perform (an action ((type opening-gripper) (arm left)))))
+  "manipulation-failure: opening the left gripper would drop cup-1; put it down instead")
+(test "a front grasp asked for is the one taken"
+  (cadr (top-level (perform (an action ((type picking-up) (object cup-1) (grasp front))))))
+  '("step 1: picking-up" "    cup-1 in the left gripper (front grasp)"))
+(test-error "no arm reaches the cup from above"
+  (top-level (perform (an action ((type picking-up) (object cup-1) (grasp top)))))
+  "object-not-reachable: cup-1 is out of reach of every free arm of pr2 with a top grasp")
+(test-error "an unknown grasp is an error"
+  (perform (an action ((type picking-up) (object cup-1) (grasp sideways))))
+  "perform: unknown grasp sideways; known: side, top, front, back, left, right")
+(test-error "putting down with the arm that does not hold it"
+  (top-level (perform (an action ((type picking-up) (object cup-1))))
+             (perform (an action ((type putting-down) (object cup-1) (arm right) (location ,cup-home)))))
+  "manipulation-failure: cup-1 is in the left gripper, not the right")
+(test-error "an arm the robot does not have" (perform (an action ((type park-arms) (arm middle))))
+  "perform: robot pr2 has no arm middle; arms: (left right)")
