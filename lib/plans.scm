@@ -578,20 +578,21 @@
   (let* ((there (assert-pose w o p))
          (g (grasp-of there robot o arm)))
     (when (not g)
-      (fail-with 'manipulation-failure action (%out-of-reach there robot arm o p)))
+      (fail-with 'manipulation-failure action
+        (%out-of-reach there robot arm o p (string-append "put " (value->string o) " at " (describe-pose p)))))
     (if (%fixed-base? w robot)
         (park (%open-gripper (set-joint-state w robot (cadddr g)) robot arm) robot)
         w)))
 
 ;; "the left arm of pr2 cannot put bowl-2 at (1.196 0.770 0.900): out of reach from where
 ;; it stands at (0.154 -1.543 0.000), 2.694 m away; the closest grasp misses by 1.805 m"
-(define (%out-of-reach w robot arm o p)
+(define (%out-of-reach w robot arm o p doing)
   (let* ((base (pose w robot))
          (rows (filter (lambda (r) (equal? (car r) arm)) (reach-report w robot o)))
          (misses (map (lambda (r) (cadr (cadddr r))) rows))
          (closest (if (null? misses) #f (%least misses))))
-    (string-append "the " (value->string arm) " arm of " (value->string robot) " cannot put "
-                   (value->string o) " at " (describe-pose p) ": out of reach from where it stands at "
+    (string-append "the " (value->string arm) " arm of " (value->string robot) " cannot "
+                   doing ": out of reach from where it stands at "
                    (describe-pose base) ", " (fixed3 (%horizontal-distance base p)) " m away"
                    (if closest
                        (string-append "; the closest grasp misses by " (fixed3 closest) " m")
@@ -697,9 +698,12 @@
     (when (not (holding? o))
       (fail-with 'manipulation-failure action
         (string-append "not holding " (value->string o) " to pour from")))
-    (when (not (reachable? w robot target))
-      (fail-with 'object-not-reachable action
-        (string-append "cannot pour onto " (value->string target) ": out of reach")))
+    ;; The hand holding it must reach over the target.
+    (let ((arm (%holding-arm o)))
+      (when (not (grasp-of w robot target arm))
+        (fail-with 'manipulation-failure action
+          (%out-of-reach w robot arm target (pose w target)
+                         (string-append "pour " (value->string o) " onto " (value->string target))))))
     (let* ((top (cadr (object-bounds w target)))
            (lo (car (object-bounds w target)))
            (x (/ (+ (car lo) (car top)) 2))
@@ -727,9 +731,16 @@
     (when (and tool (not (holding? tool)))
       (fail-with 'manipulation-failure action
         (string-append "flipping needs " (value->string tool) " in a gripper")))
-    (when (not (reachable? w robot o))
-      (fail-with 'object-not-reachable action
-        (string-append (value->string o) " is out of reach to flip")))
+    ;; With a tool, the hand holding it must reach the object; without, any hand.
+    (if tool
+        (let ((arm (%holding-arm tool)))
+          (when (not (grasp-of w robot o arm))
+            (fail-with 'manipulation-failure action
+              (%out-of-reach w robot arm o (pose w o)
+                             (string-append "flip " (value->string o) " with " (value->string tool))))))
+        (when (not (reachable? w robot o))
+          (fail-with 'object-not-reachable action
+            (string-append (value->string o) " is out of reach to flip"))))
     (let* ((p (pose w o))
            ;; Half a turn about its x axis.
            (flipped (pose-compose p '((0 0 0) (1 0 0 0))))

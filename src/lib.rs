@@ -4,7 +4,7 @@
 //!
 //! ```text
 //!  geometry ──► robot ──► world ──► physics ─┐
-//!                                  render  ──┴─► predicates ──► costmap ──► designators
+//!                                  render  ──┴─► predicates ──► costmap ──► motion ──► designators
 //!                                                                            │
 //!        lisp_bindings (Steel: relations, designators, failures, plans) ◄────┘ ──► cli
 //! ```
@@ -19,6 +19,8 @@
 //!   occluding) as functions of `&World`.
 //! - [`costmap`]: generative models: constraints compiled into grid distributions, sampled
 //!   for candidate poses.
+//! - [`motion`]: the motions projection checks: a base's path on the floor, an arm's
+//!   strokes with what it holds.
 //! - [`designators`]: location, object and action designators; locations compile into
 //!   costmaps and validators (one definition each), resolved in `lib/designators.scm`;
 //!   failures in `lib/failures.scm`, plans in `lib/plans.scm`.
@@ -44,6 +46,7 @@ pub mod designators;
 pub mod examples;
 pub mod geometry;
 pub mod lisp_bindings;
+pub mod motion;
 pub mod panics;
 pub mod physics;
 pub mod pictures;

@@ -5,8 +5,10 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use crate::costmap::{costmap_png, Costmap, CostmapError, PictureOptions};
+use crate::geometry::Pose;
 use crate::render::{
-    ids_png, overhead_camera, scene_png, Backend, Camera, Intrinsics, RenderError,
+    ids_png, overhead_camera, scene_png, scene_with_line_png, Backend, Camera, Intrinsics,
+    RenderError,
 };
 use crate::world::World;
 
@@ -70,4 +72,23 @@ pub fn write_costmap(w: &World, map: &Arc<Costmap>, path: &Path) -> Result<(), C
         ..PictureOptions::default()
     };
     costmap_png(w, map, path, &options).map(|_| ())
+}
+
+/// Writes the scene from above with a base path drawn through `poses` (5 cm above the floor
+/// under each), as `spatula run --render` shows a navigation.
+pub fn write_path(
+    w: &World,
+    poses: &[Pose],
+    path: &Path,
+    backend: Backend,
+) -> Result<(), RenderError> {
+    let above = overhead_camera(w, picture_intrinsics())?;
+    let points: Vec<[f64; 3]> = poses
+        .iter()
+        .map(|p| {
+            let [x, y, z] = p.xyz();
+            [x, y, z + 0.05]
+        })
+        .collect();
+    scene_with_line_png(w, &above, &points, path, backend)
 }

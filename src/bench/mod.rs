@@ -2,12 +2,14 @@
 //!
 //! | module | owns |
 //! |---|---|
+//! | [`actions`] | what projection's checks cost, action by action |
 //! | [`numpy`] | `numpy.random.default_rng(seed)`, so candidates and IK starts are everyone's |
 //! | [`progress`] | how far a run got, for a progress bar |
 //! | [`query`] | the query of § 8: candidates, the three conjuncts, short-circuit, runs |
 //! | [`report`] | timings as median [min, max]; the table and the JSON |
 //! | [`suite`] | everything `spatula bench` measures, verdicts at § 10's poses checked |
 
+pub mod actions;
 pub mod numpy;
 pub mod progress;
 pub mod query;

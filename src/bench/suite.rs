@@ -47,6 +47,7 @@ pub fn run(options: &Options) -> Result<(Report, Vec<String>)> {
         long_session(&mut report, options.session_queries)?;
     }
     default_scene(&mut report, options)?;
+    super::actions::action_checks(&mut report, options.runs())?;
     let mut mismatches = Vec::new();
     match &options.data_dir {
         Some(dir) => {

@@ -42,5 +42,5 @@ pub use generators::default_robot;
 pub use grid::{Grid, Region, DEFAULT_RESOLUTION, MAX_CELLS};
 pub use map::{check as check_constraint, scene_outline, Costmap, CostmapOptions, CostmapSampler};
 pub use picture::{costmap_png, PictureOptions};
-pub use raster::{part_triangles, top_heights, Footprint, Triangle};
+pub use raster::{dilate, mark_covered, part_triangles, top_heights, Footprint, Triangle};
 pub use surface::{is_pose_on, PoseOnOptions, PoseOnSampler, TopSurface, YawMode};

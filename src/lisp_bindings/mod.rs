@@ -52,6 +52,7 @@ mod designators;
 mod grasping;
 pub mod help;
 mod logic;
+mod motion;
 mod physics;
 mod print;
 mod render;

@@ -246,6 +246,7 @@ pub fn module() -> BuiltInModule {
     let mut m = BuiltInModule::new("spatula/robot");
     add_functions(&mut m, super::description::FUNCTIONS);
     add_functions(&mut m, super::grasping::FUNCTIONS);
+    add_functions(&mut m, super::motion::FUNCTIONS);
     add_functions(&mut m, FUNCTIONS);
     m
 }

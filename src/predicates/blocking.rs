@@ -58,7 +58,7 @@ pub fn blocking(
         // Links the arm moves: the subtree below its first joint.
         let first = model.joints()[chain.joints[0]].child;
         let moved: Vec<usize> = (0..model.links().len())
-            .filter(|&l| is_below(model, l, first))
+            .filter(|&l| model.is_below(l, first))
             .collect();
         let start: Vec<f64> = chain.joints.iter().map(|&k| a.state()[k]).collect();
         for (_, grasp, _) in &grasps {
@@ -131,18 +131,6 @@ fn parts_below(scene: &CollisionScene, parts: &[usize]) -> Vec<usize> {
         }
     }
     out
-}
-
-fn is_below(model: &crate::robot::Model, mut link: usize, top: usize) -> bool {
-    loop {
-        if link == top {
-            return true;
-        }
-        match model.links()[link].parent_joint {
-            Some(k) => link = model.joints()[k].parent,
-            None => return false,
-        }
-    }
 }
 
 fn random_start(model: &crate::robot::Model, chain: &crate::robot::Chain, seed: u64) -> Vec<f64> {

@@ -60,6 +60,49 @@ pub fn scene_png(
     write_png(path, img.width, img.height, &rgb)
 }
 
+/// The shaded scene with a polyline through world points drawn over it (a base path, 3
+/// pixels wide, red, a dot at each corner).
+pub fn scene_with_line_png(
+    world: &World,
+    camera: &Camera,
+    points: &[[f64; 3]],
+    path: &Path,
+    backend: Backend,
+) -> Result<(), RenderError> {
+    let img = id_image(world, camera, None, backend)?;
+    let scene = RenderScene::of(world);
+    let mut rgb = shaded(&img, &scene, None);
+    let (w, h) = (img.width as i64, img.height as i64);
+    let mut dot = |u: f64, v: f64, r: i64| {
+        let (cu, cv) = (u.round() as i64, v.round() as i64);
+        for dv in -r..=r {
+            for du in -r..=r {
+                let (x, y) = (cu + du, cv + dv);
+                if x >= 0 && y >= 0 && x < w && y < h {
+                    let k = ((y * w + x) * 3) as usize;
+                    rgb[k..k + 3].copy_from_slice(&PATH_COLOR);
+                }
+            }
+        }
+    };
+    let screen: Vec<Option<(f64, f64, f64)>> = points.iter().map(|&p| camera.project(p)).collect();
+    for leg in screen.windows(2) {
+        if let (Some(a), Some(b)) = (leg[0], leg[1]) {
+            let n = ((b.0 - a.0).hypot(b.1 - a.1).ceil() as usize).max(1);
+            for k in 0..=n {
+                let t = k as f64 / n as f64;
+                dot(a.0 + t * (b.0 - a.0), a.1 + t * (b.1 - a.1), 1);
+            }
+        }
+    }
+    for (u, v, _) in screen.into_iter().flatten() {
+        dot(u, v, 3);
+    }
+    write_png(path, img.width, img.height, &rgb)
+}
+
+const PATH_COLOR: [u8; 3] = [220, 30, 30];
+
 /// RGB bytes of an ID image: parts in their colours (or `ids`' distinct colours), shaded.
 fn shaded(img: &IdImage, scene: &RenderScene, flat: Option<&[[u8; 3]]>) -> Vec<u8> {
     let mut rgb = Vec::with_capacity(img.ids.len() * 3);

@@ -327,6 +327,19 @@ impl Model {
         }
     }
 
+    /// Whether `link` is `top` or lies below it in the tree (moves when `top` moves).
+    pub fn is_below(&self, mut link: usize, top: usize) -> bool {
+        loop {
+            if link == top {
+                return true;
+            }
+            match self.links[link].parent_joint {
+                Some(k) => link = self.joints[k].parent,
+                None => return false,
+            }
+        }
+    }
+
     /// Movable joints that do not follow another joint: the ones a joint state sets.
     pub fn free_joints(&self) -> impl Iterator<Item = usize> + '_ {
         self.joints

@@ -304,3 +304,70 @@
   "manipulation-failure: cup-1 is in the left gripper, not the right")
 (test-error "an arm the robot does not have" (perform (an action ((type park-arms) (arm middle))))
   "perform: robot pr2 has no arm middle; arms: (left right)")
+
+;; ---------------------------------------------------------------------------
+;; The way there: navigating drives along a path, not through the counter.
+
+;; The far side of the counter, facing away from it (the robot, arms parked, is 1.46 m wide and
+;; cannot turn beside the counter): the straight line from the robot runs through it.
+(define far-side '((2.2 0.6 0.0) (0.0 0.0 0.0 1.0)))
+(test "a short drive in the open is the straight line"
+  (let ((route (base-path k 'pr2 (make-pose 0.45 0.6 0))))
+    (list (car route) (length (caddr route)) (< (abs (- (cadr route) 0.1)) 1e-9)))
+  '(path 2 #t))
+
+;; Walls all around the far side of the counter: the goal is free, the way there is not.
+(define (wall w name x y sx sy)
+  (assert-object w 'box name (make-pose x y 0.0) 'static #t
+    'shapes (list (shape-at (box-shape sx sy 1.0) (make-pose 0 0 0.5)))))
+(define penned
+  (wall (wall (wall (wall (wall k 'wall-n 2.3 1.9 1.8 0.1) 'wall-s 2.3 -0.9 1.8 0.1)
+                    'wall-e 3.2 0.5 0.1 2.9) 'wall-w 1.4 1.55 0.1 0.6)
+        'wall-w2 1.4 -0.45 0.1 0.8))
+(test "no way into the pen: blocked, naming what the straight line hits"
+  (let ((route (base-path penned 'pr2 (make-pose 2.2 0.6 0))))
+    (list (car route) (and (member 'counter (cadr route)) #t)))
+  '(blocked #t))
+(test-error "a goal off the floor is an error naming it and the floor's extent"
+  (base-path k 'pr2 (make-pose 30 0 0))
+  "is off the floor pr2 stands on (floor)")
+
+;; ---------------------------------------------------------------------------
+;; The hand's way: approach, lift and retreat; descent and retreat.
+
+;; A bar 3 cm above the cup (a shelf's front edge, thin enough for the camera to see the cup
+;; behind it): the cup fits under it, lifting it 5 cm does not.
+(define (shelf-over w x y z)
+  (assert-object w 'box 'shelf (make-pose x y z) 'static #t
+    'shapes (list (box-shape 0.04 0.3 0.02))))
+(define cup-top (caddr (cadr (object-bounds k 'cup-1))))
+(define shelved (shelf-over k 1.30 0.55 (+ cup-top 0.04)))
+(test "the cup under the shelf is still within reach" (reachable? shelved 'pr2 'cup-1) #t)
+(test "lifting it through the shelf: the lift fails, naming the shelf"
+  (let ((m (pick-motion shelved 'pr2 'left 'cup-1 'side)))
+    (list (car m) (cadr m) (caddr m)))
+  '(failed lift (shelf)))
+(test "without the shelf the same pick's motions are free"
+  (car (pick-motion k 'pr2 'left 'cup-1 'side)) 'done)
+(define high-shelf (shelf-over k 1.30 0.55 (+ cup-top 0.25)))
+(test "a shelf high enough leaves the lift free"
+  (car (pick-motion high-shelf 'pr2 'left 'cup-1 'side)) 'done)
+
+;; Putting the cup down under a low shelf beside where it stood: the descent hits it.
+(define holding-cup
+  (top-level (perform (an action ((type picking-up) (object cup-1))))))
+(test "the cup can go down in the open"
+  (car (place-motion (car holding-cup) 'pr2 'left 'cup-1 (make-pose 1.25 0.75 0.9) 'side))
+  'done)
+(test "but not under a shelf it would pass through on the way down"
+  (let ((m (place-motion (shelf-over (car holding-cup) 1.25 0.75 (+ 0.9 0.13)) 'pr2 'left 'cup-1
+                         (make-pose 1.25 0.75 0.9) 'side)))
+    (list (car m) (cadr m) (caddr m)))
+  '(failed descent (shelf)))
+
+;; Pouring needs the hand that holds the bottle over the target.
+(test-error "pouring onto a target out of the holding hand's reach is a manipulation failure"
+  (top-level
+    (perform (an action ((type picking-up) (object mondamin))))
+    (perform (an action ((type pouring) (object mondamin) (target plate-1)))))
+  "manipulation-failure: the right arm of pr2 cannot pour mondamin onto plate-1: out of reach")

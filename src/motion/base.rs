@@ -1,0 +1,631 @@
+//! Driving a robot's base from where it stands to a goal pose: the straight line if the
+//! robot (with what it carries, in its current posture) passes along it without touching
+//! anything, else a path found on an occupancy grid of the floor and checked the same way.
+//!
+//! The check sweeps the robot's collision shapes from pose to pose, at most `step` metres and
+//! `turn_step` radians apart, turning linearly from the start's heading to the goal's along
+//! the way (a holonomic base, as the PR2's). Parts that may be touched: the robot, what it
+//! carries, what it stands on, anything whose top is within 2 cm of the floor under the robot
+//! (floor tiles, rugs), and what it already touches where it stands (it is taken to free itself
+//! from that).
+//!
+//! The grid: cells of `resolution` metres over the floor around the start and the goal, in
+//! two layers: the robot driving at the start's heading and at the goal's, a cell occupied
+//! when the robot's box turned to that heading would cover an obstacle reaching into its
+//! height band. A* (8-connected) goes from the start in the first layer to the goal in the
+//! second, changing layers where the circle the box sweeps turning is free; each layer's run
+//! is shortened where the grid's line of sight allows, and every leg is then swept. A leg that
+//! hits something marks the cell (or the turn) where it did as occupied and the search runs
+//! again, at most `repairs` times. The result is a path whose every checked pose is collision free.
+
+use std::cmp::Ordering;
+use std::collections::BinaryHeap;
+
+use super::sweep::{moved, names, Placed, Sweep};
+use crate::costmap::{dilate, mark_covered, Footprint, Grid, Region};
+use crate::geometry::Pose;
+use crate::physics::ContactParams;
+use crate::predicates::{self, PredicateError};
+use crate::world::{to_parry_pose, Entity, World};
+
+/// Parameters of the base path. Defaults in parentheses.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PathParams {
+    /// Cell size of the floor grid, metres (0.05).
+    pub resolution: f64,
+    /// Largest distance between two checked poses, metres (0.05).
+    pub step: f64,
+    /// Largest turn between two checked poses, radians (0.1).
+    pub turn_step: f64,
+    /// How far around the start and the goal the grid reaches, metres (2.0).
+    pub margin: f64,
+    /// How many times a leg that hit something sends the search back (60).
+    pub repairs: usize,
+    /// What counts as touching.
+    pub contact: ContactParams,
+}
+
+impl Default for PathParams {
+    fn default() -> Self {
+        PathParams {
+            resolution: 0.05,
+            step: 0.05,
+            turn_step: 0.1,
+            margin: 2.0,
+            repairs: 60,
+            contact: ContactParams::default(),
+        }
+    }
+}
+
+impl PathParams {
+    fn validate(&self) -> Result<(), PredicateError> {
+        let positive = [
+            ("resolution", self.resolution),
+            ("step", self.step),
+            ("turn-step", self.turn_step),
+            ("margin", self.margin),
+        ];
+        for (k, v) in positive {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(PredicateError::BadParameter(format!(
+                    "path parameter {k} is {v}; it must be a positive number"
+                )));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// A path the base can drive.
+#[derive(Clone, Debug, PartialEq)]
+pub struct BasePath {
+    /// The poses it drives through, the start first and the goal last.
+    pub waypoints: Vec<Pose>,
+    /// Its length on the floor, metres.
+    pub length: f64,
+    /// Whether it is the straight line.
+    pub straight: bool,
+    /// How many poses were checked for collisions.
+    pub checked: usize,
+}
+
+/// What `base_path` found.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Route {
+    /// A path.
+    Found(BasePath),
+    /// No path: what blocks the way, and a sentence saying so.
+    Blocked {
+        /// The objects and links that blocked the legs tried, in world order.
+        by: Vec<String>,
+        /// Why, in a sentence.
+        message: String,
+    },
+}
+
+/// How far above the robot's lowest point a part's top may be and still be floor.
+const FLOOR_LEVEL: f64 = 0.02;
+
+/// A path for `robot`'s base from where it stands to `goal` (its x, y and heading), carrying
+/// `carried` (objects that move with it). An error for a goal off the floor the robot stands
+/// on, unknown names or bad parameters.
+pub fn base_path(
+    w: &World,
+    robot: &str,
+    goal: &Pose,
+    carried: &[String],
+    params: &PathParams,
+) -> Result<Route, PredicateError> {
+    params.validate()?;
+    let (ri, robot_object, _) = predicates::robot(w, robot)?;
+    let start = robot_object.pose();
+    let mut moving = vec![ri];
+    for c in carried {
+        moving.push(w.index_of(c).ok_or_else(|| w.unknown(c))?);
+    }
+    let supports = standing_on(w, robot, &params.contact)?;
+    let floor = floor_region(w, &supports);
+    if let Some(f) = floor {
+        let [x, y, _] = goal.xyz();
+        if !f.contains(x, y) {
+            return Err(PredicateError::BadParameter(format!(
+                "the goal ({x:.3} {y:.3}) is off the floor {robot} stands on ({}), which spans {}; give a pose over it",
+                names(w, &supports).join(", "),
+                f.describe()
+            )));
+        }
+    }
+    let mut skip = supports.clone();
+    for name in predicates::collisions(w, robot, &params.contact)? {
+        skip.push(w.resolve(&name)?);
+    }
+    let mut sweep = Sweep::new(w, &moving, &skip, params.contact);
+    let parts: Vec<usize> = moving
+        .iter()
+        .flat_map(|&i| sweep.scene.object_parts(i))
+        .collect();
+    let shapes = sweep.shapes_of(parts.iter().copied());
+    let (lo, hi) = bounds(&shapes);
+    for q in 0..sweep.scene.len() {
+        if !sweep.skipped(q) && (sweep.scene.aabb(q).maxs.z as f64) <= lo[2] + FLOOR_LEVEL {
+            sweep.skip_entity(sweep.scene.part_entity(q));
+        }
+    }
+    let mover = Mover {
+        sweep: &sweep,
+        shapes: &shapes,
+        start: start.clone(),
+        params,
+    };
+    let goal = Pose::from_xyz_yaw(goal.xyz()[0], goal.xyz()[1], goal.xyz()[2], goal.yaw());
+    let mut checked = 0;
+    let straight = [start.clone(), goal.clone()];
+    let Some((_, _, first_hit)) = mover.first_hit(&straight, &mut checked) else {
+        return Ok(Route::Found(BasePath {
+            length: length(&straight),
+            waypoints: straight.to_vec(),
+            straight: true,
+            checked,
+        }));
+    };
+    // Around: the grid.
+    let [sx, sy, _] = start.xyz();
+    let [gx, gy, _] = goal.xyz();
+    let mut region =
+        Region::new(sx.min(gx), sy.min(gy), sx.max(gx), sy.max(gy)).grown(params.margin);
+    if let Some(f) = floor {
+        region = region.intersect(&f);
+    }
+    let mut grid = Grid::new(&region, params.resolution)
+        .map_err(|e| PredicateError::BadParameter(e.to_string()))?;
+    let obstacles: Vec<usize> = (0..sweep.scene.len())
+        .filter(|&q| {
+            let b = sweep.scene.aabb(q);
+            !sweep.skipped(q)
+                && (b.maxs.z as f64) >= lo[2] + FLOOR_LEVEL
+                && (b.mins.z as f64) <= hi[2]
+        })
+        .collect();
+    mark_covered(w, &obstacles, lo[2] + FLOOR_LEVEL, hi[2], &mut grid);
+    let (Some(from), Some(to)) = (grid.cell_of(sx, sy), grid.cell_of(gx, gy)) else {
+        return Ok(blocked(w, robot, &start, &goal, first_hit, params));
+    };
+    let mut hit_by = first_hit;
+    // Two layers of the grid: the robot driving at the start's heading and at the goal's,
+    // each with its footprint at that heading; it may turn from one to the other where the
+    // circle it sweeps turning is free (where it stands and at the goal: checked by the sweep).
+    let (h0, h1) = (start.yaw(), goal.yaw());
+    let local = own_box(&shapes, &start);
+    let res = params.resolution;
+    let mut layers = [
+        dilate(&grid, &turned_offsets(local, h0, res)),
+        dilate(&grid, &turned_offsets(local, h1, res)),
+    ];
+    let mut turn = dilate(&grid, &Footprint::Disc(turning_radius(local)).offsets(res));
+    // Where the robot stands and where it goes were checked as they are; the cells next to
+    // them are left to the sweep.
+    for layer in layers.iter_mut() {
+        free_around(layer, from, 2);
+        free_around(layer, to, 2);
+    }
+    turn.set(from.0, from.1, 0.0);
+    turn.set(to.0, to.1, 0.0);
+    for _ in 0..=params.repairs {
+        let Some(states) = a_star(&layers, &turn, from, to) else {
+            break;
+        };
+        let (waypoints, legs) = driven(&layers, &states, &start, &goal);
+        match mover.first_hit(&waypoints, &mut checked) {
+            None => {
+                return Ok(Route::Found(BasePath {
+                    length: length(&waypoints),
+                    waypoints,
+                    straight: false,
+                    checked,
+                }))
+            }
+            Some((leg, at, by)) => {
+                for e in by {
+                    if !hit_by.contains(&e) {
+                        hit_by.push(e);
+                    }
+                }
+                let [x, y, _] = at.xyz();
+                let Some(c) = grid.cell_of(x, y) else { break };
+                let marked = match legs[leg] {
+                    Leg::Turn(t) => &mut turn.values_mut()[t.1 * grid.nx() + t.0],
+                    Leg::Drive(_) if c == from || c == to => break,
+                    Leg::Drive(l) => &mut layers[l].values_mut()[c.1 * grid.nx() + c.0],
+                };
+                if *marked > 0.0 {
+                    break;
+                }
+                *marked = 1.0;
+            }
+        }
+    }
+    hit_by.sort();
+    Ok(blocked(w, robot, &start, &goal, hit_by, params))
+}
+
+fn blocked(
+    w: &World,
+    robot: &str,
+    start: &Pose,
+    goal: &Pose,
+    by: Vec<Entity>,
+    params: &PathParams,
+) -> Route {
+    let by = names(w, &by);
+    Route::Blocked {
+        message: format!(
+            "no way for {robot} from {} to {}: the straight line is blocked by {} and no path around it on the floor ({} m cells) is free",
+            xy(start),
+            xy(goal),
+            by.join(", "),
+            params.resolution
+        ),
+        by,
+    }
+}
+
+fn xy(p: &Pose) -> String {
+    let [x, y, _] = p.xyz();
+    format!("({x:.3} {y:.3})")
+}
+
+/// What the robot stands on: the parts of the scene it touches and rests on.
+fn standing_on(
+    w: &World,
+    robot: &str,
+    contact: &ContactParams,
+) -> Result<Vec<Entity>, PredicateError> {
+    let mut out = Vec::new();
+    for x in predicates::contacts(w, robot, contact)? {
+        if predicates::stands_on(w, robot, &x, contact)? {
+            out.push(w.resolve(&x)?);
+        }
+    }
+    Ok(out)
+}
+
+/// The floor's extent: what the robot stands on, seen from above.
+fn floor_region(w: &World, supports: &[Entity]) -> Option<Region> {
+    supports
+        .iter()
+        .map(|&e| {
+            let (lo, hi) = w.entity_aabb(e);
+            Region::new(lo[0], lo[1], hi[0], hi[1])
+        })
+        .reduce(|a, b| a.union(&b))
+}
+
+fn bounds(shapes: &Placed) -> ([f64; 3], [f64; 3]) {
+    let mut lo = [f64::INFINITY; 3];
+    let mut hi = [f64::NEG_INFINITY; 3];
+    for (s, p) in shapes {
+        let b = s.compute_aabb(p);
+        for k in 0..3 {
+            lo[k] = lo[k].min(b.mins[k] as f64);
+            hi[k] = hi[k].max(b.maxs[k] as f64);
+        }
+    }
+    (lo, hi)
+}
+
+/// The box the robot covers on the floor in its own frame: `[x0, x1, y0, y1]`.
+fn own_box(shapes: &Placed, start: &Pose) -> [f64; 4] {
+    let to_robot = to_parry_pose(&Pose::from_isometry(start.isometry().inverse()));
+    let (lo, hi) = bounds(&moved(shapes, &to_robot));
+    [lo[0], hi[0], lo[1], hi[1]]
+}
+
+/// Cell offsets the robot's box, turned to `heading`, may cover from its origin anywhere in
+/// a cell: cells whose centre lies within the box grown by a cell's diagonal (conservative).
+fn turned_offsets([x0, x1, y0, y1]: [f64; 4], heading: f64, r: f64) -> Vec<(isize, isize)> {
+    let grow = r * std::f64::consts::SQRT_2;
+    let k = (turning_radius([x0, x1, y0, y1]) / r).ceil() as isize + 2;
+    let (sin, cos) = heading.sin_cos();
+    let mut out = Vec::new();
+    for dj in -k..=k {
+        for di in -k..=k {
+            let (x, y) = (di as f64 * r, dj as f64 * r);
+            // The offset in the robot's frame.
+            let (u, v) = (cos * x + sin * y, -sin * x + cos * y);
+            if u >= x0 - grow && u <= x1 + grow && v >= y0 - grow && v <= y1 + grow {
+                out.push((di, dj));
+            }
+        }
+    }
+    out
+}
+
+/// The radius of the circle the robot's box sweeps turning about its origin.
+fn turning_radius([x0, x1, y0, y1]: [f64; 4]) -> f64 {
+    x0.abs().max(x1.abs()).hypot(y0.abs().max(y1.abs()))
+}
+
+/// Frees the cells within `k` cells of `c`.
+fn free_around(grid: &mut Grid, c: (usize, usize), k: usize) {
+    for j in c.1.saturating_sub(k)..=(c.1 + k).min(grid.ny() - 1) {
+        for i in c.0.saturating_sub(k)..=(c.0 + k).min(grid.nx() - 1) {
+            grid.set(i, j, 0.0);
+        }
+    }
+}
+
+/// Sweeps the moving shapes along a polyline of base poses.
+struct Mover<'a> {
+    sweep: &'a Sweep,
+    shapes: &'a Placed,
+    start: Pose,
+    params: &'a PathParams,
+}
+
+impl Mover<'_> {
+    /// The first checked pose along `poses` where the robot touches something, and what.
+    fn first_hit(&self, poses: &[Pose], checked: &mut usize) -> Option<(usize, Pose, Vec<Entity>)> {
+        let from_start = Pose::from_isometry(self.start.isometry().inverse());
+        for (index, leg) in poses.windows(2).enumerate() {
+            let (a, b) = (&leg[0], &leg[1]);
+            let turn = angle_between(a.yaw(), b.yaw());
+            let n = ((a.distance(b) / self.params.step).ceil())
+                .max((turn.abs() / self.params.turn_step).ceil())
+                .max(1.0) as usize;
+            for k in 1..=n {
+                let t = k as f64 / n as f64;
+                let [ax, ay, az] = a.xyz();
+                let [bx, by, bz] = b.xyz();
+                let p = Pose::from_xyz_yaw(
+                    ax + t * (bx - ax),
+                    ay + t * (by - ay),
+                    az + t * (bz - az),
+                    a.yaw() + t * turn,
+                );
+                *checked += 1;
+                let delta = to_parry_pose(&p.compose(&from_start));
+                let hits = self.sweep.hits(&moved(self.shapes, &delta));
+                if !hits.is_empty() {
+                    return Some((index, p, hits));
+                }
+            }
+        }
+        None
+    }
+}
+
+/// `b - a`, wrapped into `[-pi, pi]`.
+fn angle_between(a: f64, b: f64) -> f64 {
+    let d = (b - a).rem_euclid(std::f64::consts::TAU);
+    if d > std::f64::consts::PI {
+        d - std::f64::consts::TAU
+    } else {
+        d
+    }
+}
+
+fn length(poses: &[Pose]) -> f64 {
+    poses
+        .windows(2)
+        .map(|l| {
+            let ([ax, ay, _], [bx, by, _]) = (l[0].xyz(), l[1].xyz());
+            (bx - ax).hypot(by - ay)
+        })
+        .sum()
+}
+
+/// What a leg of a path does: drive in a layer (at its heading), or turn in a cell.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Leg {
+    Drive(usize),
+    Turn((usize, usize)),
+}
+
+/// The poses of a path of grid states (layer, cell): the start, the corners of each layer's
+/// run (shortened where that layer's line of sight allows) at its heading, the turn where
+/// the layer changes, the goal; and what each leg between two poses does.
+fn driven(
+    layers: &[Grid; 2],
+    states: &[(usize, (usize, usize))],
+    start: &Pose,
+    goal: &Pose,
+) -> (Vec<Pose>, Vec<Leg>) {
+    let headings = [start.yaw(), goal.yaw()];
+    let switch = states.iter().position(|s| s.0 == 1).unwrap_or(states.len());
+    let runs = [&states[..switch], &states[switch..]];
+    let (from, to) = (states[0].1, states[states.len() - 1].1);
+    let grid = &layers[0];
+    let z = start.xyz()[2];
+    let at = |c: (usize, usize), layer: usize| {
+        let (x, y) = if c == from {
+            (start.xyz()[0], start.xyz()[1])
+        } else if c == to {
+            (goal.xyz()[0], goal.xyz()[1])
+        } else {
+            grid.center(c.0, c.1)
+        };
+        Pose::from_xyz_yaw(x, y, z, headings[layer])
+    };
+    let mut poses = vec![start.clone()];
+    let mut legs = Vec::new();
+    for (layer, run) in runs.iter().enumerate() {
+        if run.is_empty() {
+            continue;
+        }
+        let cells: Vec<(usize, usize)> = run.iter().map(|s| s.1).collect();
+        if layer == 1 {
+            // The turn, where the first run ended (or where the robot stands).
+            legs.push(Leg::Turn(cells[0]));
+            poses.push(at(cells[0], 1));
+        }
+        for &c in &shortened(&layers[layer], &cells)[1..] {
+            legs.push(Leg::Drive(layer));
+            poses.push(at(c, layer));
+        }
+    }
+    (poses, legs)
+}
+
+/// The path's cells where it turns, skipping those the grid's line of sight lets it cut.
+fn shortened(grid: &Grid, cells: &[(usize, usize)]) -> Vec<(usize, usize)> {
+    let mut out = vec![cells[0]];
+    let mut k = 0;
+    while k + 1 < cells.len() {
+        let mut far = k + 1;
+        for j in (k + 2..cells.len()).rev() {
+            if line_free(grid, cells[k], cells[j]) {
+                far = j;
+                break;
+            }
+        }
+        out.push(cells[far]);
+        k = far;
+    }
+    out
+}
+
+/// No occupied cell on the segment between two cell centres (sampled at a quarter cell).
+fn line_free(grid: &Grid, a: (usize, usize), b: (usize, usize)) -> bool {
+    let (ax, ay) = grid.center(a.0, a.1);
+    let (bx, by) = grid.center(b.0, b.1);
+    let n = (((bx - ax).hypot(by - ay) / (grid.resolution() / 4.0)).ceil() as usize).max(1);
+    (0..=n).all(|k| {
+        let t = k as f64 / n as f64;
+        grid.cell_of(ax + t * (bx - ax), ay + t * (by - ay))
+            .is_some_and(|(i, j)| grid.get(i, j) <= 0.0)
+    })
+}
+
+#[derive(PartialEq)]
+struct Open(f64, usize);
+impl Eq for Open {}
+impl Ord for Open {
+    fn cmp(&self, o: &Self) -> Ordering {
+        o.0.total_cmp(&self.0).then(o.1.cmp(&self.1))
+    }
+}
+impl PartialOrd for Open {
+    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
+        Some(self.cmp(o))
+    }
+}
+
+/// The shortest path of grid states (layer, cell) from (0, `from`) to (1, `to`): 8-connected
+/// moves between free (≤ 0) cells of a layer, and a change from layer 0 to 1 in a cell free
+/// in `turn`.
+#[allow(clippy::type_complexity)]
+fn a_star(
+    layers: &[Grid; 2],
+    turn: &Grid,
+    from: (usize, usize),
+    to: (usize, usize),
+) -> Option<Vec<(usize, (usize, usize))>> {
+    let (nx, ny) = (turn.nx(), turn.ny());
+    let cells = nx * ny;
+    let cell = |k: usize| ((k % cells) % nx, (k % cells) / nx);
+    let h = |(i, j): (usize, usize)| {
+        let (dx, dy) = (i.abs_diff(to.0) as f64, j.abs_diff(to.1) as f64);
+        dx.max(dy) + (std::f64::consts::SQRT_2 - 1.0) * dx.min(dy)
+    };
+    let goal = cells + to.1 * nx + to.0;
+    let mut cost = vec![f64::INFINITY; 2 * cells];
+    let mut came = vec![usize::MAX; 2 * cells];
+    let mut open = BinaryHeap::new();
+    let first = from.1 * nx + from.0;
+    cost[first] = 0.0;
+    open.push(Open(h(from), first));
+    while let Some(Open(_, k)) = open.pop() {
+        if k == goal {
+            let mut path = vec![(1, to)];
+            let mut x = k;
+            while came[x] != usize::MAX {
+                x = came[x];
+                path.push((x / cells, cell(x)));
+            }
+            path.reverse();
+            return Some(path);
+        }
+        let (layer, (i, j)) = (k / cells, cell(k));
+        let mut next: Vec<(usize, f64)> = Vec::with_capacity(9);
+        if layer == 0 && turn.get(i, j) <= 0.0 {
+            next.push((k + cells, 0.0));
+        }
+        for (di, dj) in [
+            (-1, -1),
+            (0, -1),
+            (1, -1),
+            (-1, 0),
+            (1, 0),
+            (-1, 1),
+            (0, 1),
+            (1, 1),
+        ] {
+            let (a, b) = (i as isize + di, j as isize + dj);
+            if a < 0 || b < 0 || a >= nx as isize || b >= ny as isize {
+                continue;
+            }
+            let (a, b) = (a as usize, b as usize);
+            if layers[layer].get(a, b) > 0.0 {
+                continue;
+            }
+            let step = if di != 0 && dj != 0 {
+                std::f64::consts::SQRT_2
+            } else {
+                1.0
+            };
+            next.push((layer * cells + b * nx + a, step));
+        }
+        for (n, step) in next {
+            let c2 = cost[k] + step;
+            if c2 < cost[n] {
+                cost[n] = c2;
+                came[n] = k;
+                open.push(Open(c2 + h(cell(n)), n));
+            }
+        }
+    }
+    None
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_star_goes_around_a_wall() {
+        let mut g = Grid::new(&Region::new(0.0, 0.0, 1.0, 1.0), 0.1).unwrap();
+        for j in 0..8 {
+            g.set(5, j, 1.0);
+        }
+        let turn = g.filled(0.0);
+        let states = a_star(&[g.clone(), g.clone()], &turn, (1, 1), (9, 1)).unwrap();
+        let path: Vec<(usize, usize)> = states.iter().map(|s| s.1).collect();
+        assert_eq!(states.first(), Some(&(0, (1, 1))));
+        assert_eq!(states.last(), Some(&(1, (9, 1))));
+        assert!(path.iter().all(|&(i, j)| g.get(i, j) <= 0.0));
+        // Over the wall's end at row 8.
+        assert!(path.iter().any(|&(i, j)| i == 5 && j >= 8));
+        let corners = shortened(&g, &path);
+        assert!(corners.len() < path.len() && corners.len() >= 3);
+        for l in corners.windows(2) {
+            assert!(line_free(&g, l[0], l[1]));
+        }
+    }
+
+    #[test]
+    fn a_star_says_when_there_is_no_way() {
+        let mut g = Grid::new(&Region::new(0.0, 0.0, 1.0, 1.0), 0.1).unwrap();
+        for j in 0..g.ny() {
+            g.set(5, j, 1.0);
+        }
+        let turn = g.filled(0.0);
+        assert_eq!(a_star(&[g.clone(), g.clone()], &turn, (1, 1), (9, 1)), None);
+    }
+
+    #[test]
+    fn headings_turn_the_short_way() {
+        assert!((angle_between(3.0, -3.0) - (std::f64::consts::TAU - 6.0)).abs() < 1e-12);
+        assert!((angle_between(0.5, 0.2) + 0.3).abs() < 1e-12);
+    }
+}
