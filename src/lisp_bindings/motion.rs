@@ -122,13 +122,7 @@ fn grasp_arg(fname: &str, v: &SteelVal) -> SResult<GraspKind> {
 /// What `object` stands on in `w` (it may touch those while it leaves or lands).
 fn supports(fname: &str, w: &World, object: &str) -> SResult<Vec<String>> {
     let contact = current_state().lock().checks.physics.contact;
-    let mut out = Vec::new();
-    for x in predicates::contacts(w, object, &contact).map_err(fail(fname))? {
-        if predicates::stands_on(w, object, &x, &contact).map_err(fail(fname))? {
-            out.push(x);
-        }
-    }
-    Ok(out)
+    predicates::supports(w, object, &contact).map_err(fail(fname))
 }
 
 fn raised(p: &Pose, dz: f64) -> Pose {

@@ -182,17 +182,7 @@ pub fn arm_motion(
             }
             model.resolve_mimics(&mut state);
             checked += 1;
-            let poses = model.link_poses(&state);
-            let mut placed: Placed = links
-                .iter()
-                .flat_map(|&l| {
-                    let at = to_parry_pose(&o.pose().compose(&poses[l]));
-                    model.links()[l]
-                        .collision
-                        .iter()
-                        .map(move |sh| (sh.collider().clone(), at * *sh.collider_local()))
-                })
-                .collect();
+            let mut placed: Placed = predicates::links_at(o, model, &links, &state);
             let tool = to_parry_pose(&tcp);
             placed.extend(held.iter().map(|(s, p)| (s.clone(), tool * *p)));
             let hits = sweep.hits(&placed);

@@ -124,7 +124,10 @@ pub fn base_path(
     for c in carried {
         moving.push(w.index_of(c).ok_or_else(|| w.unknown(c))?);
     }
-    let supports = standing_on(w, robot, &params.contact)?;
+    let supports = predicates::supports(w, robot, &params.contact)?
+        .iter()
+        .map(|x| w.resolve(x))
+        .collect::<Result<Vec<_>, _>>()?;
     let floor = floor_region(w, &supports);
     if let Some(f) = floor {
         let [x, y, _] = goal.xyz();
@@ -273,21 +276,6 @@ fn blocked(
 fn xy(p: &Pose) -> String {
     let [x, y, _] = p.xyz();
     format!("({x:.3} {y:.3})")
-}
-
-/// What the robot stands on: the parts of the scene it touches and rests on.
-fn standing_on(
-    w: &World,
-    robot: &str,
-    contact: &ContactParams,
-) -> Result<Vec<Entity>, PredicateError> {
-    let mut out = Vec::new();
-    for x in predicates::contacts(w, robot, contact)? {
-        if predicates::stands_on(w, robot, &x, contact)? {
-            out.push(w.resolve(&x)?);
-        }
-    }
-    Ok(out)
 }
 
 /// The floor's extent: what the robot stands on, seen from above.

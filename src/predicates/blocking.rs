@@ -91,17 +91,7 @@ pub fn blocking(
                     state[j] = r.q[k];
                 }
                 model.resolve_mimics(&mut state);
-                let poses = model.link_poses(&state);
-                let placed: Vec<_> = moved
-                    .iter()
-                    .flat_map(|&l| {
-                        let at = to_parry_pose(&o.pose().compose(&poses[l]));
-                        model.links()[l]
-                            .collision
-                            .iter()
-                            .map(move |sh| (sh.collider().clone(), at * *sh.collider_local()))
-                    })
-                    .collect();
+                let placed = links_at(o, model, &moved, &state);
                 hits.extend(scene.parts_touching_shapes(&placed, skip, &params.contact));
             }
         }
@@ -110,6 +100,26 @@ pub fn blocking(
     entities.sort();
     entities.dedup();
     Ok(entities.into_iter().map(|e| w.entity_name(e)).collect())
+}
+
+/// The collision shapes of `links` of robot `o` placed in the world at joint state `state`.
+pub(crate) fn links_at(
+    o: &crate::world::Object,
+    model: &crate::robot::Model,
+    links: &[usize],
+    state: &[f64],
+) -> Vec<(parry3d::shape::SharedShape, parry3d::math::Pose)> {
+    let poses = model.link_poses(state);
+    links
+        .iter()
+        .flat_map(|&l| {
+            let at = to_parry_pose(&o.pose().compose(&poses[l]));
+            model.links()[l]
+                .collision
+                .iter()
+                .map(move |sh| (sh.collider().clone(), at * *sh.collider_local()))
+        })
+        .collect()
 }
 
 /// Parts whose top lies at most 2 cm under the bottom of `parts` and that overlap them in x

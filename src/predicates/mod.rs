@@ -13,6 +13,7 @@ mod stability;
 mod support;
 mod visibility;
 
+pub(crate) use blocking::links_at;
 pub use blocking::{blocking, BlockingParams};
 pub use contact::{contact, contact_pairs, contact_point, contacts};
 pub use error::PredicateError;
@@ -22,7 +23,7 @@ pub use reachability::{
     ReachAttempt, ReachParams,
 };
 pub use stability::{stability_report, stable, stable_objects, world_stable};
-pub use support::{collisions, stands_on};
+pub use support::{collisions, stands_on, supports};
 pub use visibility::{
     occluders, visibility, visibility_report, visible, visible_objects, VisibilityParams,
     VisibilityReport,

@@ -22,6 +22,17 @@ pub fn collisions(
     Ok(hit)
 }
 
+/// What `o` stands on where it is: the objects and links it touches and rests on.
+pub fn supports(w: &World, o: &str, params: &ContactParams) -> Result<Vec<String>, PredicateError> {
+    let mut out = Vec::new();
+    for x in contact::contacts(w, o, params)? {
+        if stands_on(w, o, &x, params)? {
+            out.push(x);
+        }
+    }
+    Ok(out)
+}
+
 /// How far an object's lowest point may lie from the support surface under it and still
 /// stand on it, metres.
 const RESTING: f64 = 0.01;
