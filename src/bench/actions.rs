@@ -43,16 +43,16 @@ pub fn action_checks(report: &mut Report, runs: usize) -> Result<()> {
         let mut arm = a.arm("left").map_err(|e| anyhow!("{e}"))?.clone();
         arm.grasps = vec![crate::robot::GraspKind::Side];
         let g = predicates::grasps_of(w, "pr2", "cup-1", &arm, &ReachParams::default().grasp)?;
-        Ok((g[0].1.clone(), g[0].2.clone()))
+        Ok((g[0].1, g[0].2))
     };
     let (at, pre) = grasp(&w)?;
     let [x, y, z] = at.xyz();
     let up = at.with_xyz(x, y, z + 0.05);
     let stroke = |name: &str, from: &Pose, to: &Pose, holding: bool, touch: &[&str]| Stroke {
         name: name.into(),
-        from: from.clone(),
-        to: to.clone(),
-        holding: holding.then(|| ("cup-1".to_string(), at.clone())),
+        from: *from,
+        to: *to,
+        holding: holding.then(|| ("cup-1".to_string(), at)),
         may_touch: touch.iter().map(|s| s.to_string()).collect(),
     };
     let pick = [

@@ -197,9 +197,9 @@ fn stroke(
 ) -> Stroke {
     Stroke {
         name: name.to_string(),
-        from: from.clone(),
-        to: to.clone(),
-        holding: holding.map(|(o, at)| (o.clone(), at.clone())),
+        from: *from,
+        to: *to,
+        holding: holding.map(|(o, at)| (o.clone(), *at)),
         may_touch,
     }
 }

@@ -158,12 +158,12 @@ pub fn base_path(
     let mover = Mover {
         sweep: &sweep,
         shapes: &shapes,
-        start: start.clone(),
+        start: *start,
         params,
     };
     let goal = Pose::from_xyz_yaw(goal.xyz()[0], goal.xyz()[1], goal.xyz()[2], goal.yaw());
     let mut checked = 0;
-    let straight = [start.clone(), goal.clone()];
+    let straight = [*start, goal];
     let Some((_, _, first_hit)) = mover.first_hit(&straight, &mut checked) else {
         return Ok(Route::Found(BasePath {
             length: length(&straight),
@@ -192,14 +192,14 @@ pub fn base_path(
         .collect();
     mark_covered(w, &obstacles, lo[2] + FLOOR_LEVEL, hi[2], &mut grid);
     let (Some(from), Some(to)) = (grid.cell_of(sx, sy), grid.cell_of(gx, gy)) else {
-        return Ok(blocked(w, robot, &start, &goal, first_hit, params));
+        return Ok(blocked(w, robot, start, &goal, first_hit, params));
     };
     let mut hit_by = first_hit;
     // Two layers of the grid: the robot driving at the start's heading and at the goal's,
     // each with its footprint at that heading; it may turn from one to the other where the
     // circle it sweeps turning is free (where it stands and at the goal: checked by the sweep).
     let (h0, h1) = (start.yaw(), goal.yaw());
-    let local = own_box(&shapes, &start);
+    let local = own_box(&shapes, start);
     let res = params.resolution;
     let mut layers = [
         dilate(&grid, &turned_offsets(local, h0, res)),
@@ -218,7 +218,7 @@ pub fn base_path(
         let Some(states) = a_star(&layers, &turn, from, to) else {
             break;
         };
-        let (waypoints, legs) = driven(&layers, &states, &start, &goal);
+        let (waypoints, legs) = driven(&layers, &states, start, &goal);
         match mover.first_hit(&waypoints, &mut checked) {
             None => {
                 return Ok(Route::Found(BasePath {
@@ -249,7 +249,7 @@ pub fn base_path(
         }
     }
     hit_by.sort();
-    Ok(blocked(w, robot, &start, &goal, hit_by, params))
+    Ok(blocked(w, robot, start, &goal, hit_by, params))
 }
 
 fn blocked(
@@ -435,7 +435,7 @@ fn driven(
         };
         Pose::from_xyz_yaw(x, y, z, headings[layer])
     };
-    let mut poses = vec![start.clone()];
+    let mut poses = vec![*start];
     let mut legs = Vec::new();
     for (layer, run) in runs.iter().enumerate() {
         if run.is_empty() {
