@@ -132,6 +132,9 @@ const FUNCTIONS: &[Native] = &[
         assert_object
     ),
     native!("retract-object", "world name", retract_object),
+    native!("attach", "world object holder", attach),
+    native!("detach", "world object", detach),
+    native!("attached", "world holder", attached),
     native!("object-names", "world", object_names),
     native!("object?", "world name", is_object),
     native!("similar-names", "world name", similar_names),
@@ -231,6 +234,28 @@ fn retract_object(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
         w.retract(&name(fname, "the name", &a[1])?)
             .map_err(fail(fname))?,
     )
+}
+
+fn attach(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    let w = world(fname, &a[0])?;
+    let object = name(fname, "the object", &a[1])?;
+    let holder = name(fname, "the holder", &a[2])?;
+    world_value(w.attach(&object, &holder).map_err(fail(fname))?)
+}
+
+fn detach(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    let w = world(fname, &a[0])?;
+    world_value(
+        w.detach(&name(fname, "the object", &a[1])?)
+            .map_err(fail(fname))?,
+    )
+}
+
+fn attached(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    let w = world(fname, &a[0])?;
+    let holder = name(fname, "the holder", &a[1])?;
+    w.object(&holder).map_err(fail(fname))?;
+    Ok(symbols(&w.attached_to(&holder)))
 }
 
 fn object_names(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {

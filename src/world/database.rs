@@ -40,6 +40,8 @@ struct WorldData {
     index: Arc<HashMap<Arc<str>, usize>>,
     catalog: Arc<Catalog>,
     gravity: [f64; 3],
+    /// What holds what: (object, holder) pairs, see [`World::attach`].
+    attached: Arc<Vec<(Arc<str>, Arc<str>)>>,
     cache: WorldCache,
 }
 
@@ -63,6 +65,7 @@ impl World {
             Arc::new(HashMap::new()),
             Catalog::household(),
             GRAVITY,
+            Arc::new(Vec::new()),
         )
     }
 
@@ -71,6 +74,7 @@ impl World {
         index: Arc<HashMap<Arc<str>, usize>>,
         catalog: Arc<Catalog>,
         gravity: [f64; 3],
+        attached: Arc<Vec<(Arc<str>, Arc<str>)>>,
     ) -> Self {
         World {
             data: Arc::new(WorldData {
@@ -78,9 +82,41 @@ impl World {
                 index,
                 catalog,
                 gravity,
+                attached,
                 cache: WorldCache::default(),
             }),
         }
+    }
+
+    /// The (object, holder) pairs, in the order they were attached.
+    pub(super) fn attached_pairs(&self) -> &[(Arc<str>, Arc<str>)] {
+        &self.data.attached
+    }
+
+    /// This world with other (object, holder) pairs.
+    pub(super) fn with_attached(&self, attached: Vec<(Arc<str>, Arc<str>)>) -> World {
+        World::from_parts(
+            self.data.objects.clone(),
+            self.data.index.clone(),
+            self.data.catalog.clone(),
+            self.data.gravity,
+            Arc::new(attached),
+        )
+    }
+
+    /// This world's catalog, gravity and attachments with another object table.
+    fn with_objects(
+        &self,
+        objects: Arc<Vec<Arc<Object>>>,
+        index: Arc<HashMap<Arc<str>, usize>>,
+    ) -> World {
+        World::from_parts(
+            objects,
+            index,
+            self.data.catalog.clone(),
+            self.data.gravity,
+            self.data.attached.clone(),
+        )
     }
 
     /// Gravity in m/s², world frame.
@@ -204,12 +240,7 @@ impl World {
         let mut index = (*self.data.index).clone();
         index.insert(object.name().into(), objects.len());
         objects.push(Arc::new(object));
-        Ok(World::from_parts(
-            Arc::new(objects),
-            Arc::new(index),
-            self.data.catalog.clone(),
-            self.data.gravity,
-        ))
+        Ok(self.with_objects(Arc::new(objects), Arc::new(index)))
     }
 
     /// A new world without the object called `name`.
@@ -222,11 +253,20 @@ impl World {
             .enumerate()
             .map(|(i, o)| (Arc::from(o.name()), i))
             .collect();
+        // What it held stays where it is; nothing holds it any more.
+        let attached = self
+            .data
+            .attached
+            .iter()
+            .filter(|(o, h)| &**o != name && &**h != name)
+            .cloned()
+            .collect();
         Ok(World::from_parts(
             Arc::new(objects),
             Arc::new(index),
             self.data.catalog.clone(),
             self.data.gravity,
+            Arc::new(attached),
         ))
     }
 
@@ -252,12 +292,21 @@ impl World {
             };
             objects[i] = Arc::new(objects[i].at_pose(*pose));
         }
-        Ok(World::from_parts(
-            Arc::new(objects),
-            self.data.index.clone(),
-            self.data.catalog.clone(),
-            self.data.gravity,
-        ))
+        // What a moved object holds moves with it, rigidly, unless it was moved itself.
+        let moved = |n: &str| moves.iter().any(|(m, _)| *m == n);
+        for (name, pose) in moves {
+            let before = self.data.objects[self.index_of(name).expect("moved above")].pose();
+            for carried in self.attached_to(name) {
+                if moved(&carried) {
+                    continue;
+                }
+                let i = self.index_of(&carried).expect("attachments name objects");
+                let offset = before.isometry().inverse() * self.data.objects[i].pose().isometry();
+                objects[i] =
+                    Arc::new(objects[i].at_pose(pose.compose(&Pose::from_isometry(offset))));
+            }
+        }
+        Ok(self.with_objects(Arc::new(objects), self.data.index.clone()))
     }
 
     /// A new world whose catalog also knows `object_type` (replacing a type of that name).
@@ -269,6 +318,7 @@ impl World {
             self.data.index.clone(),
             Arc::new(catalog),
             self.data.gravity,
+            self.data.attached.clone(),
         )
     }
 
@@ -300,12 +350,7 @@ impl World {
         let replaced = o.with_articulation(make(a).map_err(|e| e.about(name))?);
         let mut objects = (*self.data.objects).clone();
         objects[i] = Arc::new(replaced);
-        Ok(World::from_parts(
-            Arc::new(objects),
-            self.data.index.clone(),
-            self.data.catalog.clone(),
-            self.data.gravity,
-        ))
+        Ok(self.with_objects(Arc::new(objects), self.data.index.clone()))
     }
 
     /// True when both worlds hold the same objects (names, types, shapes, properties) at the
@@ -315,6 +360,7 @@ impl World {
             return true;
         }
         self.len() == other.len()
+            && self.data.attached == other.data.attached
             && self.objects().all(|a| match other.object(a.name()) {
                 Ok(b) => {
                     a.type_name() == b.type_name()
@@ -335,7 +381,8 @@ impl World {
                 && (Arc::ptr_eq(&self.data.objects, &other.data.objects)
                     || *self.data.objects == *other.data.objects)
                 && (Arc::ptr_eq(&self.data.catalog, &other.data.catalog)
-                    || *self.data.catalog == *other.data.catalog))
+                    || *self.data.catalog == *other.data.catalog)
+                && self.data.attached == other.data.attached)
     }
 
     /// A deterministic text image of the whole world, bit-exact in every number. Two worlds
@@ -391,6 +438,9 @@ impl World {
                     }
                 }
             }
+        }
+        for (o, h) in self.data.attached.iter() {
+            let _ = writeln!(s, "attached {o} to {h}");
         }
         for t in self.catalog().types() {
             let _ = writeln!(

@@ -63,6 +63,9 @@ pub enum WorldError {
     /// An error of a robot model (URDF, joint values, arms).
     #[error(transparent)]
     Robot(#[from] crate::robot::RobotError),
+    /// An attachment that cannot be made (an object holding itself, or held twice).
+    #[error("cannot attach: {0}")]
+    BadAttachment(String),
     /// A physical property out of range (mass, friction, ...).
     #[error("bad {property}: {value}; {accepted}")]
     BadProperty {

@@ -3,6 +3,7 @@
 //! Units are metres, radians, kilograms; frames are right-handed with z up.
 
 mod articulation;
+mod attachment;
 mod catalog;
 mod database;
 mod entity;
