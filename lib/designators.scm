@@ -328,10 +328,14 @@
          (lambda (world o robot placed) `(not-blockingo ,world ',robot ',o ',placed)))
    (list 'collision-free
          (lambda (w2 _ robot placed) (collision-freeo w2 placed))
-         (lambda (world _ robot placed) `(collision-freeo ,world ',placed)))))
+         (lambda (world _ robot placed) `(collision-freeo ,world ',placed)))
+   ;; Its argument is the pose the placed robot drives from.
+   (list 'drivable
+         (lambda (w2 start robot placed) (drivableo w2 placed start))
+         (lambda (world start robot placed) `(drivableo ,world ',placed ',start)))))
 
-;; The entry of a validator spec (name arguments...); collision-free has no argument, the
-;; others their one object.
+;; The entry of a validator spec (name arguments...); collision-free has no argument,
+;; drivable its start pose, the others their one object.
 (define (%validator-entry spec)
   (let ((entry (assoc (car spec) %validators)))
     (when (not entry)

@@ -177,9 +177,9 @@
 ;; ---------------------------------------------------------------------------
 ;; Projection.
 
-;; Held objects: (object arm offset on robot) with the offset from the robot's base, so
-;; carried objects move with the robot. What stands on a held object (a tray's mugs) is carried
-;; with it.
+;; Held objects: (object arm offset on robot), the offset from the robot's base when it was
+;; picked up. The world attaches each to the robot (`attach`), so it moves with the base.
+;; What stands on a held object (a tray's mugs) is held and carried with it.
 (define %held (box '()))
 (define (held-objects) (map car (unbox %held)))
 
@@ -237,32 +237,15 @@
                                         " ...) takes a location designator, a pose or an object's name, got "
                                         (value->string v)))))))
 
-;; Moves the robot's base; what it holds moves with it.
-(define (move-robot w robot p)
-  (let* ((w2 (assert-pose w robot p)))
-    (carry w2 robot)))
-
-(define (carry w robot)
-  (%carry-held w robot (filter (lambda (h) (equal? (list-ref h 4) robot)) (unbox %held))))
-
-(define (%carry-held w robot hs)
-  (if (null? hs)
-      w
-      (let* ((h (car hs)) (o (car h)) (offset (caddr h)))
-        (%carry-held (assert-pose w o (pose-compose (pose w robot) offset)) robot (cdr hs)))))
-
-;; w with each of xs moved as it stood relative to `before`, now relative to `to` (a load
-;; riding on an object that moved from before to to).
-(define (%move-load w xs to before)
-  (if (null? xs)
-      w
-      (%move-load (assert-pose w (car xs) (pose-compose to (pose-relative before (pose w (car xs)))))
-                  (cdr xs) to before)))
-
 ;; Holds o (in the arm's gripper, or standing on `on`, a held object).
 (define (hold! w robot o arm on)
   (let ((offset (pose-relative (pose w robot) (pose w o))))
     (set-box! %held (cons (list o arm offset on robot) (unbox %held)))))
+
+(define (%attach-all w xs holder)
+  (if (null? xs) w (%attach-all (attach w (car xs) holder) (cdr xs) holder)))
+(define (%detach-all w xs)
+  (if (null? xs) w (%detach-all (detach w (car xs)) (cdr xs))))
 
 ;; The held objects standing on o.
 (define (held-load o)
@@ -301,7 +284,8 @@
     (picture! action)
     v))
 
-;; With `spatula run --render DIR`: the robot's view after each step, DIR/step-NN.png.
+;; With `spatula run --render DIR`: the robot's view after each step, DIR/step-NN.png, and
+;; the path of each drive from above, DIR/step-NN-path.png.
 (define %render-dir (box #f))
 (define (set-render-dir! dir)
   (when (not (or (not dir) (string? dir)))
@@ -318,6 +302,14 @@
              (file (string-append dir "/step-" (if (< n 10) "0" "") (number->string n) ".png")))
         (render-png w (robot-camera w robot 'width 320 'height 240) file)
         (trace! "    picture: " file)))))
+
+(define (path-picture! w path)
+  (let ((dir (unbox %render-dir)))
+    (when dir
+      (let* ((n (unbox %step))
+             (file (string-append dir "/step-" (if (< n 10) "0" "") (number->string n) "-path.png")))
+        (path-png w path file)
+        (trace! "    path picture: " file)))))
 
 ;; The action types: each one's name, what performs it, the keys it needs, the keys it may
 ;; have besides (`robot` for all) and, for some, a check of their values against the robot.
@@ -417,6 +409,9 @@
 (define (%fixed-base? w robot) (equal? (cadr (%description-field w robot 'base)) 'fixed))
 (define (%camera? w robot) (if (%description-field w robot 'camera) #t #f))
 
+;; Drives the base along a path to the location; what the robot holds rides along (it is
+;; attached to the robot). The goal must touch nothing and the path must be free: the two
+;; tests a (to reach) or (to see) location applies to its candidates, with the same code.
 (define (navigate action)
   (let* ((w (current-world))
          (robot (robot-of w action))
@@ -424,15 +419,18 @@
               (fail-with 'navigation-failure action
                 (string-append (value->string robot) " has a fixed base: it cannot navigate; it works from where it stands"))))
          (p (location-of action 'location))
-         (w2 (move-robot w robot p)))
-    ;; The same test a (to reach) or (to see) location applies to its candidates.
+         (w2 (assert-pose w robot p)))
     (let ((hit (collisions w2 robot)))
       (when (pair? hit)
         (fail-with 'navigation-failure action
           (string-append "the robot would collide with " (value->string hit)))))
-    (set-current-world! w2)
-    (trace! "    " robot " at " (describe-pose p))
-    p))
+    (let ((route (base-path w robot p)))
+      (when (equal? (car route) 'blocked)
+        (fail-with 'navigation-failure action (caddr route)))
+      (set-current-world! w2)
+      (trace! "    " robot " at " (describe-pose p) ", " (fixed3 (cadr route)) " m driven")
+      (path-picture! w (caddr route))
+      p)))
 
 ;; Turns the head (the description's head joints) so the camera points at the target; a
 ;; robot whose camera cannot turn (a Panda's on a tripod) checks that it sees the target.
@@ -476,29 +474,68 @@
            (grasp (designator-get action 'grasp))
            (busy (map cadr (unbox %held)))
            (arms (filter (lambda (a) (not (member a busy))) (%arms-reaching w robot o grasp)))
-           (arm (cond ((null? arms) #f)
-                      ((not wanted) (car arms))
-                      ((member wanted arms) wanted)
-                      (else #f))))
-      (when (not arm)
+           (arms (cond ((not wanted) arms)
+                       ((member wanted arms) (list wanted))
+                       (else '())))
+           (load (load-of w o)))
+      (when (null? arms)
         (fail-with 'object-not-reachable (if (designator? d) d action)
           (string-append (value->string o) " is out of reach of "
                          (if wanted (string-append "the " (value->string wanted) " arm") "every free arm")
                          " of " (value->string robot)
                          (if grasp (string-append " with a " (value->string grasp) " grasp") "")
                          (if (null? busy) "" (string-append " (holding " (value->string (held-objects)) ")")))))
-      (let* ((load (load-of w o))
-             (before (pose w o))
-             (carried (if (%fixed-base? w robot)
-                          (%lift-in-hand w robot arm o grasp)
-                          (%carry-beside w robot arm o)))
-             (lifted (%move-load (car carried) load (cadr carried) before)))
-        (hold! lifted robot o arm #f)
-        (for-each (lambda (x) (hold! lifted robot x arm o)) load)
-        (set-current-world! lifted)
-        (trace! "    " o " in the " arm " gripper" (if grasp (string-append " (" (value->string grasp) " grasp)") "")
-                (if (null? load) "" (string-append ", carrying " (value->string load))))
-        arm))))
+      ;; The first arm and grasp whose approach, lift and retreat are free.
+      (let* ((choice (%free-pick w robot arms o grasp load #f))
+             (arm (car choice))
+             (kind (cadr choice)))
+        (when (not arm)
+          (fail-with 'manipulation-failure (if (designator? d) d action)
+            (string-append "cannot pick up " (value->string o) ": " (caddr choice))))
+        ;; The load is attached to the object and the object to the robot: the load rides
+        ;; on it wherever it goes, and both with the base.
+        (let* ((loaded (%attach-all w load o))
+               (carried (if (%fixed-base? w robot)
+                            (%lift-in-hand loaded robot arm o kind)
+                            (%carry-beside loaded robot arm o)))
+               (lifted (attach (car carried) o robot)))
+          (hold! lifted robot o arm #f)
+          (for-each (lambda (x) (hold! lifted robot x arm o)) load)
+          (set-current-world! lifted)
+          (trace! "    " o " in the " arm " gripper" (if grasp (string-append " (" (value->string grasp) " grasp)") "")
+                  (if (null? load) "" (string-append ", carrying " (value->string load))))
+          arm)))))
+
+;; Of `arms` (each reaching o), the first with a grasp (`grasp`, or any the arm reaches o
+;; with, in its description's order) whose pick motions are free: (arm grasp #f), else
+;; (#f #f why) with why the first arm's first grasp's failure.
+(define (%free-pick w robot arms o grasp load why)
+  (if (null? arms)
+      (list #f #f why)
+      (let ((kind (%free-grasp w robot (car arms) o
+                               (if grasp (list grasp) (%arm-grasps w robot (car arms))) load)))
+        (if (symbol? kind)
+            (list (car arms) kind #f)
+            (%free-pick w robot (cdr arms) o grasp load (or why kind))))))
+
+;; The first of `kinds` the arm reaches o with and whose motions are free; else a sentence
+;; saying why the first that reaches is not (#f when none reaches).
+(define (%free-grasp w robot arm o kinds load)
+  (if (null? kinds)
+      #f
+      (let ((m (and (grasp-of w robot o arm (car kinds))
+                    (pick-motion w robot arm o (car kinds) load))))
+        (cond ((not m) (%free-grasp w robot arm o (cdr kinds) load))
+              ((equal? (car m) 'done) (car kinds))
+              (else (let ((later (%free-grasp w robot arm o (cdr kinds) load)))
+                      (if (symbol? later)
+                          later
+                          (string-append "the " (value->string arm) " arm's " (value->string (car kinds))
+                                         " grasp: " (cadddr m)))))))))
+
+(define (%arm-grasps w robot arm)
+  (let ((entry (assoc 'grasps (cddr (%arm-description w robot arm)))))
+    (if entry (cdr entry) '(side))))
 
 ;; The arms that reach o: with any of their grasps, or with `grasp` when one is asked for.
 (define (%arms-reaching w robot o grasp)
@@ -551,18 +588,16 @@
           (string-append (value->string o) " is in the " (value->string (%holding-arm o))
                          " gripper, not the " (value->string wanted)))))
     (let* ((load (held-load o))
-           (before (pose w o))
            (p (location-of action 'location))
            (w1 (%reach-to-place w (%holder o) (%holding-arm o) o p action))
-           (w2 (assert-pose w1 o p))
-           ;; The load keeps its place on the object.
-           (w2 (%move-load w2 load p before)))
+           ;; The load, attached to it, keeps its place on it.
+           (w2 (assert-pose w1 o p)))
       (when (not (stable? w2 o))
         (fail-with 'manipulation-failure action
           (string-append (value->string o) " would not stay at " (describe-pose p))))
       (release! o)
       (for-each release! load)
-      (set-current-world! w2)
+      (set-current-world! (%detach-all w2 (cons o load)))
       (trace! "    " o " down at " (describe-pose p))
       p)))
 
@@ -571,15 +606,24 @@
 (define (%holding-arm o) (cadr (car (filter (lambda (h) (equal? (car h) o)) (unbox %held)))))
 
 ;; Putting o down at p needs the arm holding it to reach there: IK to a grasp of o standing
-;; at p, as `reachable?` does (its grasps, tolerances and collision checks). A fixed arm then
+;; at p, as `reachable?` does (its grasps, tolerances and collision checks), and a free way
+;; down and back with that grasp (`place-motion`). A fixed arm then
 ;; puts it down (its joints at that grasp, the gripper opened) and parks; a mobile robot's
 ;; arms stay as they are in the projection.
 (define (%reach-to-place w robot arm o p action)
   (let* ((there (assert-pose w o p))
+         ;; Any grasp of the holding arm, as `in-reach` asks (the grasp it was picked up
+         ;; with is not kept: a regrasp is free in projection).
          (g (grasp-of there robot o arm)))
     (when (not g)
       (fail-with 'manipulation-failure action
         (%out-of-reach there robot arm o p (string-append "put " (value->string o) " at " (describe-pose p)))))
+    ;; The hand lowers it onto the place and pulls back, the grasp it holds it by kept.
+    (let ((m (place-motion w robot arm o p (cadr g))))
+      (when (equal? (car m) 'failed)
+        (fail-with 'manipulation-failure action
+          (string-append "cannot put " (value->string o) " down at " (describe-pose p) ": the "
+                         (value->string arm) " arm's " (value->string (cadr g)) " grasp: " (cadddr m)))))
     (if (%fixed-base? w robot)
         (park (%open-gripper (set-joint-state w robot (cadddr g)) robot arm) robot)
         w)))

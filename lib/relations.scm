@@ -17,7 +17,7 @@
 
 (provide objecto typeo poseo assert-poseo similar-worldo contacto on-topo stableo world-stableo
          pose-ono costmap-poseo link-poseo reachableo reachable-armo blockingo not-blockingo
-         visibleo occludingo not-occludingo only-toucheso collision-freeo)
+         visibleo occludingo not-occludingo only-toucheso collision-freeo drivableo)
 
 ;; Term -> Boolean: no logic variable anywhere inside.
 (define (ground? t)
@@ -261,6 +261,18 @@
     (let* ((w (need-world "collision-freeo" (walked st w)))
            (o (need-ground "collision-freeo" "the object O" (walked st o))))
       (if (null? (collisions w o)) st #f))))
+
+;; drivableo: W, R and START bound: R's base can drive from START to where it stands in W,
+;; with what it holds (`base-path`), the path navigating drives.
+(define (drivableo w r start)
+  (lambda (st)
+    (let* ((w (need-world "drivableo" (walked st w)))
+           (r (need-robot "drivableo" w (walked st r)))
+           (start (need-ground "drivableo" "the pose START" (walked st start))))
+      (when (not (pose? start))
+        (mode-error "drivableo" (string-append "START must be a pose such as (make-pose 0.5 0.6 0), got "
+                                                (describe start))))
+      (if (equal? (car (base-path (assert-pose w r start) r (pose w r))) 'path) st #f))))
 
 ;; only-toucheso: W, O and the list ALLOWED bound: O touches nothing but what ALLOWED names.
 (define (only-toucheso w o allowed)

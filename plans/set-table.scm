@@ -19,13 +19,41 @@
   (perform (an action ((type park-arms))))
   (perform (an action ((type navigating) (location (a location ((to reach) (object ,obj))))))))
 
+;; Goes where obj can be reached and picks it up. When the arm cannot get to it from there
+;; (its way in or out would hit something), the next place to stand, as a CRAM plan
+;; retries: twice.
+(define (fetch obj)
+  (let ((stand (box (a location ((to reach) (object ,obj))))))
+    (with-retry-counters ((tries 2))
+      (with-failure-handling
+          ((manipulation-failure (f)
+             (displayln "    " (failure-message f) "; trying the next place to stand")
+             (do-retry tries
+               (set-box! stand (next-solution (unbox stand)))
+               (when (unbox stand) (retry)))))
+        (perform (an action ((type park-arms))))
+        (perform (an action ((type navigating) (location ,(unbox stand)))))
+        (perform (an action ((type looking-at) (target ,obj))))
+        (perform (an action ((type picking-up) (object ,obj))))))))
+
+;; Puts obj down at the first of loc's solutions the arm holding it gets to (`in-reach`
+;; asks for any arm), trying three.
+(define (place-at obj loc)
+  (let ((here (box loc)))
+    (with-retry-counters ((tries 3))
+      (with-failure-handling
+          ((manipulation-failure (f)
+             (displayln "    " (failure-message f) "; trying the next place")
+             (do-retry tries
+               (set-box! here (next-solution (unbox here)))
+               (when (unbox here) (retry)))))
+        (perform (an action ((type putting-down) (object ,obj) (location ,(unbox here)))))))))
+
 ;; Picks obj up, goes where `support` can be reached and puts obj down at loc there.
 (define (move obj support loc)
-  (go-to-reach obj)
-  (perform (an action ((type looking-at) (target ,obj))))
-  (perform (an action ((type picking-up) (object ,obj))))
+  (fetch obj)
   (go-to-reach support)
-  (perform (an action ((type putting-down) (object ,obj) (location ,loc)))))
+  (place-at obj loc))
 
 (define result
   (top-level
@@ -33,19 +61,12 @@
     (move 'mug-1 'tray-1 (a location ((on tray-1) (for mug-1) (in-reach mug-1))))
     (move 'mug-2 'tray-1 (a location ((on tray-1) (for mug-2) (in-reach mug-2) (not-occluding mug-1))))
     ;; The tray, mugs and all, to the table.
-    (go-to-reach 'tray-1)
-    (perform (an action ((type looking-at) (target tray-1))))
-    (perform (an action ((type picking-up) (object tray-1))))
+    (fetch 'tray-1)
     ;; The table is small: the plate comes off it while the tray goes down, then is set
     ;; again beside the tray.
-    (go-to-reach 'plate-1)
-    (perform (an action ((type looking-at) (target plate-1))))
-    (perform (an action ((type picking-up) (object plate-1))))
-    (perform (an action ((type putting-down) (object tray-1)
-                         (location (a location ((on table) (for tray-1) (in-reach tray-1)))))))
-    (perform (an action ((type putting-down) (object plate-1)
-                         (location (a location ((on table) (for plate-1) (in-reach plate-1)
-                                                (not-occluding mug-1)))))))
+    (fetch 'plate-1)
+    (place-at 'tray-1 (a location ((on table) (for tray-1) (in-reach tray-1))))
+    (place-at 'plate-1 (a location ((on table) (for plate-1) (in-reach plate-1) (not-occluding mug-1))))
     ;; The cup beside the plate.
     (move 'cup-1 'plate-1 (a location ((on table) (for cup-1) (in-reach cup-1) (near plate-1))))
     'done))

@@ -313,12 +313,25 @@ fn the_pancake_plan_runs_to_completion_and_traces_its_decisions() {
         "{out}"
     );
     assert!(out.contains("samples"), "{out}");
-    // One picture per step.
-    let steps = out.lines().filter(|l| l.starts_with("step ")).count();
-    let pictures = std::fs::read_dir(&dir).unwrap().count();
+    // One picture per step that went through (a failed one, retried, has none), and one of
+    // the path of every drive.
+    let steps = out.lines().filter(|l| l.starts_with("step ")).count()
+        - out
+            .lines()
+            .filter(|l| l.contains("; trying the next"))
+            .count();
+    let drives = out
+        .lines()
+        .filter(|l| l.starts_with("step ") && l.ends_with(": navigating"))
+        .count();
+    let files: Vec<String> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    let paths = files.iter().filter(|f| f.ends_with("-path.png")).count();
     assert!(
-        steps >= 10 && pictures == steps,
-        "{steps} steps, {pictures} pictures"
+        steps >= 10 && files.len() - paths == steps && drives >= 1 && paths == drives,
+        "{steps} steps, {drives} drives, pictures {files:?}"
     );
 }
 

@@ -2,11 +2,12 @@
 //! (in the open and around the counter), a pick's and a place's arm motions. The whole
 //! pancake plan's projection is `cargo bench --bench plans`.
 
-use anyhow::{anyhow, Result};
+use anyhow::Result;
 
 use super::report::{Report, Stat};
-use crate::motion::{self, ArmMotion, MotionParams, PathParams, Route, Stroke};
-use crate::predicates::{self, ReachParams};
+use crate::motion::{self, ArmMotion, MotionParams, PathParams, Route};
+use crate::predicates::ReachParams;
+use crate::robot::GraspKind;
 use crate::world::{kitchen_world, Pose};
 
 /// The rows of the section "projection's checks".
@@ -37,45 +38,31 @@ pub fn action_checks(report: &mut Report, runs: usize) -> Result<()> {
         };
         report.row(label, Some(t), result);
     }
-    let mp = MotionParams::default();
-    let grasp = |w: &crate::world::World| -> Result<(Pose, Pose)> {
-        let (_, _, a) = predicates::robot(w, "pr2")?;
-        let mut arm = a.arm("left").map_err(|e| anyhow!("{e}"))?.clone();
-        arm.grasps = vec![crate::robot::GraspKind::Side];
-        let g = predicates::grasps_of(w, "pr2", "cup-1", &arm, &ReachParams::default().grasp)?;
-        Ok((g[0].1, g[0].2))
+    // As the plans check them: with the torso, which a lift may need.
+    let mp = MotionParams {
+        reach: ReachParams {
+            include_torso: true,
+            ..ReachParams::default()
+        },
+        ..MotionParams::default()
     };
-    let (at, pre) = grasp(&w)?;
-    let [x, y, z] = at.xyz();
-    let up = at.with_xyz(x, y, z + 0.05);
-    let stroke = |name: &str, from: &Pose, to: &Pose, holding: bool, touch: &[&str]| Stroke {
-        name: name.into(),
-        from: *from,
-        to: *to,
-        holding: holding.then(|| ("cup-1".to_string(), at)),
-        may_touch: touch.iter().map(|s| s.to_string()).collect(),
-    };
-    let pick = [
-        stroke("approach", &pre, &at, false, &["cup-1"]),
-        stroke("lift", &at, &up, true, &["counter"]),
-    ];
     let outcome = |m: ArmMotion| match m {
         ArmMotion::Done { checked, .. } => format!("free, {checked} samples"),
         ArmMotion::Failed { message, .. } => message,
     };
-    let result = outcome(motion::arm_motion(&w, "pr2", "left", &pick, &mp)?);
-    let t = Stat::measure(runs, || motion::arm_motion(&w, "pr2", "left", &pick, &mp))?;
+    let side = GraspKind::Side;
+    let pick = || motion::pick_motion(&w, "pr2", "left", "cup-1", side, &[], &mp);
+    let result = outcome(pick()?);
+    let t = Stat::measure(runs, pick)?;
     report.row(
-        "picking-up: approach and lift of cup-1 (side grasp)",
+        "picking-up: approach, lift and retreat of cup-1 (side grasp)",
         Some(t),
         result,
     );
-    let place = [
-        stroke("descent", &up, &at, true, &["counter"]),
-        stroke("retreat", &at, &pre, false, &["cup-1"]),
-    ];
-    let result = outcome(motion::arm_motion(&w, "pr2", "left", &place, &mp)?);
-    let t = Stat::measure(runs, || motion::arm_motion(&w, "pr2", "left", &place, &mp))?;
+    let at = w.pose("cup-1")?;
+    let place = || motion::place_motion(&w, "pr2", "left", "cup-1", &at, side, &mp);
+    let result = outcome(place()?);
+    let t = Stat::measure(runs, place)?;
     report.row(
         "putting-down: descent and retreat at cup-1's place",
         Some(t),

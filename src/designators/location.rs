@@ -250,6 +250,8 @@ fn standing(
         camera = need_camera(w, &r)?;
         validators.push(Validator::Seen(obj));
     }
+    // Last, the dearest: the drive there from where the robot stands now.
+    validators.push(Validator::Drivable(w.pose(&r)?));
     Ok(LocationPlan {
         constraints,
         placed: Some(r),
@@ -385,7 +387,7 @@ fn standing_reach(w: &World, robot: &str) -> Result<f64, DesignatorError> {
 #[cfg(test)]
 mod test {
     use super::*;
-    use crate::world::kitchen_world;
+    use crate::world::{kitchen_world, Pose};
     use std::sync::Arc;
 
     fn sym(s: &str) -> Vec<Value> {
@@ -458,7 +460,8 @@ mod test {
             p.validators,
             vec![
                 Validator::CollisionFree,
-                Validator::Reachable("cup-1".into())
+                Validator::Reachable("cup-1".into()),
+                Validator::Drivable(Pose::from_xyz(0.55, 0.60, 0.0)),
             ]
         );
     }

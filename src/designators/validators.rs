@@ -4,10 +4,11 @@
 //! one arm in each `match` here; `lib/designators.scm` has its goal and its printed query
 //! side by side in one table, keyed by [`Validator::name`].
 
+use crate::motion::{self, PathParams, Route};
 use crate::physics::StabilityParams;
 use crate::predicates::{self, BlockingParams, PredicateError, ReachParams, VisibilityParams};
 use crate::render::{Camera, Intrinsics};
-use crate::world::World;
+use crate::world::{Pose, World};
 
 /// One check of a candidate, made in the world with the placed object at the candidate.
 #[derive(Clone, Debug, PartialEq)]
@@ -27,6 +28,10 @@ pub enum Validator {
     CollisionFree,
     /// The robot's camera, turned towards the object (when it has a head), sees it.
     Seen(String),
+    /// The placed robot's base can drive to the candidate from this pose, where it stood
+    /// when the designator was planned, with what it holds ([`motion::base_path`], the path
+    /// `navigating` drives).
+    Drivable(Pose),
 }
 
 /// The parameters the validators check with (a session's, in Scheme).
@@ -52,6 +57,16 @@ impl Default for Checks {
             blocking_solutions: BlockingParams::default().solutions,
             camera: Intrinsics::default(),
             visibility: VisibilityParams::default(),
+        }
+    }
+}
+
+impl Checks {
+    /// The base path's parameters: its defaults, touching as `collision-free` touches.
+    pub fn path(&self) -> PathParams {
+        PathParams {
+            contact: self.physics.contact,
+            ..PathParams::default()
         }
     }
 }
@@ -103,14 +118,15 @@ impl Validator {
             Validator::NotBlocking(_) => "not-blocking",
             Validator::CollisionFree => "collision-free",
             Validator::Seen(_) => "seen",
+            Validator::Drivable(_) => "drivable",
         }
     }
 
-    /// The names it is about: the object checked (none for `collision-free`, which is about
-    /// the placed object).
+    /// The names it is about: the object checked (none for `collision-free` and
+    /// `drivable`, which are about the placed object).
     pub fn arguments(&self) -> Vec<&str> {
         match self {
-            Validator::CollisionFree => Vec::new(),
+            Validator::CollisionFree | Validator::Drivable(_) => Vec::new(),
             Validator::Stable(o)
             | Validator::Visible(o)
             | Validator::Reachable(o)
@@ -130,6 +146,7 @@ impl Validator {
             Validator::NotBlocking(o) => format!("blocked a grasp of {o}"),
             Validator::CollisionFree => "in collision".to_string(),
             Validator::Seen(o) => format!("could not see {o}"),
+            Validator::Drivable(_) => "no path to it".to_string(),
         }
     }
 
@@ -143,6 +160,10 @@ impl Validator {
             Validator::NotBlocking(o) => format!("no grasp of {o} blocked"),
             Validator::CollisionFree => "touching nothing but what it stands on".into(),
             Validator::Seen(o) => format!("{o} seen when looked at"),
+            Validator::Drivable(p) => {
+                let [x, y, _] = p.xyz();
+                format!("a base path from ({x:.2} {y:.2})")
+            }
         }
     }
 
@@ -182,6 +203,17 @@ impl Validator {
             }
             Validator::CollisionFree => {
                 predicates::collisions(w, ctx.placed()?, &c.physics.contact)?.is_empty()
+            }
+            Validator::Drivable(start) => {
+                let robot = ctx.placed()?;
+                let goal = w.pose(robot)?;
+                // Back where it stood; what it holds rides back with it.
+                let from = w.move_object(robot, *start)?;
+                let carried = from.attached_to(robot);
+                matches!(
+                    motion::base_path(&from, robot, &goal, &carried, &c.path())?,
+                    Route::Found(_)
+                )
             }
         })
     }

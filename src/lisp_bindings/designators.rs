@@ -172,8 +172,11 @@ fn validator_value(v: &Validator) -> SResult<SteelVal> {
     ))
 }
 
-/// A validator as Scheme data: `(stable cup-1)`, `(collision-free)`.
+/// A validator as Scheme data: `(stable cup-1)`, `(collision-free)`, `(drivable POSE)`.
 fn validator_spec(v: &Validator) -> SteelVal {
+    if let Validator::Drivable(start) = v {
+        return make_list(vec![symbol(v.name()), pose_value(start)]);
+    }
     make_list(
         std::iter::once(symbol(v.name()))
             .chain(v.arguments().into_iter().map(symbol))

@@ -5,19 +5,14 @@
 use steel::rvals::SteelVal;
 
 use super::convert::{
-    error, fail, fail_robot, list, make_list, name, pose, pose_value, string, symbol, symbols,
-    Native, SResult,
+    error, fail, list, make_list, name, pose, pose_value, string, symbol, symbols, Native, SResult,
 };
 use super::robot::robot_arg;
 use super::state::current_state;
 use crate::geometry::Pose;
-use crate::motion::{self, ArmMotion, MotionParams, PathParams, Route, Stroke};
-use crate::predicates::{self, ReachParams};
+use crate::motion::{self, ArmMotion, MotionParams, Route};
+use crate::predicates::ReachParams;
 use crate::robot::GraspKind;
-use crate::world::World;
-
-/// How high a pick lifts what it took before retreating, metres.
-const LIFT: f64 = 0.05;
 
 fn names_arg(fname: &str, what: &str, v: Option<&SteelVal>) -> SResult<Vec<String>> {
     match v {
@@ -34,12 +29,12 @@ fn names_arg(fname: &str, what: &str, v: Option<&SteelVal>) -> SResult<Vec<Strin
 fn base_path(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
     let (w, r, _) = robot_arg(fname, a)?;
     let goal = pose(fname, "the goal pose", &a[2])?;
-    let carried = names_arg(fname, "the carried objects", a.get(3))?;
-    let contact = current_state().lock().checks.physics.contact;
-    let params = PathParams {
-        contact,
-        ..PathParams::default()
+    // What the robot holds, unless the call says what it carries.
+    let carried = match a.get(3) {
+        Some(_) => names_arg(fname, "the carried objects", a.get(3))?,
+        None => w.attached_to(&r),
     };
+    let params = current_state().lock().checks.path();
     let route = motion::base_path(&w, &r, &goal, &carried, &params)
         .map_err(|e| error(format!("{fname}: {e}")))?;
     Ok(match route {
@@ -92,24 +87,6 @@ fn outcome(m: ArmMotion) -> SteelVal {
     }
 }
 
-/// The grasp and pre-grasp tool poses of `kind` by `arm` for `object` in `w`.
-fn grasp_poses(
-    fname: &str,
-    w: &World,
-    robot: &str,
-    arm: &str,
-    object: &str,
-    kind: GraspKind,
-) -> SResult<(Pose, Pose)> {
-    let (_, _, art) = predicates::robot(w, robot).map_err(fail(fname))?;
-    let mut arm_def = art.arm(arm).map_err(fail_robot(fname, robot))?.clone();
-    arm_def.grasps = vec![kind];
-    let grasp = current_state().lock().checks.reach.grasp;
-    let g = predicates::grasps_of(w, robot, object, &arm_def, &grasp).map_err(fail(fname))?;
-    let (_, at, pre) = g.into_iter().next().expect("one grasp asked for");
-    Ok((at, pre))
-}
-
 fn grasp_arg(fname: &str, v: &SteelVal) -> SResult<GraspKind> {
     let g = name(fname, "the grasp", v)?;
     GraspKind::parse(&g).ok_or_else(|| {
@@ -119,25 +96,8 @@ fn grasp_arg(fname: &str, v: &SteelVal) -> SResult<GraspKind> {
     })
 }
 
-/// What `object` stands on in `w` (it may touch those while it leaves or lands).
-fn supports(fname: &str, w: &World, object: &str) -> SResult<Vec<String>> {
-    let contact = current_state().lock().checks.physics.contact;
-    predicates::supports(w, object, &contact).map_err(fail(fname))
-}
-
-fn raised(p: &Pose, dz: f64) -> Pose {
-    let [x, y, z] = p.xyz();
-    p.with_xyz(x, y, z + dz)
-}
-
-/// `p` moved by the horizontal offset from `a` to `b`.
-fn shifted(p: &Pose, a: &Pose, b: &Pose) -> Pose {
-    let ([x, y, z], [ax, ay, _], [bx, by, _]) = (p.xyz(), a.xyz(), b.xyz());
-    p.with_xyz(x + bx - ax, y + by - ay, z)
-}
-
 /// `(pick-motion world robot arm object grasp [load])`: the approach (pre-grasp to grasp),
-/// the lift (10 cm up, holding it) and the retreat (back by the pre-grasp distance, holding
+/// the lift (5 cm up, holding it) and the retreat (back by the pre-grasp distance, holding
 /// it) of `arm` taking `object` with `grasp`: `(done samples)` or `(failed stroke (name ...)
 /// message)`. `load` (what stands on the object) rides along and may be touched.
 fn pick_motion(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
@@ -146,28 +106,13 @@ fn pick_motion(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
     let object = name(fname, "the object", &a[3])?;
     let kind = grasp_arg(fname, &a[4])?;
     let load = names_arg(fname, "the load", a.get(5))?;
-    w.object(&object).map_err(fail(fname))?;
-    let (at, pre) = grasp_poses(fname, &w, &r, &arm, &object, kind)?;
-    let up = raised(&at, LIFT);
-    let back = shifted(&up, &at, &pre);
-    // The fingers may close on the object against what it lies on (a flat spatula on the
-    // counter); nothing else may be touched.
-    let mut leaving = supports(fname, &w, &object)?;
-    leaving.extend(load.iter().cloned());
-    let mut first = leaving.clone();
-    first.push(object.clone());
-    let strokes = [
-        stroke("approach", &pre, &at, None, first),
-        stroke("lift", &at, &up, Some((&object, &at)), leaving),
-        stroke("retreat", &up, &back, Some((&object, &at)), load),
-    ];
-    let m = motion::arm_motion(&w, &r, &arm, &strokes, &motion_params())
+    let m = motion::pick_motion(&w, &r, &arm, &object, kind, &load, &motion_params())
         .map_err(|e| error(format!("{fname}: {e}")))?;
     Ok(outcome(m))
 }
 
 /// `(place-motion world robot arm object pose grasp)`: `arm`, holding `object`, lowers it
-/// onto `pose` from 10 cm above (the descent), lets go and pulls back to the pre-grasp (the
+/// onto `pose` from 5 cm above (the descent), lets go and pulls back to the pre-grasp (the
 /// retreat): `(done samples)` or `(failed stroke (name ...) message)`.
 fn place_motion(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
     let (w, r, _) = robot_arg(fname, a)?;
@@ -175,33 +120,9 @@ fn place_motion(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
     let object = name(fname, "the object", &a[3])?;
     let place = pose(fname, "the place", &a[4])?;
     let kind = grasp_arg(fname, &a[5])?;
-    let there = w.move_object(&object, place).map_err(fail(fname))?;
-    let (at, pre) = grasp_poses(fname, &there, &r, &arm, &object, kind)?;
-    let above = raised(&at, LIFT);
-    let landing = supports(fname, &there, &object)?;
-    let strokes = [
-        stroke("descent", &above, &at, Some((&object, &at)), landing),
-        stroke("retreat", &at, &pre, None, vec![object.clone()]),
-    ];
-    let m = motion::arm_motion(&there, &r, &arm, &strokes, &motion_params())
+    let m = motion::place_motion(&w, &r, &arm, &object, &place, kind, &motion_params())
         .map_err(|e| error(format!("{fname}: {e}")))?;
     Ok(outcome(m))
-}
-
-fn stroke(
-    name: &str,
-    from: &Pose,
-    to: &Pose,
-    holding: Option<(&String, &Pose)>,
-    may_touch: Vec<String>,
-) -> Stroke {
-    Stroke {
-        name: name.to_string(),
-        from: *from,
-        to: *to,
-        holding: holding.map(|(o, at)| (o.clone(), *at)),
-        may_touch,
-    }
 }
 
 /// `(path-png world path file)`: the scene from above with the path's poses joined by a

@@ -5,8 +5,8 @@
 //! only when that fails), and no joint may jump more than `max_joint_step` between two
 //! samples. At every sample the links the arm moves (everything below its first joint, the
 //! hand included) and the held object, carried in the hand as it was where the world has it, are
-//! checked against the scene: the robot itself, the held object and what each stroke names
-//! may be touched.
+//! checked against the scene: the robot itself, what it carries (attached to it), the held
+//! object and what each stroke names may be touched.
 
 use super::sweep::{names, Placed, Sweep};
 use crate::geometry::Pose;
@@ -108,12 +108,15 @@ pub fn arm_motion(
     let mut state = a.state().to_vec();
     let mut checked = 0;
     let mut solved_once = false;
+    // What the robot carries is its own, as its links are: the arm may touch it.
+    let carried = w.attached_to(robot);
     for stroke in strokes {
         let mut skip: Vec<Entity> = Vec::new();
         for n in stroke
             .may_touch
             .iter()
             .chain(stroke.holding.iter().map(|h| &h.0))
+            .chain(carried.iter())
         {
             skip.push(w.resolve(n)?);
         }

@@ -11,9 +11,9 @@
 //!
 //! The grid: cells of `resolution` metres over the floor around the start and the goal, in
 //! two layers: the robot driving at the start's heading and at the goal's, a cell occupied
-//! when the robot's box turned to that heading would cover an obstacle reaching into its
+//! when the robot's boxes (one per collision shape) turned to that heading would cover an obstacle reaching into its
 //! height band. A* (8-connected) goes from the start in the first layer to the goal in the
-//! second, changing layers where the circle the box sweeps turning is free; each layer's run
+//! second, changing layers where the circle the boxes sweep turning is free; each layer's run
 //! is shortened where the grid's line of sight allows, and every leg is then swept. A leg that
 //! hits something marks the cell (or the turn) where it did as occupied and the search runs
 //! again, at most `repairs` times. The result is a path whose every checked pose is collision free.
@@ -103,6 +103,9 @@ pub enum Route {
         message: String,
     },
 }
+
+/// How many cells around the start and the goal the robot's own shapes decide (0.3 m).
+const NEAR_CELLS: usize = 6;
 
 /// How far above the robot's lowest point a part's top may be and still be floor.
 const FLOOR_LEVEL: f64 = 0.02;
@@ -199,18 +202,20 @@ pub fn base_path(
     // each with its footprint at that heading; it may turn from one to the other where the
     // circle it sweeps turning is free (where it stands and at the goal: checked by the sweep).
     let (h0, h1) = (start.yaw(), goal.yaw());
-    let local = own_box(&shapes, start);
+    let local = own_boxes(&shapes, start);
     let res = params.resolution;
     let mut layers = [
-        dilate(&grid, &turned_offsets(local, h0, res)),
-        dilate(&grid, &turned_offsets(local, h1, res)),
+        dilate(&grid, &turned_offsets(&local, h0, res)),
+        dilate(&grid, &turned_offsets(&local, h1, res)),
     ];
-    let mut turn = dilate(&grid, &Footprint::Disc(turning_radius(local)).offsets(res));
-    // Where the robot stands and where it goes were checked as they are; the cells next to
-    // them are left to the sweep.
-    for layer in layers.iter_mut() {
-        free_around(layer, from, 2);
-        free_around(layer, to, 2);
+    let mut turn = dilate(&grid, &Footprint::Disc(turning_radius(&local)).offsets(res));
+    // Near where the robot stands and where it goes, the boxes are too coarse (a goal
+    // between a table and a counter is often closer to both than a box allows): there the
+    // robot's own shapes decide, placed at each cell's centre.
+    for (l, heading) in [(0, h0), (1, h1)] {
+        for c in [from, to] {
+            mover.refine(&mut layers[l], &grid, c, heading, NEAR_CELLS);
+        }
     }
     turn.set(from.0, from.1, 0.0);
     turn.set(to.0, to.1, 0.0);
@@ -302,18 +307,30 @@ fn bounds(shapes: &Placed) -> ([f64; 3], [f64; 3]) {
     (lo, hi)
 }
 
-/// The box the robot covers on the floor in its own frame: `[x0, x1, y0, y1]`.
-fn own_box(shapes: &Placed, start: &Pose) -> [f64; 4] {
+/// The boxes the robot's shapes cover on the floor in its own frame, one per shape:
+/// `[x0, x1, y0, y1]` each. A posture with the arms out is two thin arms, not one wide box.
+fn own_boxes(shapes: &Placed, start: &Pose) -> Vec<[f64; 4]> {
     let to_robot = to_parry_pose(&Pose::from_isometry(start.isometry().inverse()));
-    let (lo, hi) = bounds(&moved(shapes, &to_robot));
-    [lo[0], hi[0], lo[1], hi[1]]
+    moved(shapes, &to_robot)
+        .iter()
+        .map(|(s, p)| {
+            let b = s.compute_aabb(p);
+            [
+                b.mins.x as f64,
+                b.maxs.x as f64,
+                b.mins.y as f64,
+                b.maxs.y as f64,
+            ]
+        })
+        .collect()
 }
 
-/// Cell offsets the robot's box, turned to `heading`, may cover from its origin anywhere in
-/// a cell: cells whose centre lies within the box grown by a cell's diagonal (conservative).
-fn turned_offsets([x0, x1, y0, y1]: [f64; 4], heading: f64, r: f64) -> Vec<(isize, isize)> {
-    let grow = r * std::f64::consts::SQRT_2;
-    let k = (turning_radius([x0, x1, y0, y1]) / r).ceil() as isize + 2;
+/// Cell offsets the robot's boxes, turned to `heading`, cover from a cell's centre: cells
+/// whose centre lies within a box grown by half a cell's diagonal (any part of the cell).
+/// The path's waypoints are cell centres, and its legs are swept exactly afterwards.
+fn turned_offsets(boxes: &[[f64; 4]], heading: f64, r: f64) -> Vec<(isize, isize)> {
+    let grow = r * std::f64::consts::FRAC_1_SQRT_2;
+    let k = (turning_radius(boxes) / r).ceil() as isize + 2;
     let (sin, cos) = heading.sin_cos();
     let mut out = Vec::new();
     for dj in -k..=k {
@@ -321,7 +338,10 @@ fn turned_offsets([x0, x1, y0, y1]: [f64; 4], heading: f64, r: f64) -> Vec<(isiz
             let (x, y) = (di as f64 * r, dj as f64 * r);
             // The offset in the robot's frame.
             let (u, v) = (cos * x + sin * y, -sin * x + cos * y);
-            if u >= x0 - grow && u <= x1 + grow && v >= y0 - grow && v <= y1 + grow {
+            let inside = |&[x0, x1, y0, y1]: &[f64; 4]| {
+                u >= x0 - grow && u <= x1 + grow && v >= y0 - grow && v <= y1 + grow
+            };
+            if boxes.iter().any(inside) {
                 out.push((di, dj));
             }
         }
@@ -329,18 +349,12 @@ fn turned_offsets([x0, x1, y0, y1]: [f64; 4], heading: f64, r: f64) -> Vec<(isiz
     out
 }
 
-/// The radius of the circle the robot's box sweeps turning about its origin.
-fn turning_radius([x0, x1, y0, y1]: [f64; 4]) -> f64 {
-    x0.abs().max(x1.abs()).hypot(y0.abs().max(y1.abs()))
-}
-
-/// Frees the cells within `k` cells of `c`.
-fn free_around(grid: &mut Grid, c: (usize, usize), k: usize) {
-    for j in c.1.saturating_sub(k)..=(c.1 + k).min(grid.ny() - 1) {
-        for i in c.0.saturating_sub(k)..=(c.0 + k).min(grid.nx() - 1) {
-            grid.set(i, j, 0.0);
-        }
-    }
+/// The radius of the circle the robot's boxes sweep turning about its origin.
+fn turning_radius(boxes: &[[f64; 4]]) -> f64 {
+    boxes
+        .iter()
+        .map(|[x0, x1, y0, y1]| x0.abs().max(x1.abs()).hypot(y0.abs().max(y1.abs())))
+        .fold(0.0, f64::max)
 }
 
 /// Sweeps the moving shapes along a polyline of base poses.
@@ -352,9 +366,32 @@ struct Mover<'a> {
 }
 
 impl Mover<'_> {
+    /// Whether the robot's shapes, its base at `p`, touch something: what, if so.
+    fn hits_at(&self, p: &Pose) -> Vec<Entity> {
+        let from_start = Pose::from_isometry(self.start.isometry().inverse());
+        let delta = to_parry_pose(&p.compose(&from_start));
+        self.sweep.hits(&moved(self.shapes, &delta))
+    }
+
+    /// Sets the cells of `layer` within `k` cells of `c` by the robot's shapes placed at
+    /// their centres at `heading` (free where they touch nothing); `c` itself is free (its
+    /// pose was checked as it is).
+    fn refine(&self, layer: &mut Grid, grid: &Grid, c: (usize, usize), heading: f64, k: usize) {
+        let z = self.start.xyz()[2];
+        for j in c.1.saturating_sub(k)..=(c.1 + k).min(grid.ny() - 1) {
+            for i in c.0.saturating_sub(k)..=(c.0 + k).min(grid.nx() - 1) {
+                let (x, y) = grid.center(i, j);
+                let busy = (i, j) != c
+                    && !self
+                        .hits_at(&Pose::from_xyz_yaw(x, y, z, heading))
+                        .is_empty();
+                layer.set(i, j, if busy { 1.0 } else { 0.0 });
+            }
+        }
+    }
+
     /// The first checked pose along `poses` where the robot touches something, and what.
     fn first_hit(&self, poses: &[Pose], checked: &mut usize) -> Option<(usize, Pose, Vec<Entity>)> {
-        let from_start = Pose::from_isometry(self.start.isometry().inverse());
         for (index, leg) in poses.windows(2).enumerate() {
             let (a, b) = (&leg[0], &leg[1]);
             let turn = angle_between(a.yaw(), b.yaw());
@@ -372,8 +409,7 @@ impl Mover<'_> {
                     a.yaw() + t * turn,
                 );
                 *checked += 1;
-                let delta = to_parry_pose(&p.compose(&from_start));
-                let hits = self.sweep.hits(&moved(self.shapes, &delta));
+                let hits = self.hits_at(&p);
                 if !hits.is_empty() {
                     return Some((index, p, hits));
                 }

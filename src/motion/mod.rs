@@ -1,11 +1,14 @@
 //! Motions a projection checks before it lets a robot make them: the base driving along the
-//! floor (`base`), the arm moving its hand along a straight line (`arm`). Both sweep the
-//! robot's collision shapes (and what it carries) through the scene of one world value and
-//! report what they would hit; neither changes a world.
+//! floor (`base`), the arm moving its hand along straight lines (`arm`), and those lines
+//! for picking and placing (`manipulation`). They sweep the robot's collision shapes (and
+//! what it carries) through the scene of one world value and report what they would hit;
+//! none changes a world.
 
 mod arm;
 mod base;
+mod manipulation;
 mod sweep;
 
 pub use arm::{arm_motion, ArmMotion, MotionParams, Stroke};
 pub use base::{base_path, BasePath, PathParams, Route};
+pub use manipulation::{pick_motion, place_motion, LIFT};

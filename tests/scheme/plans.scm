@@ -332,6 +332,37 @@
   (base-path k 'pr2 (make-pose 30 0 0))
   "is off the floor pr2 stands on (floor)")
 
+;; Navigating drives that path: into the pen it fails (it used to teleport there); to the
+;; far side of the open counter it drives around, and the trace says how far.
+(test-error "navigating into the pen is a navigation failure saying what blocks the way"
+  (top-level (set-current-world! penned)
+             (perform (an action ((type navigating) (location ,far-side)))))
+  "navigation-failure: no way for pr2 from (0.550 0.600) to (2.200 0.600): the straight line is blocked by counter")
+(define around-run
+  (top-level (perform (an action ((type navigating) (location ,far-side))))))
+(define (driven-line trace)
+  (filter (lambda (l) (string-contains? l " m driven")) trace))
+(test "navigating to the far side drives around the counter, more than the 1.65 m straight line"
+  (list (pose (car around-run) 'pr2) (length (driven-line (cadr around-run)))
+        (> (cadr (base-path k 'pr2 (make-pose 2.2 0.6 0))) 2.0))
+  (list far-side 1 #t))
+;; A (to reach) location applies the same path check: with the far side penned in, no place
+;; to stand in the pen is offered, though some reach the mix from there.
+(define (solutions d w n)
+  (if (= n 0) '() (let ((p (reference d w))) (cons p (solutions (next-solution d w) w (- n 1))))))
+(test "in the open kitchen, a place to reach the mix on the far side is offered first"
+  (> (car (car (reference (a location ((to reach) (object mondamin))) k))) 1.7)
+  #t)
+(test "with the far side penned in, every place offered is on the robot's side"
+  (map (lambda (p) (< (car (car p)) 1.1))
+       (solutions (a location ((to reach) (object mondamin))) penned 3))
+  '(#t #t #t))
+(test "the pen's places are turned down for having no path"
+  (let ((d (a location ((to reach) (object mondamin)))))
+    (reference d penned)
+    (and (assoc "no path to it" (designator-rejections d)) #t))
+  #t)
+
 ;; ---------------------------------------------------------------------------
 ;; The hand's way: approach, lift and retreat; descent and retreat.
 
@@ -365,9 +396,50 @@
     (list (car m) (cadr m) (caddr m)))
   '(failed descent (shelf)))
 
+;; What the robot picks up is attached to it and rides along; putting it down detaches it.
+(test "picked up: the cup is attached to the robot"
+  (attached (car holding-cup) 'pr2) '(cup-1))
+(test "it keeps its place beside the robot as the robot drives"
+  (let* ((w (car holding-cup))
+         (before (pose-relative (pose w 'pr2) (pose w 'cup-1)))
+         (driven (car (top-level (set-current-world! w)
+                                 (perform (an action ((type navigating) (location ((0.45 0.6 0.0) (0 0 0 1))))))))))
+    (< (pose-distance before (pose-relative (pose driven 'pr2) (pose driven 'cup-1))) 1e-9))
+  #t)
+(test "put down, it is attached to nothing"
+  (let ((w (car (top-level (perform (an action ((type picking-up) (object cup-1))))
+                           (perform (an action ((type putting-down) (object cup-1)
+                                                (location ((1.25 0.75 0.9) (0 0 0 1))))))))))
+    (attached w 'pr2))
+  '())
+
 ;; Pouring needs the hand that holds the bottle over the target.
 (test-error "pouring onto a target out of the holding hand's reach is a manipulation failure"
   (top-level
     (perform (an action ((type picking-up) (object mondamin))))
     (perform (an action ((type pouring) (object mondamin) (target plate-1)))))
   "manipulation-failure: the right arm of pr2 cannot pour mondamin onto plate-1: out of reach")
+
+;; Picking up and putting down make those motions: under the low shelf the cup cannot be
+;; taken (it used to be), nor put down where its way down passes through a shelf.
+(test-error "picking up the cup under the low shelf is a manipulation failure naming the shelf"
+  (top-level (set-current-world! shelved)
+             (perform (an action ((type picking-up) (object cup-1)))))
+  "manipulation-failure: cannot pick up cup-1: the left arm's side grasp: ")
+(test "the failure names the shelf"
+  (with-handler (lambda (e) (string-contains? (error-object-message e) "would hit shelf during the lift"))
+    (top-level (set-current-world! shelved)
+               (perform (an action ((type picking-up) (object cup-1))))))
+  #t)
+(test-error "putting the cup down through a shelf is a manipulation failure naming it"
+  (top-level (set-current-world! (shelf-over k 1.25 0.75 (+ 0.9 0.13)))
+             (perform (an action ((type picking-up) (object cup-1))))
+             (perform (an action ((type putting-down) (object cup-1)
+                                  (location ((1.25 0.75 0.9) (0 0 0 1)))))))
+  "manipulation-failure: cannot put cup-1 down at (1.250 0.750 0.900): the left arm's side grasp: ")
+(test "without the shelf the same pick and place go through"
+  (pose (car (top-level (perform (an action ((type picking-up) (object cup-1))))
+                        (perform (an action ((type putting-down) (object cup-1)
+                                             (location ((1.25 0.75 0.9) (0 0 0 1))))))))
+        'cup-1)
+  '((1.25 0.75 0.9) (0.0 0.0 0.0 1.0)))

@@ -1,0 +1,139 @@
+//! The arm motions of picking and placing, as strokes for [`arm_motion`]: a pick's
+//! approach (pre-grasp to grasp), lift ([`LIFT`] up, holding the object) and retreat (back by
+//! the pre-grasp distance, still holding it); a place's descent ([`LIFT`] down onto the place,
+//! holding it) and retreat (from the grasp to the pre-grasp, let go).
+//!
+//! What each stroke may touch: the fingers closing on an object, setting it down or letting
+//! go of it may touch what it stands on and what that stands on (a flat spatula on the
+//! counter, a pancake on a plate on the table: the fingers reach below the object's top);
+//! the retreat after a pick touches only the object's load, which rides along (given to a
+//! pick; attached to the object for a place).
+
+use super::arm::{arm_motion, ArmMotion, MotionParams, Stroke};
+use crate::geometry::Pose;
+use crate::predicates::{self, PredicateError};
+use crate::robot::GraspKind;
+use crate::world::World;
+
+/// How high a pick lifts what it took, and how far above its place a descent starts, metres.
+pub const LIFT: f64 = 0.05;
+
+/// The motions of `arm` taking `object` with a `kind` grasp; `load` (what stands on the
+/// object) rides along and may be touched. Errors for unknown names or an arm the robot
+/// lacks.
+pub fn pick_motion(
+    w: &World,
+    robot: &str,
+    arm: &str,
+    object: &str,
+    kind: GraspKind,
+    load: &[String],
+    params: &MotionParams,
+) -> Result<ArmMotion, PredicateError> {
+    w.object(object)?;
+    let (at, pre) = grasp_poses(w, robot, arm, object, kind, params)?;
+    let up = raised(&at, LIFT);
+    let back = shifted(&up, &at, &pre);
+    let mut leaving = below(w, object, params)?;
+    leaving.extend(load.iter().cloned());
+    let mut first = leaving.clone();
+    first.push(object.to_string());
+    let held = Some((object.to_string(), at));
+    let strokes = [
+        stroke("approach", pre, at, None, first),
+        stroke("lift", at, up, held.clone(), leaving),
+        stroke("retreat", up, back, held, load.to_vec()),
+    ];
+    arm_motion(w, robot, arm, &strokes, params)
+}
+
+/// The motions of `arm`, holding `object` with a `kind` grasp, putting it down at `place`.
+pub fn place_motion(
+    w: &World,
+    robot: &str,
+    arm: &str,
+    object: &str,
+    place: &Pose,
+    kind: GraspKind,
+    params: &MotionParams,
+) -> Result<ArmMotion, PredicateError> {
+    // What stands on the object (attached to it) comes down with it.
+    let there = w.move_object(object, *place)?;
+    let (at, pre) = grasp_poses(&there, robot, arm, object, kind, params)?;
+    let above = raised(&at, LIFT);
+    let mut landing = below(&there, object, params)?;
+    landing.extend(there.attached_to(object));
+    let mut leaving = landing.clone();
+    leaving.push(object.to_string());
+    let strokes = [
+        stroke(
+            "descent",
+            above,
+            at,
+            Some((object.to_string(), at)),
+            landing,
+        ),
+        stroke("retreat", at, pre, None, leaving),
+    ];
+    arm_motion(&there, robot, arm, &strokes, params)
+}
+
+/// The grasp and pre-grasp tool poses of `kind` by `arm` for `object` in `w`.
+fn grasp_poses(
+    w: &World,
+    robot: &str,
+    arm: &str,
+    object: &str,
+    kind: GraspKind,
+    params: &MotionParams,
+) -> Result<(Pose, Pose), PredicateError> {
+    let (_, _, art) = predicates::robot(w, robot)?;
+    let mut arm_def = art.arm(arm).map_err(|e| e.about(robot))?.clone();
+    arm_def.grasps = vec![kind];
+    let g = predicates::grasps_of(w, robot, object, &arm_def, &params.reach.grasp)?;
+    let (_, at, pre) = g.into_iter().next().expect("one grasp asked for");
+    Ok((at, pre))
+}
+
+/// What `object` stands on, and what those stand on.
+fn below(w: &World, object: &str, params: &MotionParams) -> Result<Vec<String>, PredicateError> {
+    let mut out = predicates::supports(w, object, &params.contact)?;
+    for s in out.clone() {
+        // Links (a counter top of a URDF kitchen) are not objects with supports of their own.
+        if w.contains(&s) {
+            for t in predicates::supports(w, &s, &params.contact)? {
+                if !out.contains(&t) {
+                    out.push(t);
+                }
+            }
+        }
+    }
+    Ok(out)
+}
+
+fn stroke(
+    name: &str,
+    from: Pose,
+    to: Pose,
+    holding: Option<(String, Pose)>,
+    may_touch: Vec<String>,
+) -> Stroke {
+    Stroke {
+        name: name.to_string(),
+        from,
+        to,
+        holding,
+        may_touch,
+    }
+}
+
+fn raised(p: &Pose, dz: f64) -> Pose {
+    let [x, y, z] = p.xyz();
+    p.with_xyz(x, y, z + dz)
+}
+
+/// `p` moved by the horizontal offset from `a` to `b`.
+fn shifted(p: &Pose, a: &Pose, b: &Pose) -> Pose {
+    let ([x, y, z], [ax, ay, _], [bx, by, _]) = (p.xyz(), a.xyz(), b.xyz());
+    p.with_xyz(x + bx - ax, y + by - ay, z)
+}
