@@ -1,6 +1,7 @@
 //! The projection of whole plans, every check on, in a session that has already started
-//! and loaded the plan file (so without start-up): `plans/pancake.scm` (fifteen steps:
-//! navigating, picking up, pouring, putting down, flipping, serving).
+//! and loaded the plan file (so without start-up): `plans/pancake.scm` (twenty-three steps
+//! with its retries: navigating along base paths, picking up and putting down with their arm
+//! motions, pouring, flipping, serving).
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use std::path::PathBuf;
@@ -12,7 +13,7 @@ fn pancake(c: &mut Criterion) {
     s.eval("(set-trace-output! #f)").unwrap();
     let mut g = c.benchmark_group("plans");
     g.sample_size(10);
-    g.bench_function("project plans/pancake.scm (fifteen steps)", |b| {
+    g.bench_function("project plans/pancake.scm (every check on)", |b| {
         b.iter(|| {
             // The same seed every time, so every run draws the same candidates. The object
             // designators keep the answer of the first run (as they would in a session);

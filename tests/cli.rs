@@ -399,10 +399,18 @@ fn check_urdf_prints_a_line_per_file_and_a_total() {
 fn an_unhandled_plan_failure_fails_the_run_and_shows_the_step() {
     let plan = temp_file(
         "failing-plan.scm",
-        "(top-level (perform (an action ((type picking-up) (object bowl-1)))))\n",
+        "(define x 1) ; the plan:\n\n  (top-level\n    (perform (an action ((type picking-up) (object bowl-1)))))\n",
     );
     let (ok, out, err) = run_plan(&["run", plan.to_str().unwrap()]);
     assert!(!ok, "{out}\n{err}");
+    // Placed at the user's form that was running, not only inside spatula's library, and
+    // the message said once.
+    assert!(
+        err.starts_with(&format!("{}:3:3: unhandled failure: ", plan.display())),
+        "{err}"
+    );
+    assert!(err.contains("3 │   (top-level"), "{err}");
+    assert_eq!(err.matches("is out of reach").count(), 1, "{err}");
     assert!(
         err.contains("object-not-reachable: bowl-1 is out of reach"),
         "{err}"
@@ -534,4 +542,53 @@ fn run_reads_standard_input_and_pipes() {
         assert!(out.status.success(), "{name}");
         assert_eq!(String::from_utf8_lossy(&out.stdout), "3\n", "{name}");
     }
+}
+
+/// The plans' traces are goldens (`tests/golden/trace-NAME.txt`): a change in what a plan
+/// decides, where the robot stands, how far it drives, what a retry tried, shows as a diff.
+/// `SPATULA_BLESS=1 cargo test --test cli` writes them anew.
+#[test]
+fn the_plans_traces_are_the_golden_ones() {
+    let bless = std::env::var("SPATULA_BLESS").is_ok_and(|v| v == "1");
+    let mut problems = Vec::new();
+    for name in ["pancake", "mug-on-plate", "set-table", "panda-table"] {
+        let out = spatula()
+            .args(["run", &format!("plans/{name}.scm")])
+            .output()
+            .unwrap();
+        let stdout = String::from_utf8_lossy(&out.stdout).to_string();
+        assert!(
+            out.status.success(),
+            "{name}: {stdout}\n{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let golden = Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("tests/golden")
+            .join(format!("trace-{name}.txt"));
+        if bless {
+            std::fs::write(&golden, &stdout).unwrap();
+            continue;
+        }
+        let want = std::fs::read_to_string(&golden).unwrap_or_default();
+        if want != stdout {
+            let n = want.lines().count().max(stdout.lines().count());
+            let (k, (w, g)) = want
+                .lines()
+                .chain(std::iter::repeat("(end)"))
+                .zip(stdout.lines().chain(std::iter::repeat("(end)")))
+                .take(n)
+                .enumerate()
+                .find(|(_, (w, g))| w != g)
+                .unwrap_or((n, ("(the line ends differ)", "")));
+            problems.push(format!(
+                "plans/{name}.scm, line {}:\n  golden: {w}\n  now:    {g}",
+                k + 1
+            ));
+        }
+    }
+    assert!(
+        problems.is_empty(),
+        "the traces differ from tests/golden (SPATULA_BLESS=1 rewrites them if the change is meant):\n{}",
+        problems.join("\n")
+    );
 }

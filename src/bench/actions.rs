@@ -17,16 +17,19 @@ pub fn action_checks(report: &mut Report, runs: usize) -> Result<()> {
     let pp = PathParams::default();
     for (label, goal) in [
         (
-            "navigating: path 0.25 m in the open (straight)",
-            Pose::from_xyz(0.30, 0.60, 0.0),
+            "navigating: path 0.27 m in the open (straight)",
+            Pose::from_xyz(0.45, 0.35, 0.0),
         ),
         (
             "navigating: path to the far side of the counter (around it)",
             Pose::from_xyz_yaw(2.2, 0.6, 0.0, std::f64::consts::PI),
         ),
     ] {
-        let route = motion::base_path(&w, "pr2", &goal, &[], &pp)?;
-        let t = Stat::measure(runs, || motion::base_path(&w, "pr2", &goal, &[], &pp))?;
+        // Searched each time: `base_path` would answer the repeats from its memory.
+        let route = motion::search_base_path(&w, "pr2", &goal, &[], &pp)?;
+        let t = Stat::measure(runs, || {
+            motion::search_base_path(&w, "pr2", &goal, &[], &pp)
+        })?;
         let result = match route {
             Route::Found(p) => format!(
                 "{:.2} m, {} poses checked, {} corners",

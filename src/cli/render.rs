@@ -30,10 +30,7 @@ pub fn main(file: &Path, out: &Path, seed: u64) -> Result<ExitCode> {
             )
         }
         Err(e) => {
-            eprintln!("{e}");
-            if e.report.contains('\n') {
-                eprintln!("{}", e.report.trim_end());
-            }
+            eprintln!("{}", e.printed());
             (session.current_world(), ExitCode::from(1))
         }
     };

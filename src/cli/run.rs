@@ -65,10 +65,7 @@ pub fn main(file: &Path, seed: u64, options: Options) -> Result<ExitCode> {
     match result {
         Ok(_) => Ok(ExitCode::SUCCESS),
         Err(e) => {
-            eprintln!("{e}");
-            if e.report.contains('\n') {
-                eprintln!("{}", e.report.trim_end());
-            }
+            eprintln!("{}", e.printed());
             Ok(ExitCode::from(1))
         }
     }

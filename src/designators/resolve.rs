@@ -82,18 +82,27 @@ impl Search<'_> {
         Ok(None)
     }
 
-    /// [`verdict`](Self::verdict) with every validator run at once (on the current rayon
+    /// [`verdict`](Self::verdict) with the validators run at once (on the current rayon
     /// pool); read in order, so a validator's error counts only where the serial check
-    /// would have reached it.
+    /// would have reached it. The dear ones ([`Validator::is_dear`], a base path) run after,
+    /// and only when every one before them passed.
     pub fn verdict_side_by_side(&self, pose: &Pose) -> Result<Option<usize>, PredicateError> {
         let w = self.world_at(pose)?;
-        let results: Vec<_> = self
-            .plan
-            .validators
+        let validators = &self.plan.validators;
+        let cheap = validators.iter().take_while(|v| !v.is_dear()).count();
+        let results: Vec<_> = validators[..cheap]
             .par_iter()
             .map(|v| self.passes(&w, v))
             .collect();
-        first_failure(results)
+        if let Some(k) = first_failure(results)? {
+            return Ok(Some(k));
+        }
+        for (k, v) in validators.iter().enumerate().skip(cheap) {
+            if !self.passes(&w, v)? {
+                return Ok(Some(k));
+            }
+        }
+        Ok(None)
     }
 
     fn world_at(&self, pose: &Pose) -> Result<World, PredicateError> {
@@ -149,7 +158,9 @@ impl Search<'_> {
                 if self.near_earlier(p, &known) {
                     return Ok(None); // Turned down below without a check.
                 }
-                if threads == 1 {
+                // Side by side only while there are fewer candidates than threads: then
+                // the candidates keep every thread busy.
+                if threads == 1 || batch >= threads {
                     self.verdict(p)
                 } else {
                     self.verdict_side_by_side(p)

@@ -122,6 +122,12 @@ impl Validator {
         }
     }
 
+    /// Whether it costs far more than the others (a base path's search): run after them,
+    /// never beside them.
+    pub fn is_dear(&self) -> bool {
+        matches!(self, Validator::Drivable(_))
+    }
+
     /// The names it is about: the object checked (none for `collision-free` and
     /// `drivable`, which are about the placed object).
     pub fn arguments(&self) -> Vec<&str> {

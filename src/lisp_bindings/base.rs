@@ -23,6 +23,7 @@ const FUNCTIONS: &[Native] = &[
     native!("%push-deadline!", "seconds", push_deadline),
     native!("%pop-deadline!", "", pop_deadline),
     native!("check-time", "", check_time),
+    native!("%at-form!", "line column", at_form),
     native!("value->string", "value", value_to_string),
     native!("display->string", "value", display_to_string),
     native!("display", "value", display),
@@ -75,6 +76,15 @@ fn pop_deadline(_fname: &str, _a: &[SteelVal]) -> SResult<SteelVal> {
         s.deadlines.remove(k);
     }
     Ok(SteelVal::Void)
+}
+
+/// Marks the user's top-level form about to run (see `forms`); its value, the symbol
+/// `forms::MARKED`, is left out of the file's values.
+fn at_form(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    let line = number(fname, "the line", &a[0])? as usize;
+    let column = number(fname, "the column", &a[1])? as usize;
+    current_state().lock().user_form = Some((line, column));
+    Ok(SteelVal::SymbolV(super::forms::MARKED.into()))
 }
 
 fn check_time(_fname: &str, _a: &[SteelVal]) -> SResult<SteelVal> {

@@ -49,6 +49,7 @@ mod convert;
 mod costmap;
 mod description;
 mod designators;
+mod forms;
 mod grasping;
 pub mod help;
 mod logic;

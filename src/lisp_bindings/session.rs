@@ -66,6 +66,39 @@ pub struct EvalError {
     pub report: String,
 }
 
+impl EvalError {
+    /// What `spatula run` and the REPL print: `location: message`, then the places in the
+    /// source the report shows, each once, without the message again.
+    pub fn printed(&self) -> String {
+        let mut out = self.to_string();
+        let mut blocks: Vec<String> = Vec::new();
+        let mut block = String::new();
+        let stripped = self.report.replace(&self.message, "");
+        for l in stripped.lines() {
+            if l.starts_with("error[") || l.starts_with("note:") {
+                blocks.push(std::mem::take(&mut block));
+                continue;
+            }
+            block.push_str(l.trim_end());
+            block.push('\n');
+        }
+        blocks.push(block);
+        let mut shown: Vec<String> = Vec::new();
+        for b in blocks {
+            let b = b.trim_matches('\n').to_string();
+            // Only the source snippets: a report without one is the message itself.
+            if b.contains('│') && !shown.contains(&b) {
+                shown.push(b);
+            }
+        }
+        for b in shown {
+            out.push('\n');
+            out.push_str(&b);
+        }
+        out
+    }
+}
+
 impl std::fmt::Display for EvalError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match &self.location {
@@ -354,7 +387,17 @@ impl Session {
         })?;
         // Steel reads the file's metadata: a pipe (`/dev/stdin`) is run without a path.
         let real = std::fs::metadata(path).is_ok_and(|m| m.is_file());
-        self.run_source(&source, real.then(|| path.to_path_buf()))
+        self.state.lock().user_form = None;
+        let result = self.run_source(
+            &super::forms::mark(&source),
+            real.then(|| path.to_path_buf()),
+        );
+        let form = self.state.lock().user_form.take();
+        let marked =
+            |v: &Value| matches!(&v.0, SteelVal::SymbolV(s) if s.as_str() == super::forms::MARKED);
+        result
+            .map(|vs| vs.into_iter().filter(|v| !marked(v)).collect())
+            .map_err(|e| placed_in_file(e, path, &source, form))
     }
 
     /// A handle that interrupts this session's evaluations from another thread.
@@ -476,6 +519,33 @@ impl Session {
             report,
         }
     }
+}
+
+/// An error Steel places inside spatula's libraries (or nowhere) is placed at the user's
+/// form that was running, `path:line:col`, that line shown under the library's report.
+fn placed_in_file(
+    mut e: EvalError,
+    path: &Path,
+    source: &str,
+    form: Option<(usize, usize)>,
+) -> EvalError {
+    let in_library = e
+        .location
+        .as_deref()
+        .is_none_or(|l| l.starts_with("spatula/") || l.starts_with("#%private"));
+    let Some((line, column)) = form.filter(|_| in_library) else {
+        return e;
+    };
+    let place = format!("{}:{line}:{column}", path.display());
+    let text = source.lines().nth(line - 1).unwrap_or("");
+    let gutter = " ".repeat(line.to_string().len());
+    e.report = format!(
+        "{}\nnote: the form that was running\n{gutter} ┌─ {place}\n{gutter} │\n{line} │ {text}\n{gutter} │ {}^",
+        e.report.trim_end(),
+        " ".repeat(column - 1)
+    );
+    e.location = Some(place);
+    e
 }
 
 /// Steel 0.8.3's `STACK_LIMIT` (vm.rs): the nested calls after which it stops a program.

@@ -46,6 +46,9 @@ pub struct SessionState {
     /// Print notices on standard error as they arise instead of keeping them (the REPL,
     /// `spatula run`).
     pub notices_to_stderr: bool,
+    /// Line and column of the top-level form of the file being evaluated that runs now
+    /// (`eval_file`), to place errors raised inside the libraries.
+    pub user_form: Option<(usize, usize)>,
 }
 
 /// The message of the first of `deadlines` already past, if one is.
@@ -110,6 +113,7 @@ impl SessionState {
             urdfs_reported: Default::default(),
             notices: Vec::new(),
             notices_to_stderr: false,
+            user_form: None,
         }
     }
 

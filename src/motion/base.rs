@@ -19,7 +19,8 @@
 //! again, at most `repairs` times. The result is a path whose every checked pose is collision free.
 
 use std::cmp::Ordering;
-use std::collections::BinaryHeap;
+use std::collections::{BinaryHeap, VecDeque};
+use std::sync::{Mutex, OnceLock};
 
 use super::sweep::{moved, names, Placed, Sweep};
 use crate::costmap::{dilate, mark_covered, Footprint, Grid, Region};
@@ -112,8 +113,46 @@ const FLOOR_LEVEL: f64 = 0.02;
 
 /// A path for `robot`'s base from where it stands to `goal` (its x, y and heading), carrying
 /// `carried` (objects that move with it). An error for a goal off the floor the robot stands
-/// on, unknown names or bad parameters.
+/// on, unknown names or bad parameters. The last few answers are remembered by world value
+/// (a `(to reach)` location's check and the `navigating` that follows ask the same).
 pub fn base_path(
+    w: &World,
+    robot: &str,
+    goal: &Pose,
+    carried: &[String],
+    params: &PathParams,
+) -> Result<Route, PredicateError> {
+    // A (to reach) location's check and the navigating that follows ask for the same path
+    // in the same world value: the last few answers are kept.
+    let key = (robot.to_string(), *goal, carried.to_vec(), *params);
+    {
+        let memo = memo().lock().unwrap_or_else(|p| p.into_inner());
+        if let Some((_, _, route)) = memo.iter().find(|(k, mw, _)| *k == key && mw.same_value(w)) {
+            return Ok(route.clone());
+        }
+    }
+    let route = search_base_path(w, robot, goal, carried, params)?;
+    let mut memo = memo().lock().unwrap_or_else(|p| p.into_inner());
+    if memo.len() >= MEMO {
+        memo.pop_front();
+    }
+    memo.push_back((key, w.clone(), route.clone()));
+    Ok(route)
+}
+
+/// How many base paths are remembered.
+const MEMO: usize = 8;
+
+type MemoKey = (String, Pose, Vec<String>, PathParams);
+
+fn memo() -> &'static Mutex<VecDeque<(MemoKey, World, Route)>> {
+    static MEMO_PATHS: OnceLock<Mutex<VecDeque<(MemoKey, World, Route)>>> = OnceLock::new();
+    MEMO_PATHS.get_or_init(Default::default)
+}
+
+/// [`base_path`] without its memory of the last answers: every call searches (what a
+/// benchmark times).
+pub fn search_base_path(
     w: &World,
     robot: &str,
     goal: &Pose,

@@ -10,5 +10,5 @@ mod manipulation;
 mod sweep;
 
 pub use arm::{arm_motion, ArmMotion, MotionParams, Stroke};
-pub use base::{base_path, BasePath, PathParams, Route};
+pub use base::{base_path, search_base_path, BasePath, PathParams, Route};
 pub use manipulation::{pick_motion, place_motion, LIFT};
