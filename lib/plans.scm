@@ -491,7 +491,8 @@
              (kind (cadr choice)))
         (when (not arm)
           (fail-with 'manipulation-failure (if (designator? d) d action)
-            (string-append "cannot pick up " (value->string o) ": " (caddr choice))))
+            (string-append "cannot pick up " (value->string o) ": "
+                           (or (caddr choice) "no grasp of the free arms reaches it"))))
         ;; The load is attached to the object and the object to the robot: the load rides
         ;; on it wherever it goes, and both with the base.
         (let* ((loaded (%attach-all w load o))
@@ -607,9 +608,9 @@
 
 ;; Putting o down at p needs the arm holding it to reach there: IK to a grasp of o standing
 ;; at p, as `reachable?` does (its grasps, tolerances and collision checks), and a free way
-;; down and back with that grasp (`place-motion`). A fixed arm then
-;; puts it down (its joints at that grasp, the gripper opened) and parks; a mobile robot's
-;; arms stay as they are in the projection.
+;; down and back with that grasp (`place-motion`). A fixed arm then puts it down (its joints
+;; at that grasp, the gripper opened) and parks; a mobile robot's arms stay as they are in
+;; the projection.
 (define (%reach-to-place w robot arm o p action)
   (let* ((there (assert-pose w o p))
          ;; Any grasp of the holding arm, as `in-reach` asks (the grasp it was picked up
@@ -618,7 +619,7 @@
     (when (not g)
       (fail-with 'manipulation-failure action
         (%out-of-reach there robot arm o p (string-append "put " (value->string o) " at " (describe-pose p)))))
-    ;; The hand lowers it onto the place and pulls back, the grasp it holds it by kept.
+    ;; The hand lowers it onto the place with that grasp, lets go and pulls back.
     (let ((m (place-motion w robot arm o p (cadr g))))
       (when (equal? (car m) 'failed)
         (fail-with 'manipulation-failure action

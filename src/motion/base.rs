@@ -11,12 +11,14 @@
 //!
 //! The grid: cells of `resolution` metres over the floor around the start and the goal, in
 //! two layers: the robot driving at the start's heading and at the goal's, a cell occupied
-//! when the robot's boxes (one per collision shape) turned to that heading would cover an obstacle reaching into its
-//! height band. A* (8-connected) goes from the start in the first layer to the goal in the
-//! second, changing layers where the circle the boxes sweep turning is free; each layer's run
-//! is shortened where the grid's line of sight allows, and every leg is then swept. A leg that
-//! hits something marks the cell (or the turn) where it did as occupied and the search runs
-//! again, at most `repairs` times. The result is a path whose every checked pose is collision free.
+//! when the robot's boxes (one per collision shape) turned to that heading would cover an
+//! obstacle reaching into its height band; within 0.3 m of the start and the goal the
+//! robot's own shapes, placed at each cell's centre, decide. A* (8-connected) goes from the
+//! start in the first layer to the goal in the second, changing layers where the circle the
+//! boxes sweep turning is free; each layer's run is shortened where the grid's line of sight
+//! allows, and every leg is then swept. A leg that hits something marks the cell (or the
+//! turn) where it did as occupied and the search runs again, at most `repairs` times. The
+//! result is a path whose every checked pose is collision free.
 
 use std::cmp::Ordering;
 use std::collections::{BinaryHeap, VecDeque};
