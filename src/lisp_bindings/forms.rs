@@ -7,12 +7,15 @@
 /// The value of a marker, which `eval_file` leaves out of the file's values.
 pub const MARKED: &str = "%at-form";
 
-/// The file's text with a marker before every top-level form; the text unchanged when it
+/// The file's text with a marker before every top-level form after the first line, and
+/// where the first form is (which the session records before the file runs: a marker on the
+/// first line would show in Steel's reports of it). The text unchanged and `None` when it
 /// cannot be read as balanced forms (Steel then reports what is wrong with it).
-pub fn mark(source: &str) -> String {
+pub fn mark(source: &str) -> (String, Option<(usize, usize)>) {
     let Some(starts) = form_starts(source) else {
-        return source.to_string();
+        return (source.to_string(), None);
     };
+    let first = starts.first().map(|&s| line_column(source, s));
     let mut out = String::with_capacity(source.len() + 24 * starts.len());
     let mut done = 0;
     for start in starts {
@@ -28,12 +31,16 @@ pub fn mark(source: &str) -> String {
                 !line.contains([';', '"', '|'])
             })
             .unwrap_or(start);
+        if line == 1 && at == start {
+            // On the first line: the first form, or one beside it (the same line).
+            continue;
+        }
         out.push_str(&source[done..at]);
         out.push_str(&format!(" (%at-form! {line} {column})"));
         done = at;
     }
     out.push_str(&source[done..]);
-    out
+    (out, first)
 }
 
 /// 1-based line and column (in characters) of byte offset `at`.
@@ -138,7 +145,7 @@ mod tests {
 
     #[test]
     fn a_marker_never_lands_in_a_comment() {
-        let m = mark("(define x 1) ; a note\n(f x)");
+        let (m, _) = mark("(define x 1) ; a note\n(f x)");
         assert!(m.contains("; a note\n (%at-form! 2 1)(f x)"), "{m}");
     }
 
@@ -147,13 +154,14 @@ mod tests {
         assert_eq!(form_starts("(define x"), None);
         assert_eq!(form_starts("x)"), None);
         assert_eq!(form_starts("\"open"), None);
-        assert_eq!(mark("(define x"), "(define x");
+        assert_eq!(mark("(define x"), ("(define x".to_string(), None));
     }
 
     #[test]
     fn markers_keep_every_line_where_it_was() {
         let s = "(define x 1)\n\n(top-level\n  (f x))\n";
-        let m = mark(s);
+        let (m, first) = mark(s);
+        assert_eq!(first, Some((1, 1)));
         assert_eq!(m.lines().count(), s.lines().count());
         for (a, b) in s.lines().zip(m.lines()) {
             assert!(
@@ -161,9 +169,9 @@ mod tests {
                 "{a:?} -> {b:?}"
             );
         }
-        assert!(m.contains("(%at-form! 1 1)(define x 1)"), "{m}");
+        // Nothing on the first line: its form is recorded before the file runs.
         assert!(
-            m.contains("(define x 1)\n (%at-form! 3 1)\n(top-level"),
+            m.starts_with("(define x 1)\n (%at-form! 3 1)\n(top-level"),
             "{m}"
         );
         assert_eq!(line_column("ab\ncd", 4), (2, 2));

@@ -387,11 +387,9 @@ impl Session {
         })?;
         // Steel reads the file's metadata: a pipe (`/dev/stdin`) is run without a path.
         let real = std::fs::metadata(path).is_ok_and(|m| m.is_file());
-        self.state.lock().user_form = None;
-        let result = self.run_source(
-            &super::forms::mark(&source),
-            real.then(|| path.to_path_buf()),
-        );
+        let (marked, first) = super::forms::mark(&source);
+        self.state.lock().user_form = first;
+        let result = self.run_source(&marked, real.then(|| path.to_path_buf()));
         let form = self.state.lock().user_form.take();
         let marked =
             |v: &Value| matches!(&v.0, SteelVal::SymbolV(s) if s.as_str() == super::forms::MARKED);
