@@ -743,12 +743,20 @@
     (when (not (holding? o))
       (fail-with 'manipulation-failure action
         (string-append "not holding " (value->string o) " to pour from")))
-    ;; The hand holding it must reach over the target.
-    (let ((arm (%holding-arm o)))
-      (when (not (grasp-of w robot target arm))
-        (fail-with 'manipulation-failure action
-          (%out-of-reach w robot arm target (pose w target)
-                         (string-append "pour " (value->string o) " onto " (value->string target))))))
+    ;; The hand holding it must hold it over the target (IK to a grasp of it at the pour
+    ;; pose) and bring it down there without hitting anything (`pour-motion`).
+    (let* ((arm (%holding-arm o))
+           (at (pour-pose w o target))
+           (over (assert-pose w o at))
+           (g (grasp-of over robot o arm))
+           (doing (string-append "pour " (value->string o) " onto " (value->string target))))
+      (when (not g)
+        (fail-with 'manipulation-failure action (%out-of-reach over robot arm o at doing)))
+      (let ((m (pour-motion w robot arm o target (cadr g))))
+        (when (equal? (car m) 'failed)
+          (fail-with 'manipulation-failure action
+            (string-append "cannot " doing ": the " (value->string arm) " arm's "
+                           (value->string (cadr g)) " grasp: " (cadddr m))))))
     (let* ((top (cadr (object-bounds w target)))
            (lo (car (object-bounds w target)))
            (x (/ (+ (car lo) (car top)) 2))

@@ -125,6 +125,28 @@ fn place_motion(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
     Ok(outcome(m))
 }
 
+/// `(pour-motion world robot arm object target grasp)`: `arm`, holding `object`, brings it
+/// down over `target` to pour: `(done samples)` or `(failed stroke (name ...) message)`.
+fn pour_motion(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    let (w, r, _) = robot_arg(fname, a)?;
+    let arm = name(fname, "the arm", &a[2])?;
+    let object = name(fname, "the object", &a[3])?;
+    let target = name(fname, "the target", &a[4])?;
+    let kind = grasp_arg(fname, &a[5])?;
+    let m = motion::pour_motion(&w, &r, &arm, &object, &target, kind, &motion_params())
+        .map_err(|e| error(format!("{fname}: {e}")))?;
+    Ok(outcome(m))
+}
+
+/// `(pour-pose world object target)`: where `object` is held to pour onto `target`.
+fn pour_pose(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    let w = super::convert::world(fname, &a[0])?;
+    let object = name(fname, "the object", &a[1])?;
+    let target = name(fname, "the target", &a[2])?;
+    let p = motion::pour_pose(&w, &object, &target).map_err(|e| error(format!("{fname}: {e}")))?;
+    Ok(pose_value(&p))
+}
+
 /// `(path-png world path file)`: the scene from above with the path's poses joined by a
 /// line.
 fn path_png(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
@@ -153,5 +175,11 @@ pub(super) const FUNCTIONS: &[Native] = &[
         "world robot arm object pose grasp",
         place_motion
     ),
+    native!(
+        "pour-motion",
+        "world robot arm object target grasp",
+        pour_motion
+    ),
+    native!("pour-pose", "world object target", pour_pose),
     native!("path-png", "world path file", path_png),
 ];

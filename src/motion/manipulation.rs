@@ -1,7 +1,8 @@
 //! The arm motions of picking and placing, as strokes for [`arm_motion`]: a pick's
 //! approach (pre-grasp to grasp), lift ([`LIFT`] up, holding the object) and retreat (back by
 //! the pre-grasp distance, still holding it); a place's descent ([`LIFT`] down onto the place,
-//! holding it) and retreat (from the grasp to the pre-grasp, let go).
+//! holding it) and retreat (from the grasp to the pre-grasp, let go); a pour's approach
+//! ([`LIFT`] down to where the object is held over the target).
 //!
 //! What each stroke may touch: the fingers closing on an object, setting it down or letting
 //! go of it may touch what it stands on and what that stands on (a flat spatula on the
@@ -75,6 +76,47 @@ pub fn place_motion(
         ),
         stroke("retreat", at, pre, None, leaving),
     ];
+    arm_motion(&there, robot, arm, &strokes, params)
+}
+
+/// How far above the target's top a poured-from object's bottom is held, metres.
+pub const POUR_CLEARANCE: f64 = 0.05;
+
+/// Where `object` is held to pour onto `target`: upright as it is, centred over the
+/// target's bounds, its bottom [`POUR_CLEARANCE`] above their top.
+pub fn pour_pose(w: &World, object: &str, target: &str) -> Result<Pose, PredicateError> {
+    let o = w.object(object)?;
+    let (lo, _) = o.aabb();
+    let (tlo, thi) = w.resolve(target).map(|e| w.entity_aabb(e))?;
+    let [_, _, z] = o.pose().xyz();
+    let x = (tlo[0] + thi[0]) / 2.0;
+    let y = (tlo[1] + thi[1]) / 2.0;
+    Ok(o.pose()
+        .with_xyz(x, y, thi[2] + POUR_CLEARANCE + (z - lo[2])))
+}
+
+/// The motion of `arm`, holding `object` with a `kind` grasp, bringing it down over
+/// `target` to pour: from [`LIFT`] above the pour pose ([`pour_pose`]) to it, holding it.
+/// What the object and the arm may not touch: anything but what the robot carries.
+pub fn pour_motion(
+    w: &World,
+    robot: &str,
+    arm: &str,
+    object: &str,
+    target: &str,
+    kind: GraspKind,
+    params: &MotionParams,
+) -> Result<ArmMotion, PredicateError> {
+    let there = w.move_object(object, pour_pose(w, object, target)?)?;
+    let (at, _) = grasp_poses(&there, robot, arm, object, kind, params)?;
+    let above = raised(&at, LIFT);
+    let strokes = [stroke(
+        "approach",
+        above,
+        at,
+        Some((object.to_string(), at)),
+        Vec::new(),
+    )];
     arm_motion(&there, robot, arm, &strokes, params)
 }
 

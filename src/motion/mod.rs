@@ -11,4 +11,4 @@ mod sweep;
 
 pub use arm::{arm_motion, ArmMotion, MotionParams, Stroke};
 pub use base::{base_path, search_base_path, BasePath, PathParams, Route};
-pub use manipulation::{pick_motion, place_motion, LIFT};
+pub use manipulation::{pick_motion, place_motion, pour_motion, pour_pose, LIFT, POUR_CLEARANCE};

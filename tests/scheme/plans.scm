@@ -413,6 +413,20 @@
     (attached w 'pr2))
   '())
 
+;; Pouring brings the bottle down over the target: under a shelf over the pancake maker the
+;; way down hits it (pouring used to check only that the hand reached the maker).
+(define (pour-run w)
+  (top-level
+    (set-current-world! w)
+    (perform (an action ((type picking-up) (object mondamin))))
+    (perform (an action ((type navigating) (location ,(make-pose 0.75 -0.3 0)))))
+    (perform (an action ((type pouring) (object mondamin) (target pancake-maker))))))
+(test "pouring onto the pancake maker in the open goes through"
+  (caddr (pour-run k)) 'pancake-1)
+(test-error "pouring under a shelf over the pancake maker is a manipulation failure naming it"
+  (pour-run (shelf-over k 1.40 -0.30 1.20))
+  "manipulation-failure: cannot pour mondamin onto pancake-maker: the right arm's side grasp: mondamin or the right arm of pr2 would hit shelf during the approach")
+
 ;; Pouring needs the hand that holds the bottle over the target.
 (test-error "pouring onto a target out of the holding hand's reach is a manipulation failure"
   (top-level
