@@ -1,5 +1,5 @@
 //! What projection's checks cost, action by action, on the default kitchen: a drive's path
-//! (in the open and around the counter), a pick's and a place's arm motions. The whole
+//! (in the open and around the counter), a pick's, a place's and a pour's arm motions. The whole
 //! pancake plan's projection is `cargo bench --bench plans`.
 
 use anyhow::Result;
@@ -68,6 +68,16 @@ pub fn action_checks(report: &mut Report, runs: usize) -> Result<()> {
     let t = Stat::measure(runs, place)?;
     report.row(
         "putting-down: descent and retreat at cup-1's place",
+        Some(t),
+        result,
+    );
+    // The pancake plan's pour: the robot in front of the stove, the mix over the maker.
+    let near = w.move_object("pr2", Pose::from_xyz(0.75, -0.30, 0.0))?;
+    let pour = || motion::pour_motion(&near, "pr2", "left", "mondamin", "pancake-maker", side, &mp);
+    let result = outcome(pour()?);
+    let t = Stat::measure(runs, pour)?;
+    report.row(
+        "pouring: mondamin brought down over the pancake maker",
         Some(t),
         result,
     );
