@@ -2,7 +2,8 @@
 //! (a plan failure no handler caught) at the library's line. Before evaluating a file, each
 //! of its top-level forms is preceded by `(%at-form! LINE COLUMN)`, written at the end of the
 //! line before it so that no line of the file moves, and the session keeps the last one
-//! evaluated: the form that was running when the error came.
+//! evaluated: the form that was running when the error came. The forms are read by
+//! [`top_level_forms`], which `spatula test` splits a file with too.
 
 /// The value of a marker, which `eval_file` leaves out of the file's values.
 pub const MARKED: &str = "%at-form";
@@ -54,81 +55,117 @@ fn line_column(source: &str, at: usize) -> (usize, usize) {
     (line, column)
 }
 
-/// Byte offsets where the top-level forms begin, or `None` when the brackets do not balance
-/// or a string or block comment does not end.
+/// Byte offsets where the top-level forms begin, or `None` when they do not read as
+/// balanced forms.
 fn form_starts(s: &str) -> Option<Vec<usize>> {
-    let b = s.as_bytes();
-    let mut starts = Vec::new();
+    let forms = top_level_forms(s).ok()?;
+    Some(
+        forms
+            .iter()
+            .map(|(_, f)| f.as_ptr() as usize - s.as_ptr() as usize)
+            .collect(),
+    )
+}
+
+/// The top-level forms of Scheme source, each with the line it starts on: what a reader
+/// would take as one datum (a list, a quoted form, an atom), skipping comments. Fails on an
+/// unclosed list or string, naming the line it opened on.
+pub fn top_level_forms(text: &str) -> Result<Vec<(usize, &str)>, String> {
+    let bytes = text.as_bytes();
+    let mut out = Vec::new();
+    let (mut i, mut line) = (0, 1);
     let mut depth = 0usize;
-    let mut i = 0;
-    // Where a form's quote prefix (' ` , ,@ #') began, at depth 0.
-    let mut prefix: Option<usize> = None;
-    while i < b.len() {
-        match b[i] {
+    let mut start: Option<(usize, usize)> = None;
+    while i < bytes.len() {
+        let c = bytes[i];
+        match c {
+            b'\n' => {
+                line += 1;
+                i += 1;
+            }
             b';' => {
-                while i < b.len() && b[i] != b'\n' {
+                while i < bytes.len() && bytes[i] != b'\n' {
                     i += 1;
                 }
-                continue;
             }
-            b'#' if b.get(i + 1) == Some(&b'|') => {
-                let end = s[i + 2..].find("|#")?;
-                i += end + 4;
-                continue;
+            b'#' if bytes.get(i + 1) == Some(&b'|') => {
+                let open = line;
+                i += 2;
+                while i + 1 < bytes.len() && !(bytes[i] == b'|' && bytes[i + 1] == b'#') {
+                    line += usize::from(bytes[i] == b'\n');
+                    i += 1;
+                }
+                if i + 1 >= bytes.len() {
+                    return Err(format!(
+                        "the block comment opened on line {open} is never closed"
+                    ));
+                }
+                i += 2;
             }
             b'"' => {
+                let open = line;
+                start.get_or_insert((i, line));
+                i += 1;
+                while i < bytes.len() && bytes[i] != b'"' {
+                    line += usize::from(bytes[i] == b'\n');
+                    i += if bytes[i] == b'\\' { 2 } else { 1 };
+                }
+                if i >= bytes.len() {
+                    return Err(format!("the string opened on line {open} is never closed"));
+                }
+                i += 1;
                 if depth == 0 {
-                    starts.push(prefix.take().unwrap_or(i));
+                    let (s, l) = start.take().expect("started");
+                    out.push((l, &text[s..i]));
                 }
-                i += 1;
-                loop {
-                    match b.get(i)? {
-                        b'\\' => i += 2,
-                        b'"' => break,
-                        _ => i += 1,
-                    }
-                }
-                i += 1;
-                continue;
             }
             b'(' | b'[' => {
-                if depth == 0 {
-                    starts.push(prefix.take().unwrap_or(i));
-                }
+                start.get_or_insert((i, line));
                 depth += 1;
+                i += 1;
             }
-            b')' | b']' => depth = depth.checked_sub(1)?,
-            c if c.is_ascii_whitespace() => {}
-            b'\'' | b'`' | b',' if depth == 0 => {
-                prefix.get_or_insert(i);
+            b')' | b']' => {
+                if depth == 0 {
+                    return Err(format!(
+                        "line {line}: a `{}` with no `(` before it",
+                        c as char
+                    ));
+                }
+                depth -= 1;
+                i += 1;
+                if depth == 0 {
+                    let (s, l) = start.take().expect("started");
+                    out.push((l, &text[s..i]));
+                }
             }
+            b'\'' | b'`' | b',' => {
+                start.get_or_insert((i, line));
+                i += 1;
+            }
+            c if c.is_ascii_whitespace() => i += 1,
             _ => {
-                // An atom (or a character literal such as #\( ): read to its end.
-                let begin = i;
-                if b[i] == b'#' && b.get(i + 1) == Some(&b'\\') {
+                // An atom: up to a delimiter (a character literal `#\(` included whole).
+                start.get_or_insert((i, line));
+                if c == b'#' && bytes.get(i + 1) == Some(&b'\\') {
                     i += 3;
                 }
-                while i < b.len()
-                    && !b[i].is_ascii_whitespace()
-                    && !matches!(b[i], b'(' | b')' | b'[' | b']' | b'"' | b';')
+                while i < bytes.len()
+                    && !bytes[i].is_ascii_whitespace()
+                    && !matches!(bytes[i], b'(' | b')' | b'[' | b']' | b'"' | b';')
                 {
                     i += 1;
                 }
                 if depth == 0 {
-                    let p = prefix.take().unwrap_or(begin);
-                    // `#'` and `#(` prefixes read as part of what follows.
-                    if !(i - begin == 1 && b[begin] == b'#') {
-                        starts.push(p);
-                    } else {
-                        prefix = Some(p);
-                    }
+                    let (s, l) = start.take().expect("started");
+                    out.push((l, &text[s..i]));
                 }
-                continue;
             }
         }
-        i += 1;
     }
-    (depth == 0 && prefix.is_none()).then_some(starts)
+    if let Some((_, l)) = start {
+        return Err(format!("the form that starts on line {l} is never closed"));
+    }
+    Ok(out)
 }
 
 #[cfg(test)]
@@ -147,6 +184,27 @@ mod tests {
     fn a_marker_never_lands_in_a_comment() {
         let (m, _) = mark("(define x 1) ; a note\n(f x)");
         assert!(m.contains("; a note\n (%at-form! 2 1)(f x)"), "{m}");
+    }
+
+    #[test]
+    fn forms_are_split_with_their_lines() {
+        let src = "; a comment (not a form)\n(define x 1)\n\n'(a \"b)\" #\\( c)\n#| block ( |#\nx \"s\"\n(test \"t\"\n  x 1)";
+        let forms = top_level_forms(src).unwrap();
+        assert_eq!(
+            forms,
+            vec![
+                (2, "(define x 1)"),
+                (4, "'(a \"b)\" #\\( c)"),
+                (6, "x"),
+                (6, "\"s\""),
+                (7, "(test \"t\"\n  x 1)"),
+            ]
+        );
+        assert_eq!(
+            top_level_forms("(a\n(b)").unwrap_err(),
+            "the form that starts on line 1 is never closed"
+        );
+        assert!(top_level_forms("(a))").unwrap_err().contains("line 1"));
     }
 
     #[test]

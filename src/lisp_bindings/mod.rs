@@ -89,6 +89,7 @@ pub mod vocabulary {
 }
 
 pub use crate::designators::RecordedCostmap;
+pub use forms::top_level_forms;
 pub use session::{EvalError, EvalErrorKind, Interrupter, Session, Value};
 pub use state::SessionState;
 
