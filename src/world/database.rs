@@ -292,9 +292,10 @@ impl World {
             };
             objects[i] = Arc::new(objects[i].at_pose(*pose));
         }
-        // What a moved object holds moves with it, rigidly, unless it was moved itself.
+        // What a moved object holds moves with it, rigidly, unless it was moved itself. Most
+        // worlds hold nothing (every candidate of a search is a move): then nothing to do.
         let moved = |n: &str| moves.iter().any(|(m, _)| *m == n);
-        for (name, pose) in moves {
+        for (name, pose) in moves.iter().filter(|_| !self.data.attached.is_empty()) {
             let before = self.data.objects[self.index_of(name).expect("moved above")].pose();
             for carried in self.attached_to(name) {
                 if moved(&carried) {
