@@ -309,6 +309,11 @@
    (list 'reachable
          (lambda (w2 o robot placed) (reachableo w2 robot o))
          (lambda (world o robot placed) `(reachableo ,world ',robot ',o)))
+   ;; Its arguments are the object and the arm.
+   (list 'reachable-by-arm
+         (lambda (w2 o-arm robot placed) (reachable-armo w2 robot (car o-arm) (cadr o-arm)))
+         (lambda (world o-arm robot placed)
+           `(reachable-armo ,world ',robot ',(car o-arm) ',(cadr o-arm))))
    (list 'visible
          (lambda (w2 o robot placed) (project (w2) (visibleo w2 (robot-camera w2 robot) o)))
          (lambda (world o robot placed)
@@ -335,7 +340,8 @@
          (lambda (world start robot placed) `(drivableo ,world ',placed ',start)))))
 
 ;; The entry of a validator spec (name arguments...); collision-free has no argument,
-;; drivable its start pose, the others their one object.
+;; drivable its start pose, reachable-by-arm the list (object arm), the others their one
+;; object.
 (define (%validator-entry spec)
   (let ((entry (assoc (car spec) %validators)))
     (when (not entry)
@@ -343,7 +349,9 @@
     entry))
 
 (define (%validator-argument spec)
-  (if (null? (cdr spec)) #f (cadr spec)))
+  (cond ((null? (cdr spec)) #f)
+        ((null? (cddr spec)) (cadr spec))
+        (else (cdr spec))))
 
 ;; One validator as a relation over the world w2.
 (define (validator-goal spec plan w2)

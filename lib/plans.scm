@@ -158,14 +158,12 @@
         (final (box #f)))
     (set-box! %trace '())
     (set-box! %step 0)
-    (set-box! %held '())
     (let ((outcome
            (dynamic-wind
              (lambda () #f)
              (lambda () (let ((o (%attempt thunk))) (set-box! final (current-world)) o))
              (lambda ()
                (set-current-world! start)
-               (set-box! %held '())
                (set-box! %current-step #f)))))
       (if (car outcome)
           (list (unbox final) (plan-trace) (cdr outcome))
@@ -177,11 +175,23 @@
 ;; ---------------------------------------------------------------------------
 ;; Projection.
 
-;; Held objects: (object arm offset on robot), the offset from the robot's base when it was
-;; picked up. The world attaches each to the robot (`attach`), so it moves with the base.
-;; What stands on a held object (a tray's mugs) is held and carried with it.
-(define %held (box '()))
-(define (held-objects) (map car (unbox %held)))
+;; What a robot holds is part of the world: picking up attaches the object to the arm that
+;; took it (`attach` with the arm), so it moves with the base, and what stands on it (a
+;; tray's mugs) to it. Putting down detaches them.
+(define (held-objects) (%held-in (current-world)))
+(define (%held-in w) (filter (lambda (o) (%hand w o)) (object-names w)))
+
+;; (robot arm) holding o, directly or under what o stands on; #f when no hand holds it.
+(define (%hand w o)
+  (let ((h (holder w o)))
+    (cond ((not h) #f)
+          ((holding-arm w o) (list h (holding-arm w o)))
+          (else (%hand w h)))))
+
+;; What `robot` holds in its hands (not what stands on those): ((object arm) ...).
+(define (%in-hands w robot)
+  (map (lambda (o) (list o (holding-arm w o)))
+       (filter (lambda (o) (and (equal? (holder w o) robot) (holding-arm w o))) (object-names w))))
 
 (define (robot-of w action)
   (let ((r (designator-get action 'robot)))
@@ -237,24 +247,15 @@
                                         " ...) takes a location designator, a pose or an object's name, got "
                                         (value->string v)))))))
 
-;; Holds o (in the arm's gripper, or standing on `on`, a held object).
-(define (hold! w robot o arm on)
-  (let ((offset (pose-relative (pose w robot) (pose w o))))
-    (set-box! %held (cons (list o arm offset on robot) (unbox %held)))))
-
 (define (%attach-all w xs holder)
   (if (null? xs) w (%attach-all (attach w (car xs) holder) (cdr xs) holder)))
 (define (%detach-all w xs)
   (if (null? xs) w (%detach-all (detach w (car xs)) (cdr xs))))
 
-;; The held objects standing on o.
-(define (held-load o)
-  (map car (filter (lambda (h) (equal? (cadddr h) o)) (unbox %held))))
+;; What stands on a held object o (attached to it), and on those.
+(define (held-load o) (attached (current-world) o))
 
-(define (release! o)
-  (set-box! %held (filter (lambda (h) (not (equal? (car h) o))) (unbox %held))))
-
-(define (holding? o) (member o (held-objects)))
+(define (holding? o) (and (object? (current-world) o) (%hand (current-world) o) #t))
 
 (define (without w names)
   (if (null? names) w (without (retract-object w (car names)) (cdr names))))
@@ -472,7 +473,7 @@
                        (if (robot-can-look? w robot) "; look at it first" ""))))
     (let* ((wanted (designator-get action 'arm))
            (grasp (designator-get action 'grasp))
-           (busy (map cadr (unbox %held)))
+           (busy (map cadr (%in-hands w robot)))
            (arms (filter (lambda (a) (not (member a busy))) (%arms-reaching w robot o grasp)))
            (arms (cond ((not wanted) arms)
                        ((member wanted arms) (list wanted))
@@ -499,9 +500,7 @@
                (carried (if (%fixed-base? w robot)
                             (%lift-in-hand loaded robot arm o kind)
                             (%carry-beside loaded robot arm o)))
-               (lifted (attach (car carried) o robot)))
-          (hold! lifted robot o arm #f)
-          (for-each (lambda (x) (hold! lifted robot x arm o)) load)
+               (lifted (attach (car carried) o robot arm)))
           (set-current-world! lifted)
           (trace! "    " o " in the " arm " gripper" (if grasp (string-append " (" (value->string grasp) " grasp)") "")
                   (if (null? load) "" (string-append ", carrying " (value->string load))))
@@ -596,15 +595,13 @@
       (when (not (stable? w2 o))
         (fail-with 'manipulation-failure action
           (string-append (value->string o) " would not stay at " (describe-pose p))))
-      (release! o)
-      (for-each release! load)
       (set-current-world! (%detach-all w2 (cons o load)))
       (trace! "    " o " down at " (describe-pose p))
       p)))
 
-;; The robot and arm holding o.
-(define (%holder o) (list-ref (car (filter (lambda (h) (equal? (car h) o)) (unbox %held))) 4))
-(define (%holding-arm o) (cadr (car (filter (lambda (h) (equal? (car h) o)) (unbox %held)))))
+;; The robot and arm holding o (held: `holding?`).
+(define (%holder o) (car (%hand (current-world) o)))
+(define (%holding-arm o) (cadr (%hand (current-world) o)))
 
 ;; Putting o down at p needs the arm holding it to reach there: IK to a grasp of o standing
 ;; at p, as `reachable?` does (its grasps, tolerances and collision checks), and a free way
@@ -683,8 +680,7 @@
 ;; with their hands (a mobile robot carries things beside it, on its base).
 (define (%in-hand-follows before after robot)
   (if (%fixed-base? before robot)
-      (%follow-hands before after robot
-                     (filter (lambda (h) (and (equal? (list-ref h 4) robot) (not (cadddr h)))) (unbox %held)))
+      (%follow-hands before after robot (%in-hands before robot))
       after))
 
 (define (%follow-hands before after robot hs)
@@ -721,9 +717,7 @@
          (arms (if wanted
                    (list wanted)
                    (filter (lambda (a) (pair? (%gripper-of w robot a))) (robot-arms w robot))))
-         (holding (filter (lambda (h) (and (equal? (list-ref h 4) robot) (member (cadr h) arms)
-                                           (not (cadddr h))))
-                          (unbox %held))))
+         (holding (filter (lambda (h) (member (cadr h) arms)) (%in-hands w robot))))
     (when (and (equal? state 'open) (pair? holding))
       (fail-with 'manipulation-failure action
         (string-append "opening the " (value->string (cadr (car holding))) " gripper would drop "

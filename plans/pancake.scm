@@ -21,13 +21,21 @@
   (perform (an action ((type park-arms))))
   (perform (an action ((type navigating) (location (a location ((to reach) (object ,obj))))))))
 
+;; Where the hand holding `held` reaches obj: pouring from it, flipping with it.
+(define (go-to-reach-with held obj)
+  (perform (an action ((type park-arms))))
+  (perform (an action ((type navigating)
+                       (location (a location ((to reach) (object ,obj)
+                                              (arm ,(holding-arm (current-world) held)))))))))
+
 (define (fetch obj)
   (go-to-reach obj)
   (perform (an action ((type looking-at) (target ,obj))))
   (perform (an action ((type picking-up) (object ,obj)))))
 
-;; Puts obj down at loc; if it would not stay there, or the arm holding it cannot get there
-;; (`in-reach` asks for any arm), tries the location's next solution.
+;; Puts obj down at loc; if it would not stay there, or the hand holding it cannot lower it
+;; there (the location's `in-reach` asks that arm to reach it, not that the way down be
+;; free), tries the location's next solution.
 (define (put-down obj loc)
   (let ((here (box loc)))
     (with-retry-counters ((tries 3))
@@ -45,13 +53,13 @@
   (top-level
     (let ((m (reference mix)))
       (fetch m)
-      (go-to-reach (reference maker))
+      (go-to-reach-with m (reference maker))
       (define pancake (perform (an action ((type pouring) (object ,m) (target ,(reference maker))))))
       (go-to-reach (reference spatula))
       (put-down m (put-back-location m))
       (perform (an action ((type looking-at) (target ,(reference spatula)))))
       (perform (an action ((type picking-up) (object ,(reference spatula)))))
-      (go-to-reach pancake)
+      (go-to-reach-with (reference spatula) pancake)
       (perform (an action ((type flipping) (object ,pancake) (tool ,(reference spatula)))))
       (perform (an action ((type looking-at) (target ,pancake))))
       (perform (an action ((type picking-up) (object ,pancake))))

@@ -36,8 +36,9 @@
         (perform (an action ((type looking-at) (target ,obj))))
         (perform (an action ((type picking-up) (object ,obj))))))))
 
-;; Puts obj down at the first of loc's solutions the arm holding it gets to (`in-reach`
-;; asks for any arm), trying three.
+;; Puts obj down at the first of loc's solutions the hand holding it can lower it onto
+;; (`in-reach` asks that arm to reach the place, not that the way down be free), trying
+;; three.
 (define (place-at obj loc)
   (let ((here (box loc)))
     (with-retry-counters ((tries 3))

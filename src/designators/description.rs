@@ -73,6 +73,8 @@ impl Kind {
                 ("object", Thing),
                 ("obj", Thing),
                 ("robot", Name),
+                // The arm that must reach the object of `(to reach)`.
+                ("arm", Name),
             ],
             Kind::Object => &[
                 ("type", Name),

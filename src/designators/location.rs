@@ -143,7 +143,7 @@ pub fn plan(d: &Designator, w: &World, names: &[String]) -> Result<LocationPlan,
     // Every object named must exist: one lookup here gives the clearest error.
     let mut things: Vec<(String, String)> = Vec::new();
     for p in d.properties() {
-        if matches!(p.key.as_str(), "to" | "robot" | "name") {
+        if matches!(p.key.as_str(), "to" | "robot" | "name" | "arm") {
             // Checked where they are used.
             continue;
         }
@@ -244,9 +244,23 @@ fn standing(
     ];
     let mut validators = vec![Validator::CollisionFree];
     let mut camera = false;
+    let arm = d.get("arm").and_then(|v| v.symbol().map(str::to_string));
     if purpose == "reach" {
-        validators.push(Validator::Reachable(obj));
+        match arm {
+            Some(arm) => {
+                art.arm(&arm).map_err(|e| {
+                    DesignatorError::Unresolvable(format!("(arm {arm}): {}", e.about(&r)))
+                })?;
+                validators.push(Validator::ReachableBy(obj, arm));
+            }
+            None => validators.push(Validator::Reachable(obj)),
+        }
     } else {
+        if let Some(arm) = arm {
+            return Err(DesignatorError::Malformed(format!(
+                "(arm {arm}) says which arm must reach: it goes with (to reach), not (to {purpose})"
+            )));
+        }
         camera = need_camera(w, &r)?;
         validators.push(Validator::Seen(obj));
     }
@@ -268,6 +282,11 @@ fn placing(d: &Designator, w: &World, parts: &Parts) -> Result<LocationPlan, Des
             "`object` goes with (to reach) or (to see); to place an object, say (for name)"
                 .to_string(),
         ));
+    }
+    if let Some(arm) = d.get("arm") {
+        return Err(DesignatorError::Malformed(format!(
+            "(arm {arm}) goes with (to reach); where a held object is put, (in-reach name) asks the arm holding it"
+        )));
     }
     let support = support(d, w, parts)?;
     let placed = parts.get("for");
@@ -291,9 +310,13 @@ fn placing(d: &Designator, w: &World, parts: &Parts) -> Result<LocationPlan, Des
     for x in parts.every("in-reach") {
         let r = parts.robot("in-reach")?;
         if placed.as_ref() == Some(&x) {
+            // A held object goes where the arm holding it reaches.
+            let arm = predicates::holding_arm(w, &r, &x)
+                .unwrap_or(ANY_ARM)
+                .to_string();
             constraints.push(Constraint::Reachable {
                 robot: r,
-                arm: ANY_ARM.to_string(),
+                arm,
                 inner: REACH_RING.0,
                 outer: REACH_RING.1,
                 sigma: None,

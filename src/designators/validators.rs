@@ -17,8 +17,11 @@ pub enum Validator {
     Stable(String),
     /// The object is visible from the robot's camera.
     Visible(String),
-    /// An arm of the robot can grasp the object (`reachable`).
+    /// An arm of the robot can grasp the object (`reachable`); what the robot holds in an
+    /// arm, that arm.
     Reachable(String),
+    /// This arm of the robot (the second name) can grasp the object (the first).
+    ReachableBy(String, String),
     /// The placed object is not among the object's occluders.
     NotOccluding(String),
     /// The placed object blocks no grasp of the object (`blocking`).
@@ -114,6 +117,7 @@ impl Validator {
             Validator::Stable(_) => "stable",
             Validator::Visible(_) => "visible",
             Validator::Reachable(_) => "reachable",
+            Validator::ReachableBy(..) => "reachable-by-arm",
             Validator::NotOccluding(_) => "not-occluding",
             Validator::NotBlocking(_) => "not-blocking",
             Validator::CollisionFree => "collision-free",
@@ -129,7 +133,7 @@ impl Validator {
     }
 
     /// The names it is about: the object checked (none for `collision-free` and
-    /// `drivable`, which are about the placed object).
+    /// `drivable`, which are about the placed object), and the arm for `reachable-by-arm`.
     pub fn arguments(&self) -> Vec<&str> {
         match self {
             Validator::CollisionFree | Validator::Drivable(_) => Vec::new(),
@@ -139,6 +143,7 @@ impl Validator {
             | Validator::NotOccluding(o)
             | Validator::NotBlocking(o)
             | Validator::Seen(o) => vec![o],
+            Validator::ReachableBy(o, arm) => vec![o, arm],
         }
     }
 
@@ -148,6 +153,7 @@ impl Validator {
             Validator::Stable(_) => "unstable".to_string(),
             Validator::Visible(o) => format!("hid {o}"),
             Validator::Reachable(o) => format!("left {o} out of reach"),
+            Validator::ReachableBy(o, arm) => format!("left {o} out of the {arm} arm's reach"),
             Validator::NotOccluding(o) => format!("occluded {o}"),
             Validator::NotBlocking(o) => format!("blocked a grasp of {o}"),
             Validator::CollisionFree => "in collision".to_string(),
@@ -162,6 +168,7 @@ impl Validator {
             Validator::Stable(o) => format!("{o} stays put"),
             Validator::Visible(o) => format!("{o} visible"),
             Validator::Reachable(o) => format!("{o} in reach"),
+            Validator::ReachableBy(o, arm) => format!("{o} in reach of the {arm} arm"),
             Validator::NotOccluding(o) => format!("{o} not occluded"),
             Validator::NotBlocking(o) => format!("no grasp of {o} blocked"),
             Validator::CollisionFree => "touching nothing but what it stands on".into(),
@@ -179,6 +186,9 @@ impl Validator {
         Ok(match self {
             Validator::Stable(o) => predicates::stable(w, o, &c.physics)?,
             Validator::Reachable(o) => predicates::reachable(w, ctx.robot()?, o, None, &c.reach)?,
+            Validator::ReachableBy(o, arm) => {
+                predicates::reachable(w, ctx.robot()?, o, Some(arm), &c.reach)?
+            }
             Validator::Visible(o) => predicates::visible(w, &ctx.view(w)?, o, &c.visibility)?,
             Validator::Seen(o) => {
                 // Turned towards it when the robot has a head to turn.

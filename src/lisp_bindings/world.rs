@@ -132,7 +132,9 @@ const FUNCTIONS: &[Native] = &[
         assert_object
     ),
     native!("retract-object", "world name", retract_object),
-    native!("attach", "world object holder", attach),
+    native!("attach", "world object holder [arm]", attach),
+    native!("holder", "world object", holder),
+    native!("holding-arm", "world object", holding_arm),
     native!("detach", "world object", detach),
     native!("attached", "world holder", attached),
     native!("object-names", "world", object_names),
@@ -240,7 +242,26 @@ fn attach(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
     let w = world(fname, &a[0])?;
     let object = name(fname, "the object", &a[1])?;
     let holder = name(fname, "the holder", &a[2])?;
-    world_value(w.attach(&object, &holder).map_err(fail(fname))?)
+    let held = match a.get(3) {
+        Some(arm) => w.attach_in_arm(&object, &holder, &name(fname, "the arm", arm)?),
+        None => w.attach(&object, &holder),
+    };
+    world_value(held.map_err(fail(fname))?)
+}
+
+fn holder(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    let w = world(fname, &a[0])?;
+    let object = name(fname, "the object", &a[1])?;
+    w.object(&object).map_err(fail(fname))?;
+    Ok(w.holder(&object).map_or(SteelVal::BoolV(false), symbol))
+}
+
+fn holding_arm(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    let w = world(fname, &a[0])?;
+    let object = name(fname, "the object", &a[1])?;
+    w.object(&object).map_err(fail(fname))?;
+    Ok(w.holding_arm(&object)
+        .map_or(SteelVal::BoolV(false), symbol))
 }
 
 fn detach(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {

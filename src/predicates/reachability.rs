@@ -151,6 +151,8 @@ pub fn grasps_of(
 
 /// Every attempt to reach `object` with each arm (or just `arm`) and each grasp, in order
 /// (arms by name, side before top). With `stop_at_first`, stops after the first success.
+/// What the robot holds in an arm ([`World::attach_in_arm`]) only that arm reaches: where
+/// it goes, the hand holding it must get there.
 pub fn reach_attempts(
     w: &World,
     robot_name: &str,
@@ -162,7 +164,10 @@ pub fn reach_attempts(
     let (_, o, a) = robot(w, robot_name)?;
     let arms: Vec<Arm> = match arm {
         Some(name) => vec![a.arm(name).map_err(|e| e.about(robot_name))?.clone()],
-        None => a.arms().to_vec(),
+        None => match holding_arm(w, robot_name, object) {
+            Some(name) => vec![a.arm(name).map_err(|e| e.about(robot_name))?.clone()],
+            None => a.arms().to_vec(),
+        },
     };
     if arms.is_empty() {
         return Err(PredicateError::BadParameter(format!(
@@ -187,7 +192,17 @@ pub fn reach_attempts(
     Ok(out)
 }
 
-/// Can any arm of `robot` (or `arm`) take `object` with one of the grasps it offers?
+/// The arm of `robot` that holds `object`, when it holds it in one.
+pub fn holding_arm<'w>(w: &'w World, robot: &str, object: &str) -> Option<&'w str> {
+    if w.holder(object) == Some(robot) {
+        w.holding_arm(object)
+    } else {
+        None
+    }
+}
+
+/// Can any arm of `robot` (or `arm`) take `object` with one of the grasps it offers? What
+/// the robot holds in an arm, only that arm.
 pub fn reachable(
     w: &World,
     robot_name: &str,

@@ -11,6 +11,7 @@ use std::collections::HashMap;
 use std::fmt::Write as _;
 use std::sync::{Arc, Mutex};
 
+use super::attachment::Attachment;
 use super::{Articulation, Body, Catalog, Object, ObjectType, Pose, Shape, WorldError};
 
 /// Standard gravity, pointing down world z (m/s²).
@@ -40,8 +41,8 @@ struct WorldData {
     index: Arc<HashMap<Arc<str>, usize>>,
     catalog: Arc<Catalog>,
     gravity: [f64; 3],
-    /// What holds what: (object, holder) pairs, see [`World::attach`].
-    attached: Arc<Vec<(Arc<str>, Arc<str>)>>,
+    /// What holds what, see [`World::attach`].
+    attached: Arc<Vec<Attachment>>,
     cache: WorldCache,
 }
 
@@ -74,7 +75,7 @@ impl World {
         index: Arc<HashMap<Arc<str>, usize>>,
         catalog: Arc<Catalog>,
         gravity: [f64; 3],
-        attached: Arc<Vec<(Arc<str>, Arc<str>)>>,
+        attached: Arc<Vec<Attachment>>,
     ) -> Self {
         World {
             data: Arc::new(WorldData {
@@ -88,13 +89,13 @@ impl World {
         }
     }
 
-    /// The (object, holder) pairs, in the order they were attached.
-    pub(super) fn attached_pairs(&self) -> &[(Arc<str>, Arc<str>)] {
+    /// What holds what, in the order they were attached.
+    pub(super) fn attachments(&self) -> &[Attachment] {
         &self.data.attached
     }
 
-    /// This world with other (object, holder) pairs.
-    pub(super) fn with_attached(&self, attached: Vec<(Arc<str>, Arc<str>)>) -> World {
+    /// This world with other attachments.
+    pub(super) fn with_attached(&self, attached: Vec<Attachment>) -> World {
         World::from_parts(
             self.data.objects.clone(),
             self.data.index.clone(),
@@ -258,7 +259,7 @@ impl World {
             .data
             .attached
             .iter()
-            .filter(|(o, h)| &**o != name && &**h != name)
+            .filter(|a| &*a.object != name && &*a.holder != name)
             .cloned()
             .collect();
         Ok(World::from_parts(
@@ -440,8 +441,11 @@ impl World {
                 }
             }
         }
-        for (o, h) in self.data.attached.iter() {
-            let _ = writeln!(s, "attached {o} to {h}");
+        for a in self.data.attached.iter() {
+            let _ = writeln!(s, "attached {} to {}", a.object, a.holder);
+            if let Some(arm) = &a.arm {
+                let _ = writeln!(s, "  in its {arm} arm");
+            }
         }
         for t in self.catalog().types() {
             let _ = writeln!(

@@ -193,6 +193,23 @@
   #t)
 (test-error "(to reach) needs its object" (reference (a location ((to reach))) k) "add (object name)")
 
+;; (arm A): where that arm reaches the object; its printed query asks reachable-armo.
+(test "(to reach) with an arm: that arm reaches the object from every place offered"
+  (map (lambda (p) (reachable? (assert-pose k 'pr2 p) 'pr2 'cup-1 'left))
+       (designator-solutions (a location ((to reach) (object cup-1) (arm left))) 3))
+  '(#t #t #t))
+(test "its query asks that arm"
+  (if (member '(reachable-armo w2 'pr2 'cup-1 'left)
+              (cddr (list-ref (designator->query (a location ((to reach) (object cup-1) (arm left))) k) 3)))
+      #t #f)
+  #t)
+(test-error "an arm the robot lacks"
+  (reference (a location ((to reach) (object cup-1) (arm middle))) k) "(arm middle)")
+(test-error "an arm is for (to reach)"
+  (reference (a location ((to see) (object cup-1) (arm left))) k) "it goes with (to reach), not (to see)")
+(test-error "an arm is not for placing"
+  (reference (a location ((on counter) (for cup-1) (arm left))) k) "(in-reach name) asks the arm holding it")
+
 ;; ---------------------------------------------------------------------------
 ;; Objects and actions.
 

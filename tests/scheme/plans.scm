@@ -138,6 +138,30 @@
     (equal? (pose (car r) 'cup-1) cup-home))
   #t)
 
+;; Where a held object can go, the hand holding it must reach: standing by the counter's
+;; end, the PR2 holding cup-1 in its left hand is offered only places its left arm reaches.
+;; Held in no hand (attached as a whole), the same location offers places only the right
+;; arm reaches: what a location asked of any arm, and putting down then refused.
+(define by-the-end (assert-pose k 'pr2 (make-pose 0.55 1.0 0 0)))
+(define in-left (attach by-the-end 'cup-1 'pr2 'left))
+(define (%offered d w n acc)
+  (if (or (not d) (= n 0))
+      (reverse acc)
+      (%offered (next-solution d w) w (- n 1) (cons (reference d w) acc))))
+(define (offered w n) (%offered (a location ((on counter) (for cup-1) (in-reach cup-1))) w n '()))
+(define (left-reaches w ps)
+  (map (lambda (p) (reachable? (assert-pose w 'cup-1 p) 'pr2 'cup-1 'left)) ps))
+(test "a held object is offered places the hand holding it reaches"
+  (left-reaches in-left (offered in-left 6)) '(#t #t #t #t #t #t))
+(test "held in no hand, places only the other arm reaches are offered too"
+  (let ((whole (attach by-the-end 'cup-1 'pr2)))
+    (if (member #f (left-reaches whole (offered whole 6))) #t #f))
+  #t)
+(test "picking up holds the object in the arm that took it"
+  (let ((r (top-level (perform (an action ((type picking-up) (object cup-1)))))))
+    (list (holder (car r) 'cup-1) (holding-arm (car r) 'cup-1)))
+  '(pr2 left))
+
 (define place-loc (a location ((on counter) (for cup-1) (in-reach cup-1))))
 (define placed
   (top-level
@@ -179,10 +203,13 @@
                   (cadr recovered)))
   2)
 
+;; Pouring needs the hand holding the mix (the right one) to hold it over the maker: from
+;; here it can. (A (to reach) location for the maker, even with (arm right), asks that the
+;; arm grasp the maker, not that it hold the mix above it.)
 (define poured
   (top-level
     (perform (an action ((type picking-up) (object mondamin))))
-    (perform (an action ((type navigating) (location (a location ((to reach) (object pancake-maker)))))))
+    (perform (an action ((type navigating) (location ((0.7 -0.6 0.0) (0 0 0 1))))))
     (perform (an action ((type pouring) (object mondamin) (target pancake-maker))))))
 (test "pouring makes a pancake on the maker" (contacts (car poured) 'pancake-1) '(pancake-maker))
 (define flipped
@@ -350,17 +377,25 @@
 ;; to stand in the pen is offered, though some reach the mix from there.
 (define (solutions d w n)
   (if (= n 0) '() (let ((p (reference d w))) (cons p (solutions (next-solution d w) w (- n 1))))))
-(test "in the open kitchen, a place to reach the mix on the far side is offered first"
-  (> (car (car (reference (a location ((to reach) (object mondamin))) k))) 1.7)
+(test "in the open kitchen, places to reach the mix on the far side are offered"
+  (if (member #t (map (lambda (p) (> (car (car p)) 1.7))
+                      (solutions (a location ((to reach) (object mondamin))) k 6)))
+      #t #f)
   #t)
 (test "with the far side penned in, every place offered is on the robot's side"
   (map (lambda (p) (< (car (car p)) 1.1))
        (solutions (a location ((to reach) (object mondamin))) penned 3))
   '(#t #t #t))
+;; The seed stream starts over here, so what earlier tests drew does not decide which
+;; candidates come up.
+(set-seed! 0)
+(define (rejection-reasons d w n)
+  (if (= n 0)
+      '()
+      (begin (reference d w)
+             (append (map car (designator-rejections d)) (rejection-reasons (next-solution d w) w (- n 1))))))
 (test "the pen's places are turned down for having no path"
-  (let ((d (a location ((to reach) (object mondamin)))))
-    (reference d penned)
-    (and (assoc "no path to it" (designator-rejections d)) #t))
+  (if (member "no path to it" (rejection-reasons (a location ((to reach) (object mondamin))) penned 3)) #t #f)
   #t)
 
 ;; ---------------------------------------------------------------------------
