@@ -1,6 +1,6 @@
 //! The projection of whole plans, every check on, in a session that has already started
-//! and loaded the plan file (so without start-up): `plans/pancake.scm` (twenty-three steps
-//! with its retries: navigating along base paths, picking up and putting down with their arm
+//! and loaded the plan file (so without start-up): `plans/pancake.scm` (twenty steps:
+//! navigating along base paths, picking up and putting down with their arm
 //! motions, pouring, flipping, serving).
 
 use criterion::{criterion_group, criterion_main, Criterion};
