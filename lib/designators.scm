@@ -301,14 +301,24 @@
 ;; world named `world` -- one entry each, so the two cannot drift apart. Both take the
 ;; validator's object o (collision-free has none: it is about the object placed), the robot
 ;; and the object placed.
+(define (%lets-go? o robot placed)
+  (and placed (not (equal? placed o)) (not (equal? placed robot))))
+
 (define %validators
   (list
    (list 'stable
          (lambda (w2 o robot placed) (stableo w2 o))
          (lambda (world o robot placed) `(stableo ,world ',o)))
+   ;; The object placed is let go of there (detached): its hand is free for the others.
    (list 'reachable
-         (lambda (w2 o robot placed) (reachableo w2 robot o))
-         (lambda (world o robot placed) `(reachableo ,world ',robot ',o)))
+         (lambda (w2 o robot placed)
+           (if (%lets-go? o robot placed)
+               (project (w2) (reachableo (detach w2 placed) robot o))
+               (reachableo w2 robot o)))
+         (lambda (world o robot placed)
+           (if (%lets-go? o robot placed)
+               `(project (,world) (reachableo (detach ,world ',placed) ',robot ',o))
+               `(reachableo ,world ',robot ',o))))
    ;; Its arguments are the object and the arm.
    (list 'reachable-by-arm
          (lambda (w2 o-arm robot placed) (reachable-armo w2 robot (car o-arm) (cadr o-arm)))

@@ -21,7 +21,8 @@
   (perform (an action ((type park-arms))))
   (perform (an action ((type navigating) (location (a location ((to reach) (object ,obj))))))))
 
-;; Where the hand holding `held` reaches obj: pouring from it, flipping with it.
+;; Where the hand holding `held` reaches obj: pouring from it, flipping with it, putting it
+;; down on obj.
 (define (go-to-reach-with held obj)
   (perform (an action ((type park-arms))))
   (perform (an action ((type navigating)
@@ -63,7 +64,7 @@
       (perform (an action ((type flipping) (object ,pancake) (tool ,(reference spatula)))))
       (perform (an action ((type looking-at) (target ,pancake))))
       (perform (an action ((type picking-up) (object ,pancake))))
-      (go-to-reach (reference plate))
+      (go-to-reach-with pancake (reference plate))
       (put-down pancake (a location ((on ,(reference plate)) (for ,pancake) (in-reach ,pancake))))
       pancake)))
 

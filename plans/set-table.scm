@@ -15,9 +15,12 @@
     w))
 
 ;; As a CRAM plan does: the arms parked before the robot drives.
-(define (go-to-reach obj)
+;; Where the hand holding `held` reaches obj, to put it down there.
+(define (go-to-reach-with held obj)
   (perform (an action ((type park-arms))))
-  (perform (an action ((type navigating) (location (a location ((to reach) (object ,obj))))))))
+  (perform (an action ((type navigating)
+                       (location (a location ((to reach) (object ,obj)
+                                              (arm ,(holding-arm (current-world) held)))))))))
 
 ;; Goes where obj can be reached and picks it up. When the arm cannot get to it from there
 ;; (its way in or out would hit something), the next place to stand, as a CRAM plan
@@ -53,7 +56,7 @@
 ;; Picks obj up, goes where `support` can be reached and puts obj down at loc there.
 (define (move obj support loc)
   (fetch obj)
-  (go-to-reach support)
+  (go-to-reach-with obj support)
   (place-at obj loc))
 
 (define result

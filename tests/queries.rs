@@ -19,6 +19,7 @@ const LOCATIONS: &[&str] = &[
     "(a location ((on plane) (name counter) (for bowl-1)))",
     "(a location ((on (an object ((type table)))) (for cup-1)))",
     "(a location ((on table) (for cup-1) (in-front-of plate-1)))",
+    "(a location ((on counter) (for cup-1) (in-reach mondamin)))",
     "(a location ((to reach) (object cup-1)))",
     "(a location ((to reach) (object cup-1) (arm left)))",
     "(a location ((to see) (object bowl-1)))",

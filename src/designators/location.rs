@@ -117,7 +117,10 @@ pub enum Prepared {
 /// that leaves no place ([`crate::costmap::CostmapError::is_no_place`]) is
 /// [`Prepared::NoPlace`]; anything else wrong is an error in the designator.
 pub fn prepare(d: &Designator, w: &World, names: &[String]) -> Result<Prepared, DesignatorError> {
-    let plan = plan(d, w, names)?;
+    let plan = match plan(d, w, names) {
+        Err(DesignatorError::NoSolution(why)) => return Ok(Prepared::NoPlace(why)),
+        other => other?,
+    };
     match Costmap::build(w, &plan.constraints, &CostmapOptions::default()) {
         Ok(map) => Ok(Prepared::Ready {
             plan,
@@ -253,7 +256,27 @@ fn standing(
                 })?;
                 validators.push(Validator::ReachableBy(obj, arm));
             }
-            None => validators.push(Validator::Reachable(obj)),
+            None => {
+                // Only a free hand takes what the robot does not hold already.
+                let busy: Vec<String> = art
+                    .arms()
+                    .iter()
+                    .filter_map(|a| {
+                        w.held_in(&r, &a.name)
+                            .map(|o| format!("{} holds {o}", a.name))
+                    })
+                    .collect();
+                if w.holder(&obj) != Some(r.as_str())
+                    && !art.arms().is_empty()
+                    && busy.len() == art.arms().len()
+                {
+                    return Err(DesignatorError::NoSolution(format!(
+                        "every arm of `{r}` is holding something ({}), so no free arm can reach {obj}; to stand where a holding arm reaches it (to put something on it), add (arm name)",
+                        busy.join(", ")
+                    )));
+                }
+                validators.push(Validator::Reachable(obj))
+            }
         }
     } else {
         if let Some(arm) = arm {
@@ -453,6 +476,62 @@ mod test {
         )));
         assert!(p.constraints.iter().any(
             |c| matches!(c, Constraint::On { support, shrink: true } if support == "counter")
+        ));
+    }
+
+    #[test]
+    fn a_held_object_goes_where_the_arm_holding_it_reaches() {
+        let d = location(&[("on", "counter"), ("for", "cup-1"), ("in-reach", "cup-1")]);
+        let w = kitchen_world()
+            .attach_in_arm("cup-1", "pr2", "right")
+            .unwrap();
+        let p = plan(&d, &w, &[]).unwrap();
+        // The ring is the right arm's, not every arm's.
+        assert!(p.constraints.iter().any(|c| matches!(
+            c,
+            Constraint::Reachable { arm, .. } if arm == "right"
+        )));
+        // Held as a whole (a tray's load), any arm's.
+        let whole = kitchen_world().attach("cup-1", "pr2").unwrap();
+        let p = plan(&d, &whole, &[]).unwrap();
+        assert!(p.constraints.iter().any(|c| matches!(
+            c,
+            Constraint::Reachable { arm, .. } if arm == ANY_ARM
+        )));
+    }
+
+    #[test]
+    fn to_reach_with_an_arm_asks_that_arm_and_every_hand_full_is_no_place() {
+        let w = kitchen_world();
+        let d = location(&[("to", "reach"), ("object", "cup-1"), ("arm", "left")]);
+        let p = plan(&d, &w, &[]).unwrap();
+        assert!(p
+            .validators
+            .contains(&Validator::ReachableBy("cup-1".into(), "left".into())));
+        let bad = location(&[("to", "reach"), ("object", "cup-1"), ("arm", "middle")]);
+        let e = plan(&bad, &w, &[]).unwrap_err().to_string();
+        assert!(
+            e.contains("(arm middle)") && e.contains("left, right"),
+            "{e}"
+        );
+        let full = w
+            .attach_in_arm("mondamin", "pr2", "left")
+            .unwrap()
+            .attach_in_arm("spatula-1", "pr2", "right")
+            .unwrap();
+        let any = location(&[("to", "reach"), ("object", "cup-1")]);
+        match prepare(&any, &full, &[]).unwrap() {
+            Prepared::NoPlace(why) => assert!(
+                why.contains("left holds mondamin, right holds spatula-1"),
+                "{why}"
+            ),
+            Prepared::Ready { .. } => panic!("a place to reach with no free hand"),
+        }
+        // What it holds it may still stand to reach (to put it somewhere).
+        let held = location(&[("to", "reach"), ("object", "mondamin")]);
+        assert!(matches!(
+            prepare(&held, &full, &[]).unwrap(),
+            Prepared::Ready { .. }
         ));
     }
 

@@ -59,4 +59,8 @@ pub enum DesignatorError {
     /// The world lacks what the designator needs (a robot, a camera).
     #[error("{0}")]
     Unresolvable(String),
+    /// The world as it is leaves it no solution (every hand is full): a failure a plan may
+    /// recover from, as [`location::Prepared::NoPlace`].
+    #[error("{0}")]
+    NoSolution(String),
 }

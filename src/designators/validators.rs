@@ -17,8 +17,9 @@ pub enum Validator {
     Stable(String),
     /// The object is visible from the robot's camera.
     Visible(String),
-    /// An arm of the robot can grasp the object (`reachable`); what the robot holds in an
-    /// arm, that arm.
+    /// An arm of the robot can grasp the object (`reachable`): what the robot holds in an
+    /// arm, that arm; anything else, an arm holding nothing once the placed object is put
+    /// down.
     Reachable(String),
     /// This arm of the robot (the second name) can grasp the object (the first).
     ReachableBy(String, String),
@@ -185,7 +186,16 @@ impl Validator {
         let c = ctx.checks;
         Ok(match self {
             Validator::Stable(o) => predicates::stable(w, o, &c.physics)?,
-            Validator::Reachable(o) => predicates::reachable(w, ctx.robot()?, o, None, &c.reach)?,
+            Validator::Reachable(o) => {
+                // The object placed is let go of there: its hand is free to take the others.
+                let robot = ctx.robot()?;
+                match ctx.placed {
+                    Some(p) if p != robot && p != o => {
+                        predicates::reachable(&w.detach(p)?, robot, o, None, &c.reach)?
+                    }
+                    _ => predicates::reachable(w, robot, o, None, &c.reach)?,
+                }
+            }
             Validator::ReachableBy(o, arm) => {
                 predicates::reachable(w, ctx.robot()?, o, Some(arm), &c.reach)?
             }

@@ -152,7 +152,8 @@ pub fn grasps_of(
 /// Every attempt to reach `object` with each arm (or just `arm`) and each grasp, in order
 /// (arms by name, side before top). With `stop_at_first`, stops after the first success.
 /// What the robot holds in an arm ([`World::attach_in_arm`]) only that arm reaches: where
-/// it goes, the hand holding it must get there.
+/// it goes, the hand holding it must get there. Anything else only the free arms reach (a
+/// hand holding something cannot take another thing): none when every arm is busy.
 pub fn reach_attempts(
     w: &World,
     robot_name: &str,
@@ -166,7 +167,18 @@ pub fn reach_attempts(
         Some(name) => vec![a.arm(name).map_err(|e| e.about(robot_name))?.clone()],
         None => match holding_arm(w, robot_name, object) {
             Some(name) => vec![a.arm(name).map_err(|e| e.about(robot_name))?.clone()],
-            None => a.arms().to_vec(),
+            None => {
+                let free: Vec<Arm> = a
+                    .arms()
+                    .iter()
+                    .filter(|arm| w.held_in(robot_name, &arm.name).is_none())
+                    .cloned()
+                    .collect();
+                if free.is_empty() && !a.arms().is_empty() {
+                    return Ok(Vec::new());
+                }
+                free
+            }
         },
     };
     if arms.is_empty() {
@@ -202,7 +214,7 @@ pub fn holding_arm<'w>(w: &'w World, robot: &str, object: &str) -> Option<&'w st
 }
 
 /// Can any arm of `robot` (or `arm`) take `object` with one of the grasps it offers? What
-/// the robot holds in an arm, only that arm.
+/// the robot holds in an arm, only that arm; anything else, only the arms holding nothing.
 pub fn reachable(
     w: &World,
     robot_name: &str,

@@ -157,6 +157,38 @@
   (let ((whole (attach by-the-end 'cup-1 'pr2)))
     (if (member #f (left-reaches whole (offered whole 6))) #t #f))
   #t)
+;; A hand holding something takes nothing else: from where the PR2 stands, only its right
+;; arm reaches the mix, so with the spatula in the right hand the mix is out of reach, and
+;; with it in the left hand it is not.
+(test "only a free hand reaches what the robot does not hold"
+  (list (reachable? (attach k 'spatula-1 'pr2 'right) 'pr2 'mondamin)
+        (reachable? (attach k 'spatula-1 'pr2 'left) 'pr2 'mondamin)
+        (reachable? k 'pr2 'mondamin))
+  '(#f #t #t))
+(define both-hands (attach (attach k 'cup-1 'pr2 'left) 'spatula-1 'pr2 'right))
+(test "with both hands full, nothing else is in reach, and each held thing is in its hand's"
+  (list (reachable? both-hands 'pr2 'mondamin) (reachable? both-hands 'pr2 'cup-1)
+        (reachable? both-hands 'pr2 'spatula-1))
+  '(#f #t #t))
+(test-error "with both hands full, a place to reach something else is a location failure naming them"
+  (reference (a location ((to reach) (object bowl-1))) both-hands)
+  "location-not-found: every arm of `pr2` is holding something (left holds cup-1, right holds spatula-1)")
+(define hands-full
+  (car (top-level
+         (perform (an action ((type picking-up) (object cup-1))))
+         (perform (an action ((type picking-up) (object mondamin)))))))
+(test "picked up in turn, the cup is in the left hand and the mix in the right"
+  (list (holding-arm hands-full 'cup-1) (holding-arm hands-full 'mondamin)) '(left right))
+(test "with (arm ...), a place where that full hand reaches is found (to put something there)"
+  (pose? (reference (a location ((to reach) (object bowl-1) (arm left))) hands-full))
+  #t)
+;; Putting an object down frees its hand for the location's other (in-reach ...) checks:
+;; holding the spatula in the right hand, a place for it that keeps the mix in reach is one
+;; the right hand reaches the mix from, once the spatula is down.
+(test "the hand putting something down counts as free for the others"
+  (pose? (reference (a location ((on counter) (for spatula-1) (in-reach spatula-1) (in-reach mondamin)))
+                    (attach k 'spatula-1 'pr2 'right)))
+  #t)
 (test "picking up holds the object in the arm that took it"
   (let ((r (top-level (perform (an action ((type picking-up) (object cup-1)))))))
     (list (holder (car r) 'cup-1) (holding-arm (car r) 'cup-1)))
