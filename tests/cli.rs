@@ -151,6 +151,30 @@ fn the_repl_survives_errors_and_reads_multi_line_input() {
     assert!(stdout.contains("bowl"), "{stdout}");
 }
 
+/// A failure raised inside the plan library is shown by its message, once, with no lines of
+/// spatula's own Scheme; an error in the input points at the input's line.
+#[test]
+fn the_repl_shows_each_message_once_and_only_the_users_lines() {
+    let (_, stderr) = repl(
+        "(top-level (perform (an action ((type putting-down) (object cup-1) (location ((1.3 0.3 0.9) (0 0 0 1)))))))\n(stable? (kitchen-world) 'mgu)\n",
+    );
+    assert_eq!(
+        stderr
+            .matches("not holding cup-1; pick it up first")
+            .count(),
+        1,
+        "{stderr}"
+    );
+    assert!(
+        stderr.contains("error: unhandled failure: manipulation-failure: not holding cup-1"),
+        "{stderr}"
+    );
+    assert!(!stderr.contains("spatula/"), "{stderr}");
+    assert!(!stderr.contains("error["), "{stderr}");
+    assert_eq!(stderr.matches("no object `mgu`").count(), 1, "{stderr}");
+    assert!(stderr.contains("┌─ <input>:1:2"), "{stderr}");
+}
+
 /// Runs the REPL on `input` (standard input, not a terminal); it must exit 0.
 fn repl(input: &str) -> (String, String) {
     let mut child = spatula()

@@ -139,9 +139,8 @@ fn evaluate(session: &mut Session, input: &str) {
             }
         }
         Err(e) if e.kind == EvalErrorKind::Interrupted => println!("interrupted"),
-        // The report names the message, the place and the source line.
-        Err(e) if e.report.contains('\n') => eprintln!("{}", e.report.trim_end()),
-        Err(e) => eprintln!("error: {}", e.message),
+        // The message once, then the input's line with a caret where it went wrong.
+        Err(e) => eprintln!("error: {}{}", e.message, e.snippets()),
     }
 }
 

@@ -60,7 +60,8 @@ pub struct EvalError {
     pub kind: EvalErrorKind,
     /// The message alone, e.g. `stable?: no object `mgu` in the world; known: ...`.
     pub message: String,
-    /// `file:line:col` of the failing expression, when known.
+    /// `file:line:col` of the failing expression in the user's source, when known (none
+    /// when Steel places it only inside spatula's own libraries).
     pub location: Option<String>,
     /// The full report: message, location and the source line with a caret.
     pub report: String,
@@ -68,9 +69,16 @@ pub struct EvalError {
 
 impl EvalError {
     /// What `spatula run` and the REPL print: `location: message`, then the places in the
-    /// source the report shows, each once, without the message again.
+    /// user's source the report shows, each once, without the message again (the lines of
+    /// spatula's own Scheme libraries are its business, not the user's).
     pub fn printed(&self) -> String {
-        let mut out = self.to_string();
+        format!("{self}{}", self.snippets())
+    }
+
+    /// The places in the user's source the report shows, each once, without the message:
+    /// each on lines of its own after a newline (empty when there are none).
+    pub fn snippets(&self) -> String {
+        let mut out = String::new();
         let mut blocks: Vec<String> = Vec::new();
         let mut block = String::new();
         let stripped = self.report.replace(&self.message, "");
@@ -87,7 +95,8 @@ impl EvalError {
         for b in blocks {
             let b = b.trim_matches('\n').to_string();
             // Only the source snippets: a report without one is the message itself.
-            if b.contains('│') && !shown.contains(&b) {
+            let in_library = b.contains("┌─ spatula/") || b.contains("┌─ #%private");
+            if b.contains('│') && !in_library && !shown.contains(&b) {
                 shown.push(b);
             }
         }
@@ -501,10 +510,10 @@ impl Session {
             .lines()
             .filter_map(|l| l.split_once("┌─ ").map(|(_, loc)| loc.trim().to_string()))
             .collect();
+        // A place inside the libraries is none of the user's: no location then.
         let location = places
             .iter()
             .find(|p| !p.starts_with("spatula/") && !p.starts_with("#%private"))
-            .or(places.first())
             .cloned();
         EvalError {
             kind: if interrupted {
