@@ -56,6 +56,14 @@ enum Command {
         /// at the start and the end (e.g. 10000).
         #[arg(long, value_name = "QUERIES", default_value_t = 0)]
         session: usize,
+        /// Instead: every predicate on every candidate of these seeds (0..5, 0,2,4 or 3),
+        /// one JSON line each in the PyBullet peer's format, and the agreement with the
+        /// peer's file (on standard error) when ../shared/peer/pybullet has it.
+        #[arg(long, value_name = "SEEDS")]
+        verdicts: Option<String>,
+        /// Candidates per seed for --verdicts.
+        #[arg(long, value_name = "N", default_value_t = 40)]
+        candidates: usize,
     },
     /// Pictures of a scene file: the robot's view, from above, the ID image, and the
     /// costmap of every designator it resolves.
@@ -115,9 +123,15 @@ fn main() -> ExitCode {
         Command::Test { path } => cli::test::main(&path, args.seed),
         Command::CheckUrdf { paths, warnings } => cli::check_urdf::main(&paths, warnings),
         Command::Bench {
+            verdicts: Some(seeds),
+            candidates,
+            ..
+        } => cli::bench::verdicts(&seeds, candidates),
+        Command::Bench {
             quick,
             json,
             session,
+            ..
         } => cli::bench::main(quick, json.as_deref(), session),
     };
     match result {

@@ -2,6 +2,8 @@
 //! exit codes, located error messages, the `N passed, N failed` line, and a REPL that
 //! survives errors.
 
+mod common;
+
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
@@ -615,4 +617,58 @@ fn the_plans_traces_are_the_golden_ones() {
         "the traces differ from tests/golden (SPATULA_BLESS=1 rewrites them if the change is meant):\n{}",
         problems.join("\n")
     );
+}
+
+/// `spatula bench --verdicts`: one JSON line per candidate, every predicate evaluated, in
+/// the peer's format; a bad seed range is an error saying what is taken.
+#[test]
+fn bench_verdicts_prints_one_json_line_per_candidate_and_refuses_bad_seeds() {
+    let out = spatula()
+        .args(["bench", "--verdicts", "5..2"])
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        stderr.contains("the range 5..2 is empty") && stderr.contains("A..B"),
+        "{stderr}"
+    );
+    if common::data_dir().is_none() {
+        return;
+    }
+    let out = spatula()
+        .args(["bench", "--verdicts", "0", "--candidates", "3"])
+        .output()
+        .unwrap();
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(out.status.success(), "{stdout}");
+    let lines: Vec<&str> = stdout.lines().collect();
+    assert_eq!(lines.len(), 3, "{stdout}");
+    for (i, l) in lines.iter().enumerate() {
+        for key in [
+            "\"seed\": 0",
+            &format!("\"i\": {i}"),
+            "\"stable\": ",
+            "\"d\": ",
+            "\"a\": ",
+            "\"visible\": ",
+            "\"ratio\": ",
+            "\"reachable\": ",
+            "\"reach\": \"scene\"",
+            "\"reachable_spatula\": ",
+        ] {
+            assert!(l.contains(key), "{key} missing: {l}");
+        }
+    }
+    // Seed 0's first candidate is SCENE.md's first solution, on every predicate.
+    assert!(
+        lines[0].contains("\"stable\": true")
+            && lines[0].contains("\"visible\": true")
+            && lines[0].contains("\"reachable\": true"),
+        "{}",
+        lines[0]
+    );
+    // The agreement with the peer's file goes to standard error.
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(stderr.contains("agrees with the peer on"), "{stderr}");
 }

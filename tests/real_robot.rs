@@ -482,3 +482,37 @@ fn clutter_stands_on_its_supports_and_leaves_the_query_alone() {
     };
     assert_eq!(report(&w), report(&q.world));
 }
+
+/// The benchmark cup dropped 2 mm onto the real counter (a triangle mesh) comes to rest
+/// upright, wherever it lands within a micrometre: it used to rock by 0.03 rad for the whole
+/// 0.5 s (rapier's contact points recycled at its 1 m length unit), so SCENE.md's verdict
+/// (final pose within 1 cm and 0.03 rad) flipped between these three places.
+#[test]
+fn the_benchmark_cup_dropped_onto_the_real_counter_comes_to_rest() {
+    use spatula::physics::{simulate, Judge, StabilityParams, StopWhen};
+    let Some(dir) = data_dir() else { return };
+    let w = bench_world(&dir).unwrap();
+    let cup = w.index_of("cup").unwrap();
+    let scene = StabilityParams {
+        judge: Judge::Final,
+        max_rotation: 0.03,
+        ..StabilityParams::default()
+    };
+    for (x, y) in [
+        (1.296314493995144, 0.4548220651724115),
+        (1.296315493995144, 0.4548220651724115),
+        (1.296314, 0.454822),
+    ] {
+        let placed = w.move_object("cup", Pose::from_xyz(x, y, 0.8557)).unwrap();
+        let r = simulate(&placed, &[cup], &scene, StopWhen::AllDecided);
+        let m = r.motion(cup).unwrap();
+        assert!(
+            !m.moved && m.rotation < 0.005 && m.translation < 0.003,
+            "at ({x}, {y}): moved {:.4} m, turned {:.4} rad",
+            m.translation,
+            m.rotation
+        );
+        // At rest before the horizon: the simulation stopped when it fell asleep.
+        assert!(r.time < scene.duration, "still moving after {} s", r.time);
+    }
+}

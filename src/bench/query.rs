@@ -63,7 +63,8 @@ pub struct Query {
     pub stability: StabilityParams,
     /// § 9.2: the three renders, visible at 0.9.
     pub visibility: VisibilityParams,
-    /// § 9.3.
+    /// § 9.3: the tool within 1 cm of a grasp, its orientation not checked
+    /// ([`super::verdicts::scene_reach`]).
     pub reach: ReachParams,
 }
 
@@ -149,7 +150,7 @@ impl Query {
             camera,
             stability,
             visibility: VisibilityParams::default(),
-            reach: ReachParams::default(),
+            reach: super::verdicts::scene_reach(),
         })
     }
 

@@ -54,6 +54,9 @@ pub fn run(options: &Options) -> Result<(Report, Vec<String>)> {
             let q = bench_scene(&mut report, options, dir, &mut mismatches)?;
             query(&mut report, options, &q)?;
             scaling(&mut report, options, &q, &mut mismatches)?;
+            super::verdicts::section(&mut report, &q, dir)?;
+            let n = if options.quick { 100 } else { 500 };
+            super::perturbation::section(&mut report, &q, n)?;
         }
         None => report.facts.push((
             "benchmark scene".into(),

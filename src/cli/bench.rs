@@ -52,3 +52,53 @@ pub fn main(quick: bool, json: Option<&Path>, session: usize) -> Result<ExitCode
         Ok(ExitCode::from(1))
     }
 }
+
+/// `spatula bench --verdicts SEEDS`: one JSON line per candidate on standard output; the
+/// agreement with the peer's verdicts, when its file is there, on standard error.
+pub fn verdicts(seeds: &str, candidates: usize) -> Result<ExitCode> {
+    use spatula::bench::verdicts as v;
+    let seeds = v::parse_seeds(seeds)?;
+    if candidates == 0 {
+        anyhow::bail!("--candidates must be at least 1, got 0");
+    }
+    let dir = spatula::bench_scene::data_dir().context(
+        "--verdicts needs the benchmark scene: ../shared/data/pycram beside the crate, or SPATULA_DATA_DIR",
+    )?;
+    let q = spatula::bench::query::Query::on_bench_scene(&dir)?;
+    let mut mine = Vec::new();
+    for &seed in &seeds {
+        for (i, (x, y)) in spatula::bench::query::Candidates::new(seed)
+            .take(candidates)
+            .enumerate()
+        {
+            let line = v::check(&q, seed, i, x, y)?;
+            println!("{}", line.json());
+            mine.push(line);
+        }
+    }
+    if let Some(file) = v::peer_file(&dir) {
+        match v::compare(&mine, &v::read_peer(&file)?) {
+            Ok(a) => {
+                for (k, name) in ["stable", "visible", "reachable", "solution"]
+                    .iter()
+                    .enumerate()
+                {
+                    eprintln!(
+                        "{name:10} agrees with the peer on {}/{} ({:.1} %)",
+                        a.agree[k],
+                        a.compared,
+                        100.0 * a.agree[k] as f64 / a.compared as f64
+                    );
+                }
+                for (name, ours, peer) in &a.differences {
+                    eprintln!(
+                        "  {name} differs: seed {} #{} ({:.4}, {:.4}); here d {:.4} a {:.4} ratio {:.3}; peer d {:?} a {:?} ratio {:?}",
+                        ours.seed, ours.i, ours.x, ours.y, ours.d, ours.a, ours.ratio, peer.d, peer.a, peer.ratio
+                    );
+                }
+            }
+            Err(e) => eprintln!("not compared with the peer: {e:#}"),
+        }
+    }
+    Ok(ExitCode::SUCCESS)
+}

@@ -50,6 +50,10 @@ pub const PARAMETERS: &[(&str, &str)] = &[
         "solver-iterations",
         "velocity-solver iterations per simulation step (default 4, rapier's)",
     ),
+    (
+        "length-unit",
+        "the size of the things simulated, metres; the solver's tolerances scale with it (default 0.1)",
+    ),
 ];
 
 fn judge_name(j: Judge) -> &'static str {
@@ -69,6 +73,7 @@ fn get(p: &StabilityParams, key: &str) -> f64 {
         "placement-gap" => p.placement_gap,
         "neighbourhood" => p.neighbourhood,
         "solver-iterations" => p.solver_iterations as f64,
+        "length-unit" => p.length_unit,
         _ => p.contact.distance,
     }
 }
@@ -84,6 +89,7 @@ fn set(p: &mut StabilityParams, key: &str, v: f64) {
         "neighbourhood" => p.neighbourhood = v,
         // Checked to be a whole number by the caller; `validate` checks the range.
         "solver-iterations" => p.solver_iterations = v as usize,
+        "length-unit" => p.length_unit = v,
         _ => p.contact.distance = v,
     }
 }

@@ -544,7 +544,15 @@ fn reach_parameters(_fname: &str, _a: &[SteelVal]) -> SResult<SteelVal> {
             ("blocking-solutions", s.checks.blocking_solutions as f64),
         ]
         .iter()
-        .map(|(k, v)| make_list(vec![symbol(k), SteelVal::NumV(*v)]))
+        .map(|(k, v)| {
+            // An orientation not checked reads as #f, as it is set.
+            let v = if v.is_infinite() {
+                SteelVal::BoolV(false)
+            } else {
+                SteelVal::NumV(*v)
+            };
+            make_list(vec![symbol(k), v])
+        })
         .chain([
             make_list(vec![symbol("torso"), SteelVal::BoolV(p.include_torso)]),
             make_list(vec![
@@ -603,6 +611,9 @@ fn set_reach_parameter(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
         "max-iterations" => p.ik.max_iterations = at_least_one("'max-iterations")?,
         "restarts" => p.ik.restarts = count(fname, "'restarts", &a[1])? as usize,
         "blocking-solutions" => solutions = at_least_one("'blocking-solutions")?,
+        "orientation-tolerance" if matches!(a[1], SteelVal::BoolV(false)) => {
+            p.ik.orientation_tolerance = f64::INFINITY
+        }
         k => {
             let v = finite(fname, "the value", &a[1])?;
             match k {

@@ -49,6 +49,10 @@ pub struct StabilityParams {
     pub judge: Judge,
     /// Velocity-solver iterations per step (rapier's `num_solver_iterations`, default 4).
     pub solver_iterations: usize,
+    /// The size of the things simulated, metres (rapier's `length_unit`, default 0.1:
+    /// household objects). Its tolerances scale with it: the penetration left uncorrected
+    /// (0.5 mm at 0.1), how far out contacts are predicted (2 mm).
+    pub length_unit: f64,
 }
 
 /// Which motion of an object is compared with the thresholds.
@@ -77,6 +81,7 @@ impl Default for StabilityParams {
             contact: ContactParams::default(),
             judge: Judge::Largest,
             solver_iterations: 4,
+            length_unit: 0.1,
         }
     }
 }
@@ -84,7 +89,7 @@ impl Default for StabilityParams {
 impl StabilityParams {
     /// Checks that every number is usable; the message names the bad one.
     pub fn validate(&self) -> Result<(), String> {
-        let checks: [(&str, f64, bool); 8] = [
+        let checks: [(&str, f64, bool); 9] = [
             ("duration", self.duration, self.duration > 0.0),
             ("dt", self.dt, self.dt > 0.0 && self.dt <= self.duration),
             (
@@ -113,6 +118,7 @@ impl StabilityParams {
                 self.contact.distance,
                 self.contact.distance >= 0.0,
             ),
+            ("length-unit", self.length_unit, self.length_unit > 0.0),
         ];
         if !(1..=64).contains(&self.solver_iterations) {
             return Err(format!(
@@ -330,6 +336,13 @@ fn physics_world(world: &World, params: &StabilityParams) -> PhysicsWorld {
     phys.integration_parameters = IntegrationParameters {
         dt: params.dt as f32,
         num_solver_iterations: params.solver_iterations.max(1),
+        // rapier's tolerances are fractions of this: at its 1 m, a cup may sink 5 mm into
+        // the counter unopposed and contacts are predicted 2 cm out.
+        length_unit: params.length_unit as f32,
+        // Recycled contact points (kept while the bodies moved less than 5 % of the length
+        // unit) are stale ones: they kept a cup dropped 2 mm onto the counter rocking by
+        // 0.03 rad for the whole horizon, its verdict flipping with a 1 µm move.
+        contact_recycling: false,
         ..IntegrationParameters::default()
     };
     phys

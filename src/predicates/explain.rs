@@ -124,8 +124,13 @@ pub fn explain_reachable(
     let attempts = reach_attempts(w, robot, object, arm, params, false)?;
     let reached: Vec<&_> = attempts.iter().filter(|a| a.result.success).collect();
     let mut out = if reached.is_empty() {
-        format!("{object} is out of reach of {robot}: no arm and grasp gets within the tolerances ({} and {}).\n",
-            mm(params.ik.position_tolerance), deg(params.ik.orientation_tolerance))
+        let orientation = if params.ik.orientation_tolerance.is_finite() {
+            deg(params.ik.orientation_tolerance)
+        } else {
+            "any orientation".to_string()
+        };
+        format!("{object} is out of reach of {robot}: no arm and grasp gets within the tolerances ({} and {orientation}).\n",
+            mm(params.ik.position_tolerance))
     } else {
         let ways: Vec<String> = reached
             .iter()

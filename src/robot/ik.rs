@@ -29,7 +29,8 @@ pub struct IkParams {
     pub convergence: f64,
     /// A solution must be this close in position, metres (default 0.005).
     pub position_tolerance: f64,
-    /// ... and in orientation, radians (default 0.05).
+    /// ... and in orientation, radians (default 0.05; infinite: the orientation is aimed
+    /// for but not checked, SCENE.md § 9.3's `reachable`).
     pub orientation_tolerance: f64,
     /// Weight of the orientation error against the position error (default 0.5); 0 solves for
     /// position only (and ignores `orientation_tolerance`).

@@ -48,7 +48,7 @@
 
 (test "physics parameters have the documented defaults"
   (map car (physics-parameters))
-  '(duration dt max-translation max-rotation time-until-sleep placement-gap neighbourhood contact-distance solver-iterations judge))
+  '(duration dt max-translation max-rotation time-until-sleep placement-gap neighbourhood contact-distance solver-iterations length-unit judge))
 (test "motions are judged by the largest seen unless told otherwise"
   (cadr (assoc 'judge (physics-parameters))) 'largest)
 (test "judged by where it ends, a cup on the floor after a fall has still moved"
@@ -71,6 +71,11 @@
       (set-physics-parameter! 'solver-iterations 4)
       r))
   #t)
+(test "the solver's tolerances are scaled for household objects: a 10 cm length unit"
+  (cadr (assoc 'length-unit (physics-parameters))) 0.1)
+(test-error "the length unit is a positive length" (set-physics-parameter! 'length-unit 0)
+  "length-unit is 0; it must be a finite positive number")
+(test "a bad length unit changes nothing" (cadr (assoc 'length-unit (physics-parameters))) 0.1)
 (test-error "judge takes largest or final" (set-physics-parameter! 'judge 'median) "'judge is 'largest")
 (test "a looser contact distance finds the 2 mm gap"
   (begin

@@ -1,0 +1,110 @@
+//! Whether a stability verdict is a property of the place or of rounding: random
+//! candidates of the query, each judged again with the cup moved by ±1 µm in x and in y
+//! and by 0.1 mm in x. A verdict that changes under such a move is chaotic (it was, when
+//! rapier's recycled contacts kept the cup rocking). Also the cup's final tilt after its
+//! 2 mm drop, whose median says whether it comes to rest upright.
+
+use anyhow::{Context, Result};
+
+use super::query::{Candidates, Query};
+use crate::physics::StabilityParams;
+use crate::predicates;
+
+/// The moves each candidate is judged again after, metres: ±1 µm in x and y, 0.1 mm in x.
+pub const MOVES: [(f64, f64); 5] = [
+    (1e-6, 0.0),
+    (-1e-6, 0.0),
+    (0.0, 1e-6),
+    (0.0, -1e-6),
+    (1e-4, 0.0),
+];
+
+/// What the perturbed candidates showed.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Perturbation {
+    /// Candidates judged.
+    pub candidates: usize,
+    /// Those whose verdict changed under one of [`MOVES`], with where and the motion
+    /// (displacement, rotation) at the candidate itself.
+    pub flips: Vec<((f64, f64), (f64, f64))>,
+    /// The median of the cup's rotation, radians, over the candidates judged stable: at the
+    /// end with [`crate::physics::Judge::Final`], the largest seen with `Largest`.
+    pub median_tilt: f64,
+}
+
+/// The cup's end motion at `(x, y)`: (verdict, displacement, rotation).
+fn judged(q: &Query, params: &StabilityParams, x: f64, y: f64) -> Result<(bool, f64, f64)> {
+    let w = q.place(x, y)?;
+    let report = predicates::stability_report(&w, "cup", params)?;
+    let cup = w
+        .index_of("cup")
+        .context("the benchmark world has the cup")?;
+    let m = report.motion(cup).context("the cup is simulated")?;
+    Ok((!m.moved, m.translation, m.rotation))
+}
+
+/// The first `n` candidates of `seed`, judged with `params` at the candidate and after
+/// each of [`MOVES`].
+pub fn perturbation(
+    q: &Query,
+    params: &StabilityParams,
+    seed: u64,
+    n: usize,
+) -> Result<Perturbation> {
+    let mut flips = Vec::new();
+    let mut tilts = Vec::new();
+    for (x, y) in Candidates::new(seed).take(n) {
+        let (stable, d, a) = judged(q, params, x, y)?;
+        if stable {
+            tilts.push(a);
+        }
+        for (dx, dy) in MOVES {
+            if judged(q, params, x + dx, y + dy)?.0 != stable {
+                flips.push(((x, y), (d, a)));
+                break;
+            }
+        }
+    }
+    tilts.sort_by(f64::total_cmp);
+    Ok(Perturbation {
+        candidates: n,
+        flips,
+        median_tilt: tilts.get(tilts.len() / 2).copied().unwrap_or(f64::NAN),
+    })
+}
+
+/// The report's section: the first `n` candidates of seed 7 (not one of the peer's),
+/// under SCENE.md's stability (final pose, 1 cm, 0.03 rad) and spatula's default (largest
+/// motion, 1 cm, 5°).
+pub fn section(report: &mut super::report::Report, q: &Query, n: usize) -> Result<()> {
+    report.section(&format!(
+        "stability under perturbation (seed 7, {n} candidates, each moved ±1 µm in x and y and 0.1 mm in x)"
+    ));
+    let default = StabilityParams::default();
+    for (label, params) in [("SCENE.md's", q.stability), ("spatula's default", default)] {
+        let p = perturbation(q, &params, 7, n)?;
+        report.row(
+            &format!("{label}: verdicts that change"),
+            None,
+            format!("{} of {}", p.flips.len(), p.candidates),
+        );
+        // What the judge compares: the tilt at the end, or the largest seen on the way.
+        let tilt = match params.judge {
+            crate::physics::Judge::Final => "final tilt",
+            crate::physics::Judge::Largest => "largest tilt on the way",
+        };
+        report.row(
+            &format!("{label}: median {tilt} of the cups that stay"),
+            None,
+            format!("{:.5} rad", p.median_tilt),
+        );
+        for ((x, y), (d, a)) in &p.flips {
+            report.row(
+                &format!("  changes at ({x:.4}, {y:.4})"),
+                None,
+                format!("moved {d:.4} m, {a:.4} rad"),
+            );
+        }
+    }
+    Ok(())
+}
