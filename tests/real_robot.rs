@@ -516,3 +516,47 @@ fn the_benchmark_cup_dropped_onto_the_real_counter_comes_to_rest() {
         assert!(r.time < scene.duration, "still moving after {} s", r.time);
     }
 }
+
+/// Every predicate on seed 0's first 40 candidates agrees with the independent PyBullet
+/// engine's verdicts (`../shared/peer/pybullet`), SCENE.md's definitions on both sides.
+#[test]
+fn seed_0s_verdicts_agree_with_the_pybullet_peer() {
+    use spatula::bench::query::Query;
+    use spatula::bench::verdicts::{compare, peer_file, read_peer, verdicts};
+    let Some(dir) = data_dir() else { return };
+    let Some(file) = peer_file(&dir) else {
+        assert!(
+            std::env::var("CI").is_err(),
+            "no ../shared/peer/pybullet/verdicts_v2_seeds0-4.jsonl"
+        );
+        return;
+    };
+    let q = Query::on_bench_scene(&dir).unwrap();
+    let mine = verdicts(&q, &[0], 40).unwrap();
+    let a = compare(&mine, &read_peer(&file).unwrap()).unwrap();
+    assert_eq!(a.compared, 40);
+    assert!(
+        a.differences.is_empty(),
+        "{:?}",
+        a.differences
+            .iter()
+            .map(|(name, v, p)| format!(
+                "{name} at #{} ({}, {}): peer {:?}",
+                v.i, v.x, v.y, p.verdicts
+            ))
+            .collect::<Vec<_>>()
+    );
+}
+
+/// No stability verdict hangs on a micrometre: the first 20 candidates of seed 7 keep theirs
+/// when moved by ±1 µm or 0.1 mm, and the cups that stay end upright.
+#[test]
+fn stability_verdicts_survive_a_micrometre() {
+    use spatula::bench::perturbation::perturbation;
+    use spatula::bench::query::Query;
+    let Some(dir) = data_dir() else { return };
+    let q = Query::on_bench_scene(&dir).unwrap();
+    let p = perturbation(&q, &q.stability, 7, 20).unwrap();
+    assert!(p.flips.is_empty(), "{:?}", p.flips);
+    assert!(p.median_tilt < 0.005, "median final tilt {}", p.median_tilt);
+}
