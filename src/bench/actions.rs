@@ -49,37 +49,46 @@ pub fn action_checks(report: &mut Report, runs: usize) -> Result<()> {
         },
         ..MotionParams::default()
     };
-    let outcome = |m: ArmMotion| match m {
+    let side = GraspKind::Side;
+    let at = w.pose("cup-1")?;
+    // The pancake plan's pour: the robot in front of the stove, the mix over the maker.
+    let near = w.move_object("pr2", Pose::from_xyz(0.75, -0.30, 0.0))?;
+    motion_row(
+        report,
+        runs,
+        "picking-up: approach, lift and retreat of cup-1 (side grasp)",
+        || motion::pick_motion(&w, "pr2", "left", "cup-1", side, &[], &mp),
+    )?;
+    motion_row(
+        report,
+        runs,
+        "putting-down: descent and retreat at cup-1's place",
+        || motion::place_motion(&w, "pr2", "left", "cup-1", &at, side, &mp),
+    )?;
+    motion_row(
+        report,
+        runs,
+        "pouring: mondamin brought down over the pancake maker",
+        || motion::pour_motion(&near, "pr2", "left", "mondamin", "pancake-maker", side, &mp),
+    )?;
+    Ok(())
+}
+
+/// One arm motion's row: its time and what it found (free, and how many samples, or why not).
+fn motion_row<E>(
+    report: &mut Report,
+    runs: usize,
+    name: &str,
+    mut check: impl FnMut() -> Result<ArmMotion, E>,
+) -> Result<()>
+where
+    E: std::error::Error + Send + Sync + 'static,
+{
+    let result = match check()? {
         ArmMotion::Done { checked, .. } => format!("free, {checked} samples"),
         ArmMotion::Failed { message, .. } => message,
     };
-    let side = GraspKind::Side;
-    let pick = || motion::pick_motion(&w, "pr2", "left", "cup-1", side, &[], &mp);
-    let result = outcome(pick()?);
-    let t = Stat::measure(runs, pick)?;
-    report.row(
-        "picking-up: approach, lift and retreat of cup-1 (side grasp)",
-        Some(t),
-        result,
-    );
-    let at = w.pose("cup-1")?;
-    let place = || motion::place_motion(&w, "pr2", "left", "cup-1", &at, side, &mp);
-    let result = outcome(place()?);
-    let t = Stat::measure(runs, place)?;
-    report.row(
-        "putting-down: descent and retreat at cup-1's place",
-        Some(t),
-        result,
-    );
-    // The pancake plan's pour: the robot in front of the stove, the mix over the maker.
-    let near = w.move_object("pr2", Pose::from_xyz(0.75, -0.30, 0.0))?;
-    let pour = || motion::pour_motion(&near, "pr2", "left", "mondamin", "pancake-maker", side, &mp);
-    let result = outcome(pour()?);
-    let t = Stat::measure(runs, pour)?;
-    report.row(
-        "pouring: mondamin brought down over the pancake maker",
-        Some(t),
-        result,
-    );
+    let t = Stat::measure(runs, check)?;
+    report.row(name, Some(t), result);
     Ok(())
 }

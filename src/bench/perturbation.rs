@@ -4,11 +4,10 @@
 //! rapier's recycled contacts kept the cup rocking). Also the cup's final tilt after its
 //! 2 mm drop, whose median says whether it comes to rest upright.
 
-use anyhow::{Context, Result};
+use anyhow::Result;
 
 use super::query::{Candidates, Query};
 use crate::physics::StabilityParams;
-use crate::predicates;
 
 /// The moves each candidate is judged again after, metres: ±1 µm in x and y, 0.1 mm in x.
 pub const MOVES: [(f64, f64); 5] = [
@@ -34,12 +33,7 @@ pub struct Perturbation {
 
 /// The cup's end motion at `(x, y)`: (verdict, displacement, rotation).
 fn judged(q: &Query, params: &StabilityParams, x: f64, y: f64) -> Result<(bool, f64, f64)> {
-    let w = q.place(x, y)?;
-    let report = predicates::stability_report(&w, "cup", params)?;
-    let cup = w
-        .index_of("cup")
-        .context("the benchmark world has the cup")?;
-    let m = report.motion(cup).context("the cup is simulated")?;
+    let m = q.cup_motion(&q.place(x, y)?, params)?;
     Ok((!m.moved, m.translation, m.rotation))
 }
 

@@ -4,11 +4,11 @@
 
 use std::time::{Duration, Instant};
 
-use anyhow::Result;
+use anyhow::{Context, Result};
 
 use super::NumpyRng;
 use crate::designators::resolve::{batch_size, check_all, first_failure};
-use crate::physics::{Judge, StabilityParams};
+use crate::physics::{Judge, ObjectMotion, StabilityParams};
 use crate::predicates::{self, ReachParams, VisibilityParams};
 use crate::render::Camera;
 use crate::world::{Pose, World};
@@ -159,6 +159,18 @@ impl Query {
         Ok(self
             .world
             .move_object("cup", Pose::from_xyz(x, y, CANDIDATE_Z))?)
+    }
+
+    /// What `params`' simulation of `w` (the cup at a candidate) did to the cup: how far
+    /// it moved and turned, and whether that is a move.
+    pub fn cup_motion(&self, w: &World, params: &StabilityParams) -> Result<ObjectMotion> {
+        let report = predicates::stability_report(w, "cup", params)?;
+        let cup = w
+            .index_of("cup")
+            .context("the benchmark world has the cup")?;
+        Ok(*report
+            .motion(cup)
+            .context("the cup is simulated (it is dynamic)")?)
     }
 
     /// Checks one candidate, left to right, stopping at the first conjunct that fails.

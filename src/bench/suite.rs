@@ -5,7 +5,7 @@
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
-use anyhow::{bail, Context, Result};
+use anyhow::{bail, Result};
 
 use super::query::{Query, Verdict, BAD};
 use super::report::{human, Report, Stat};
@@ -249,9 +249,7 @@ fn bench_scene(
         let s = Stat::measure(runs, || {
             k += 1;
             let w = q.place(p[0] + f64::from(k % 3) * 1e-9, p[1])?;
-            let r = predicates::stability_report(&w, "cup", &q.stability)?;
-            let i = w.resolve("cup")?.object();
-            let m = r.motion(i).context("the cup was simulated")?;
+            let m = q.cup_motion(&w, &q.stability)?;
             verdict = !m.moved;
             motion = (m.translation, m.rotation);
             Ok::<_, anyhow::Error>(())

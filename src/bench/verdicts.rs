@@ -93,13 +93,7 @@ pub fn parse_seeds(s: &str) -> Result<Vec<u64>> {
 /// Every predicate on candidate `i` of `seed`, at `(x, y)`.
 pub fn check(q: &Query, seed: u64, i: usize, x: f64, y: f64) -> Result<Verdicts> {
     let w = q.place(x, y)?;
-    let report = predicates::stability_report(&w, "cup", &q.stability)?;
-    let cup = w
-        .index_of("cup")
-        .context("the benchmark world has the cup")?;
-    let m = report
-        .motion(cup)
-        .context("the cup is simulated (it is dynamic)")?;
+    let m = q.cup_motion(&w, &q.stability)?;
     let seen = predicates::visibility_report(&w, &q.camera, "milk", &q.visibility)?;
     Ok(Verdicts {
         seed,
@@ -224,6 +218,18 @@ pub struct Agreement {
     pub ratio_difference: (f64, f64),
 }
 
+impl Agreement {
+    /// Agreement `k` (stable, visible, reachable, solution) as `199/200 (99.5 %)`.
+    pub fn share(&self, k: usize) -> String {
+        format!(
+            "{}/{} ({:.1} %)",
+            self.agree[k],
+            self.compared,
+            100.0 * self.agree[k] as f64 / self.compared as f64
+        )
+    }
+}
+
 /// Compares `mine` with the peer's verdicts; a candidate at another place than the peer's
 /// (by more than 10 µm) is an error: the two would not be judging the same thing.
 pub fn compare(mine: &[Verdicts], peer: &[PeerVerdict]) -> Result<Agreement> {
@@ -291,19 +297,11 @@ pub fn section(report: &mut super::report::Report, q: &Query, data_dir: &Path) -
     };
     let mine = verdicts(q, &[0, 1, 2, 3, 4], 40)?;
     let a = compare(&mine, &read_peer(&file)?)?;
-    let pct = |k: usize| {
-        format!(
-            "{}/{} ({:.1} %)",
-            a.agree[k],
-            a.compared,
-            100.0 * a.agree[k] as f64 / a.compared as f64
-        )
-    };
     for (k, name) in ["stable", "visible", "reachable", "all three (a solution)"]
         .iter()
         .enumerate()
     {
-        report.row(&format!("{name} agrees"), None, pct(k));
+        report.row(&format!("{name} agrees"), None, a.share(k));
     }
     let spatula = mine.iter().filter(|v| v.reachable_spatula).count();
     let scene = mine.iter().filter(|v| v.reachable).count();

@@ -83,12 +83,7 @@ pub fn verdicts(seeds: &str, candidates: usize) -> Result<ExitCode> {
                     .iter()
                     .enumerate()
                 {
-                    eprintln!(
-                        "{name:10} agrees with the peer on {}/{} ({:.1} %)",
-                        a.agree[k],
-                        a.compared,
-                        100.0 * a.agree[k] as f64 / a.compared as f64
-                    );
+                    eprintln!("{name:10} agrees with the peer on {}", a.share(k));
                 }
                 for (name, ours, peer) in &a.differences {
                     eprintln!(

@@ -258,18 +258,18 @@ fn standing(
             }
             None => {
                 // Only a free hand takes what the robot does not hold already.
-                let busy: Vec<String> = art
-                    .arms()
-                    .iter()
-                    .filter_map(|a| {
-                        w.held_in(&r, &a.name)
-                            .map(|o| format!("{} holds {o}", a.name))
-                    })
-                    .collect();
                 if w.holder(&obj) != Some(r.as_str())
                     && !art.arms().is_empty()
-                    && busy.len() == art.arms().len()
+                    && predicates::free_arms(w, &r, art).is_empty()
                 {
+                    let busy: Vec<String> = art
+                        .arms()
+                        .iter()
+                        .filter_map(|a| {
+                            w.held_in(&r, &a.name)
+                                .map(|o| format!("{} holds {o}", a.name))
+                        })
+                        .collect();
                     return Err(DesignatorError::NoSolution(format!(
                         "every arm of `{r}` is holding something ({}), so no free arm can reach {obj}; to stand where a holding arm reaches it (to put something on it), add (arm name)",
                         busy.join(", ")

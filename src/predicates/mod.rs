@@ -19,8 +19,8 @@ pub use contact::{contact, contact_pairs, contact_point, contacts};
 pub use error::PredicateError;
 pub use gaze::{can_aim, link_camera, look_at, robot_camera, target_point};
 pub use reachability::{
-    arm_chain, grasps_of, holding_arm, reach_attempts, reach_pose, reachable, reachable_arms,
-    robot, ReachAttempt, ReachParams,
+    arm_chain, free_arms, grasps_of, holding_arm, reach_attempts, reach_pose, reachable,
+    reachable_arms, robot, ReachAttempt, ReachParams,
 };
 pub use stability::{stability_report, stable, stable_objects, world_stable};
 pub use support::{collisions, stands_on, supports};

@@ -163,31 +163,17 @@ pub fn reach_attempts(
     stop_at_first: bool,
 ) -> Result<Vec<ReachAttempt>, PredicateError> {
     let (_, o, a) = robot(w, robot_name)?;
-    let arms: Vec<Arm> = match arm {
-        Some(name) => vec![a.arm(name).map_err(|e| e.about(robot_name))?.clone()],
-        None => match holding_arm(w, robot_name, object) {
-            Some(name) => vec![a.arm(name).map_err(|e| e.about(robot_name))?.clone()],
-            None => {
-                let free: Vec<Arm> = a
-                    .arms()
-                    .iter()
-                    .filter(|arm| w.held_in(robot_name, &arm.name).is_none())
-                    .cloned()
-                    .collect();
-                if free.is_empty() && !a.arms().is_empty() {
-                    return Ok(Vec::new());
-                }
-                free
-            }
-        },
-    };
-    if arms.is_empty() {
+    if a.arms().is_empty() {
         return Err(PredicateError::BadParameter(format!(
             "robot `{robot_name}` has no arms; configure one with set-robot-arm"
         )));
     }
+    let arms: Vec<&Arm> = match arm.or_else(|| holding_arm(w, robot_name, object)) {
+        Some(name) => vec![a.arm(name).map_err(|e| e.about(robot_name))?],
+        None => free_arms(w, robot_name, a),
+    };
     let mut out = Vec::new();
-    for arm in &arms {
+    for &arm in &arms {
         for (g, grasp, pre) in &grasps_of(w, robot_name, object, arm, &params.grasp)? {
             let mut at = attempt(o, a, arm, Some(*g), grasp, params, params.ik.seed)?;
             if at.result.success && params.grasp.check_pre_grasp {
@@ -202,6 +188,14 @@ pub fn reach_attempts(
         }
     }
     Ok(out)
+}
+
+/// The arms of `robot` (its articulation `a`) holding nothing.
+pub fn free_arms<'a>(w: &World, robot: &str, a: &'a Articulation) -> Vec<&'a Arm> {
+    a.arms()
+        .iter()
+        .filter(|arm| w.held_in(robot, &arm.name).is_none())
+        .collect()
 }
 
 /// The arm of `robot` that holds `object`, when it holds it in one.
