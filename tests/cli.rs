@@ -544,8 +544,12 @@ fn explain_takes_inline_designators_ends_its_lines_and_hands_back_a_failure() {
         out.contains("returned: #<failure location-not-found: no pose in 500 samples"),
         "{out}"
     );
-    // Each explanation ends its line: what follows starts on a line of its own.
-    assert!(out.contains("held fixed around it.\nnext line"), "{out}");
+    // Each explanation ends its line: what follows starts on a line of its own. (The cup
+    // stands on the counter, so its verdict was read off the scene, not simulated.)
+    assert!(
+        out.contains("'shortcut #f to simulate).\nnext line"),
+        "{out}"
+    );
 }
 
 #[test]

@@ -493,9 +493,11 @@ fn the_benchmark_cup_dropped_onto_the_real_counter_comes_to_rest() {
     let Some(dir) = data_dir() else { return };
     let w = bench_world(&dir).unwrap();
     let cup = w.index_of("cup").unwrap();
+    // The simulation itself, not the shortcut that reads this case off the scene.
     let scene = StabilityParams {
         judge: Judge::Final,
         max_rotation: 0.03,
+        shortcut: false,
         ..StabilityParams::default()
     };
     for (x, y) in [
@@ -556,7 +558,32 @@ fn stability_verdicts_survive_a_micrometre() {
     use spatula::bench::query::Query;
     let Some(dir) = data_dir() else { return };
     let q = Query::on_bench_scene(&dir).unwrap();
-    let p = perturbation(&q, &q.stability, 7, 20).unwrap();
+    let simulated = spatula::physics::StabilityParams {
+        shortcut: false,
+        ..q.stability
+    };
+    let p = perturbation(&q, &simulated, 7, 20).unwrap();
     assert!(p.flips.is_empty(), "{:?}", p.flips);
     assert!(p.median_tilt < 0.005, "median final tilt {}", p.median_tilt);
+}
+
+/// Deciding the cup standing on the counter without simulating gives the simulation's
+/// verdicts, under SCENE.md's stability and spatula's default, and decides most candidates
+/// (the rest overlap the bowl or the cereal box, or stand within 5 mm of something).
+#[test]
+fn the_shortcut_gives_the_simulations_verdicts_on_the_real_counter() {
+    use spatula::bench::query::Query;
+    use spatula::bench::shortcut::compare;
+    let Some(dir) = data_dir() else { return };
+    let q = Query::on_bench_scene(&dir).unwrap();
+    for params in [q.stability, spatula::physics::StabilityParams::default()] {
+        let c = compare(&q, &params, 11, 40).unwrap();
+        assert!(c.differ.is_empty(), "{:?}", c.differ);
+        assert!(c.decided >= 20, "decided {} of 40", c.decided);
+        assert!(
+            c.decided < 40,
+            "the overlapping candidates must be simulated"
+        );
+        assert!(c.largest_difference < 5e-4, "{}", c.largest_difference);
+    }
 }

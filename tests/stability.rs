@@ -169,3 +169,110 @@ fn judged_by_the_final_pose_falls_still_count_and_motions_are_where_objects_ende
     assert!((z - TOP).abs() < 1e-3, "settled at {z}");
     assert!(is_stable(&s, "mug"));
 }
+
+/// The report of `o` as `params` say, and the full simulation's (the shortcut off).
+fn decided_and_simulated(
+    w: &World,
+    o: &str,
+    params: &StabilityParams,
+) -> (
+    spatula::physics::SimulationReport,
+    spatula::physics::SimulationReport,
+) {
+    use spatula::predicates::stability_report;
+    let simulated = StabilityParams {
+        shortcut: false,
+        ..*params
+    };
+    (
+        stability_report(w, o, params).unwrap(),
+        stability_report(w, o, &simulated).unwrap(),
+    )
+}
+
+#[test]
+fn an_object_standing_flat_on_one_support_is_decided_as_the_simulation_decides() {
+    let params = StabilityParams::default();
+    let w = put(
+        table(),
+        "mug",
+        "mug",
+        Pose::from_xyz(0.1, 0.05, TOP + 0.003),
+    );
+    let (fast, full) = decided_and_simulated(&w, "mug", &params);
+    let i = w.resolve("mug").unwrap().object();
+    let table_index = w.resolve("table").unwrap().object();
+    let rest = fast
+        .rest
+        .expect("a mug 3 mm above the table's middle is a clear case");
+    assert_eq!(rest.support, table_index);
+    assert!((rest.drop - 0.003).abs() < 1e-5, "drop {}", rest.drop);
+    assert_eq!(fast.steps, 0);
+    assert!(full.rest.is_none() && full.steps > 0);
+    let (a, b) = (fast.motion(i).unwrap(), full.motion(i).unwrap());
+    assert!(!a.moved && !b.moved);
+    // Where it ends: 3 mm lower, upright; the simulation's within half a millimetre.
+    assert!((a.end.xyz()[2] - TOP).abs() < 1e-5);
+    assert!(a.end.distance(&b.end) < 5e-4, "{} vs {}", a.end, b.end);
+    assert!(b.rotation < 0.02);
+    // Exactly touching (the user's usual placement) is a clear case too.
+    let w = put(table(), "mug", "mug", Pose::from_xyz(0.0, 0.0, TOP));
+    assert!(decided_and_simulated(&w, "mug", &params).0.rest.is_some());
+}
+
+#[test]
+fn what_is_in_doubt_is_simulated() {
+    let params = StabilityParams::default();
+    let simulated = |w: &World, o: &str, p: &StabilityParams| {
+        let (fast, full) = decided_and_simulated(w, o, p);
+        let i = w.resolve(o).unwrap().object();
+        assert!(fast.rest.is_none(), "{o} should have been simulated");
+        assert_eq!(fast.motion(i).unwrap().moved, full.motion(i).unwrap().moved);
+        !fast.motion(i).unwrap().moved
+    };
+    // Part of the base over the edge: whether it stands is the simulation's to say.
+    let w = put(table(), "mug", "mug", Pose::from_xyz(0.42, 0.0, TOP));
+    assert!(!simulated(&w, "mug", &params));
+    let w = put(table(), "mug", "mug", Pose::from_xyz(0.38, 0.0, TOP));
+    assert!(simulated(&w, "mug", &params));
+    // On a slope, standing on another dynamic object, in mid-air.
+    assert!(simulated(&on_tilted_board(15.0), "crate", &params));
+    let w = put(table(), "plate", "plate", Pose::from_xyz(0.0, 0.0, TOP));
+    let w = put(w, "mug", "mug", Pose::from_xyz(0.0, 0.0, TOP + 0.02));
+    assert!(simulated(&w, "mug", &params));
+    let w = put(table(), "mug", "mug", Pose::from_xyz(0.0, 0.0, TOP + 0.008));
+    assert!(
+        simulated(&w, "mug", &params),
+        "an 8 mm drop is more than 5 mm"
+    );
+    // Something else 3 mm beside it (on the side away from the handle).
+    let w = put(table(), "mug", "mug", Pose::from_xyz(0.0, 0.0, TOP));
+    let w = put(
+        w,
+        "box",
+        "box",
+        Pose::from_xyz(-(0.041 + 0.003 + 0.15), 0.0, TOP),
+    );
+    assert!(simulated(&w, "mug", &params));
+    // ... but 2 cm beside it is not near.
+    let w = put(table(), "mug", "mug", Pose::from_xyz(0.0, 0.0, TOP));
+    let w = put(
+        w,
+        "box",
+        "box",
+        Pose::from_xyz(-(0.041 + 0.02 + 0.15), 0.0, TOP),
+    );
+    assert!(decided_and_simulated(&w, "mug", &params).0.rest.is_some());
+    // Limits tighter than the simulation's own wobble, or the shortcut off.
+    let w = put(table(), "mug", "mug", Pose::from_xyz(0.0, 0.0, TOP));
+    let tight = StabilityParams {
+        max_rotation: 0.01,
+        ..params
+    };
+    simulated(&w, "mug", &tight);
+    let off = StabilityParams {
+        shortcut: false,
+        ..params
+    };
+    assert!(simulated(&w, "mug", &off));
+}

@@ -17,6 +17,7 @@ pub mod perturbation;
 pub mod progress;
 pub mod query;
 pub mod report;
+pub mod shortcut;
 pub mod suite;
 pub mod verdicts;
 

@@ -72,11 +72,17 @@ pub fn perturbation(
 /// motion, 1 cm, 5°).
 pub fn section(report: &mut super::report::Report, q: &Query, n: usize) -> Result<()> {
     report.section(&format!(
-        "stability under perturbation (seed 7, {n} candidates, each moved ±1 µm in x and y and 0.1 mm in x)"
+        "stability under perturbation, simulated (seed 7, {n} candidates, each moved ±1 µm in x and y and 0.1 mm in x)"
     ));
     let default = StabilityParams::default();
     for (label, params) in [("SCENE.md's", q.stability), ("spatula's default", default)] {
-        let p = perturbation(q, &params, 7, n)?;
+        // The simulation's own behaviour: the shortcut would answer the clear cases
+        // without it (and with no tilt); the next section compares the two.
+        let simulated = StabilityParams {
+            shortcut: false,
+            ..params
+        };
+        let p = perturbation(q, &simulated, 7, n)?;
         report.row(
             &format!("{label}: verdicts that change"),
             None,

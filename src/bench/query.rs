@@ -164,13 +164,23 @@ impl Query {
     /// What `params`' simulation of `w` (the cup at a candidate) did to the cup: how far
     /// it moved and turned, and whether that is a move.
     pub fn cup_motion(&self, w: &World, params: &StabilityParams) -> Result<ObjectMotion> {
+        Ok(self.cup_motion_and_rest(w, params)?.0)
+    }
+
+    /// [`cup_motion`](Self::cup_motion), and whether it was decided without simulating.
+    pub fn cup_motion_and_rest(
+        &self,
+        w: &World,
+        params: &StabilityParams,
+    ) -> Result<(ObjectMotion, bool)> {
         let report = predicates::stability_report(w, "cup", params)?;
         let cup = w
             .index_of("cup")
             .context("the benchmark world has the cup")?;
-        Ok(*report
+        let motion = *report
             .motion(cup)
-            .context("the cup is simulated (it is dynamic)")?)
+            .context("the cup is simulated (it is dynamic)")?;
+        Ok((motion, report.rest.is_some()))
     }
 
     /// Checks one candidate, left to right, stopping at the first conjunct that fails.

@@ -57,6 +57,8 @@ pub fn run(options: &Options) -> Result<(Report, Vec<String>)> {
             super::verdicts::section(&mut report, &q, dir)?;
             let n = if options.quick { 100 } else { 500 };
             super::perturbation::section(&mut report, &q, n)?;
+            let n = if options.quick { 100 } else { 1000 };
+            super::shortcut::section(&mut report, &q, n)?;
         }
         None => report.facts.push((
             "benchmark scene".into(),

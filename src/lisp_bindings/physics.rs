@@ -236,10 +236,14 @@ fn stability_report(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
             ])
         })
         .collect();
+    let rests_on = r
+        .rest
+        .map_or(SteelVal::BoolV(false), |rest| symbol(&names[rest.support]));
     Ok(make_list(vec![
         make_list(vec![symbol("simulated"), SteelVal::NumV(r.time)]),
         make_list(vec![symbol("steps"), SteelVal::IntV(r.steps as isize)]),
         make_list(vec![symbol("objects"), make_list(rows)]),
+        make_list(vec![symbol("rests-on"), rests_on]),
     ]))
 }
 
@@ -258,6 +262,10 @@ fn physics_parameters(_fname: &str, _a: &[SteelVal]) -> SResult<SteelVal> {
     rows.push(make_list(vec![
         symbol("judge"),
         symbol(judge_name(p.judge)),
+    ]));
+    rows.push(make_list(vec![
+        symbol("shortcut"),
+        SteelVal::BoolV(p.shortcut),
     ]));
     Ok(make_list(rows))
 }
@@ -278,9 +286,20 @@ fn set_physics_parameter(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
         current_state().lock().checks.physics.judge = j;
         return Ok(SteelVal::Void);
     }
+    if key == "shortcut" {
+        let SteelVal::BoolV(on) = a[1] else {
+            return Err(error(format!(
+                "{fname}: 'shortcut is #t (decide an object standing flat on one flat support, nothing else near it, without simulating: the default) or #f (always simulate); got {}",
+                show(&a[1])
+            )));
+        };
+        current_state().lock().checks.physics.shortcut = on;
+        return Ok(SteelVal::Void);
+    }
     if !PARAMETERS.iter().any(|(k, _)| *k == key) {
         let mut known: Vec<String> = PARAMETERS.iter().map(|(k, _)| format!("'{k}")).collect();
         known.push("'judge".to_string());
+        known.push("'shortcut".to_string());
         return Err(error(format!(
             "{fname}: unknown parameter '{key}; known: {}",
             known.join(" ")

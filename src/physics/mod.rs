@@ -4,9 +4,11 @@
 //! simulations run on private rapier copies.
 
 mod collision;
+pub mod rest;
 mod stability;
 
 pub use collision::{CollisionScene, ContactParams, ContactPoint};
+pub use rest::Rest;
 pub use stability::{
     settled, simulate, Judge, ObjectMotion, SimulationReport, StabilityParams, StopWhen,
 };

@@ -21,6 +21,7 @@ use rapier3d::prelude::{
 };
 
 use super::collision::{CollisionScene, ContactParams};
+use super::rest::Rest;
 use crate::world::{to_parry_pose, Object, Pose, World};
 
 /// Parameters of the stability simulation. Defaults are the measured ones of the notes.
@@ -53,6 +54,10 @@ pub struct StabilityParams {
     /// household objects). Its tolerances scale with it: the penetration left uncorrected
     /// (0.5 mm at 0.1), how far out contacts are predicted (2 mm).
     pub length_unit: f64,
+    /// Decide an object standing upright on one flat support, nothing else near it,
+    /// without simulating (default true; see [`super::rest`]). The verdicts are the
+    /// simulation's (`spatula bench` compares them); false always simulates.
+    pub shortcut: bool,
 }
 
 /// Which motion of an object is compared with the thresholds.
@@ -82,6 +87,7 @@ impl Default for StabilityParams {
             judge: Judge::Largest,
             solver_iterations: 4,
             length_unit: 0.1,
+            shortcut: true,
         }
     }
 }
@@ -173,6 +179,9 @@ pub struct SimulationReport {
     pub time: f64,
     /// Number of objects taking part as fixed colliders.
     pub fixed: usize,
+    /// When the answer was read off the scene instead of simulated ([`super::rest`]): how
+    /// far the one object falls and what it comes to rest on.
+    pub rest: Option<Rest>,
 }
 
 impl SimulationReport {
@@ -236,9 +245,19 @@ pub fn simulate(
             steps: 0,
             time: 0.0,
             fixed: 0,
+            rest: None,
         };
     }
     let fixed = island.fixed_parts(&scene, params.neighbourhood);
+    if let ([w], [part]) = (watch, &island.dynamic[..]) {
+        let rest = params
+            .shortcut
+            .then(|| super::rest::resting(world, &scene, objects[*w], *part, &fixed, params))
+            .flatten();
+        if let Some(rest) = rest {
+            return rested(objects[*w], *w, rest, fixed.len());
+        }
+    }
     let lift = stack_levels(&scene, &island.dynamic, &island.adjacency);
     let mut phys = physics_world(world, params);
     let bodies = insert_dynamic(&mut phys, &scene, &objects, &island.dynamic, &lift, params);
@@ -249,6 +268,27 @@ pub fn simulate(
         steps,
         time: steps as f64 * params.dt,
         fixed: fixed.len(),
+        rest: None,
+    }
+}
+
+/// The report of object `i` decided at rest: it falls straight down by the drop.
+fn rested(o: &Object, i: usize, rest: Rest, fixed: usize) -> SimulationReport {
+    let [x, y, z] = o.pose().xyz();
+    let end = Pose::try_new([x, y, z - rest.drop], o.pose().quaternion()).unwrap_or(*o.pose());
+    SimulationReport {
+        motions: vec![ObjectMotion {
+            object: i,
+            translation: rest.drop,
+            rotation: 0.0,
+            moved: false,
+            moved_at: None,
+            end,
+        }],
+        steps: 0,
+        time: 0.0,
+        fixed,
+        rest: Some(rest),
     }
 }
 

@@ -50,6 +50,15 @@ pub fn explain_stable(
             deg(params.max_rotation)
         ),
     };
+    if let Some(rest) = r.rest {
+        out.push_str(&format!(
+            "Not simulated: it stands upright on {}, its centre of mass well inside its base, nothing else within {}, so it falls {} straight down and stays (set-physics-parameter! 'shortcut #f to simulate).\n",
+            names[rest.support],
+            mm(crate::physics::rest::CLEARANCE as f64),
+            mm(rest.drop)
+        ));
+        return Ok(out);
+    }
     out.push_str(&format!(
         "Simulated {:.3} s of {} s in {} steps of {:.4} s (judged by the {rule}); {} object(s) moved with it, {} held fixed around it.\n",
         r.time,

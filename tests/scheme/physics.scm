@@ -48,7 +48,7 @@
 
 (test "physics parameters have the documented defaults"
   (map car (physics-parameters))
-  '(duration dt max-translation max-rotation time-until-sleep placement-gap neighbourhood contact-distance solver-iterations length-unit judge))
+  '(duration dt max-translation max-rotation time-until-sleep placement-gap neighbourhood contact-distance solver-iterations length-unit judge shortcut))
 (test "motions are judged by the largest seen unless told otherwise"
   (cadr (assoc 'judge (physics-parameters))) 'largest)
 (test "judged by where it ends, a cup on the floor after a fall has still moved"
@@ -76,6 +76,20 @@
 (test-error "the length unit is a positive length" (set-physics-parameter! 'length-unit 0)
   "length-unit is 0; it must be a finite positive number")
 (test "a bad length unit changes nothing" (cadr (assoc 'length-unit (physics-parameters))) 0.1)
+(test "a cup standing on the counter is decided without simulating, and names its support"
+  (let ((r (stability-report k 'cup-1)))
+    (list (cadr (assoc 'steps r)) (cadr (assoc 'rests-on r))))
+  '(0 counter))
+(test "with the shortcut off it is simulated, to the same verdict"
+  (begin
+    (set-physics-parameter! 'shortcut #f)
+    (let ((r (stability-report k 'cup-1)) (s (stable? k 'cup-1)))
+      (set-physics-parameter! 'shortcut #t)
+      (list (> (cadr (assoc 'steps r)) 0) (cadr (assoc 'rests-on r)) s)))
+  '(#t #f #t))
+(test "a falling cup is simulated" (cadr (assoc 'rests-on (stability-report (assert-pose k 'cup-1 (make-pose 1.3 0.55 1.2)) 'cup-1))) #f)
+(test-error "the shortcut is on or off" (set-physics-parameter! 'shortcut 1) "'shortcut is #t")
+(test "a bad shortcut value changes nothing" (cadr (assoc 'shortcut (physics-parameters))) #t)
 (test-error "judge takes largest or final" (set-physics-parameter! 'judge 'median) "'judge is 'largest")
 (test "a looser contact distance finds the 2 mm gap"
   (begin
