@@ -550,6 +550,29 @@ fn seed_0s_verdicts_agree_with_the_pybullet_peer() {
     );
 }
 
+/// SCENE.md § 9.3's `reachable` aims at the cup's origin raised by 8 cm with fixed world
+/// orientations; spatula's aims at the middle of the cup's bounding box with the side grasp
+/// turned towards the object from the robot. At the arm's reach limit the two differ: seed
+/// 2's candidate 4 is within 1 cm by SCENE.md's targets (as PyBullet finds), not by
+/// spatula's, even with SCENE.md's tolerances.
+#[test]
+fn the_benchmark_reaches_scene_md_targets_not_spatula_grasps() {
+    use spatula::bench::query::Query;
+    let Some(dir) = data_dir() else { return };
+    let q = Query::on_bench_scene(&dir).unwrap();
+    let w = q.place(1.490601, 0.806548).unwrap();
+    assert!(q.reachable(&w).unwrap());
+    assert!(!spatula::predicates::reachable(&w, "pr2", "cup", None, &q.reach).unwrap());
+    // Beyond the limit neither reaches; well inside both do.
+    let far = q
+        .place(spatula::bench_scene::FAR[0], spatula::bench_scene::FAR[1])
+        .unwrap();
+    assert!(!q.reachable(&far).unwrap());
+    let good = q.place(1.36, 0.68).unwrap();
+    assert!(q.reachable(&good).unwrap());
+    assert!(spatula::predicates::reachable(&good, "pr2", "cup", None, &q.reach).unwrap());
+}
+
 /// No stability verdict hangs on a micrometre: the first 20 candidates of seed 7 keep theirs
 /// when moved by ±1 µm or 0.1 mm, and the cups that stay end upright.
 #[test]

@@ -20,6 +20,10 @@ pub const REGION: ([f64; 2], [f64; 2]) = ([1.2475, 0.30], [1.8225, 1.10]);
 pub const DISC: ([f64; 2], f64) = ([0.55, 0.70], 1.05);
 /// The cup's z at every candidate: its bottom 2 mm above the counter.
 pub const CANDIDATE_Z: f64 = 0.8557;
+
+/// § 9.3: the reach target lies this far above the cup's origin (the middle of the 16 cm
+/// cup), metres.
+pub const SCENE_GRASP_HEIGHT: f64 = 0.08;
 /// SCENE.md § 10's pose with the cup's centre 2 cm beyond the counter's front edge.
 pub const BAD: [f64; 3] = [1.22, 0.55, 0.8557];
 
@@ -63,8 +67,8 @@ pub struct Query {
     pub stability: StabilityParams,
     /// § 9.2: the three renders, visible at 0.9.
     pub visibility: VisibilityParams,
-    /// § 9.3: the tool within 1 cm of a grasp, its orientation not checked
-    /// ([`super::verdicts::scene_reach`]).
+    /// § 9.3's tolerances: the tool within 1 cm of its target, its orientation not checked
+    /// ([`super::verdicts::scene_reach`]; the targets are [`Query::reachable`]'s).
     pub reach: ReachParams,
 }
 
@@ -183,6 +187,29 @@ impl Query {
         Ok((motion, report.rest.is_some()))
     }
 
+    /// SCENE.md § 9.3's `reachable` of the cup in `w`: the tool frame of the right arm,
+    /// then the left, within 1 cm of the cup's origin raised by 8 cm, aiming for the side
+    /// grasp's world orientation (the gripper's x along world +x) and then the top grasp's
+    /// (x down). spatula's own `reachable?` aims at the middle of the cup's bounding box and
+    /// turns the side grasp towards the object from the robot, so at the reach limit it
+    /// can answer differently; `spatula bench --verdicts` reports it beside this.
+    pub fn reachable(&self, w: &World) -> Result<bool> {
+        let [x, y, z] = w.object("cup")?.pose().xyz();
+        let h = std::f64::consts::FRAC_1_SQRT_2;
+        for arm in ["right", "left"] {
+            for grasp in [[0.0, 0.0, 0.0, 1.0], [0.0, h, 0.0, h]] {
+                let target = Pose::try_new([x, y, z + SCENE_GRASP_HEIGHT], grasp)?;
+                if predicates::reach_pose(w, "pr2", arm, &target, &self.reach)?
+                    .result
+                    .success
+                {
+                    return Ok(true);
+                }
+            }
+        }
+        Ok(false)
+    }
+
     /// Checks one candidate, left to right, stopping at the first conjunct that fails.
     pub fn check(&self, x: f64, y: f64) -> Result<Checked> {
         let w = self.place(x, y)?;
@@ -200,7 +227,7 @@ impl Query {
                 Verdict::Hidden
             } else {
                 let t = Instant::now();
-                let reachable = predicates::reachable(&w, "pr2", "cup", None, &self.reach)?;
+                let reachable = self.reachable(&w)?;
                 time[2] = t.elapsed();
                 if reachable {
                     Verdict::Solution
@@ -239,7 +266,7 @@ impl Query {
                             )?)
                         })
                     },
-                    || timed(&|| Ok(predicates::reachable(&w, "pr2", "cup", None, &self.reach)?)),
+                    || timed(&|| self.reachable(&w)),
                 )
             },
         );

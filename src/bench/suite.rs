@@ -323,10 +323,8 @@ fn bench_scene(
     }
     let reach_at = |p: [f64; 3]| -> Result<(Stat, bool)> {
         let w = q.place(p[0], p[1])?;
-        let v = predicates::reachable(&w, "pr2", "cup", None, &q.reach)?;
-        let s = Stat::measure(runs, || {
-            Ok::<_, anyhow::Error>(predicates::reachable(&w, "pr2", "cup", None, &q.reach)?)
-        })?;
+        let v = q.reachable(&w)?;
+        let s = Stat::measure(runs, || q.reachable(&w))?;
         Ok((s, v))
     };
     let (s, v) = reach_at(GOOD)?;
@@ -476,7 +474,7 @@ fn query(report: &mut Report, o: &Options, q: &Query) -> Result<()> {
         let w = q.place(x, y)?;
         let s = predicates::stable(&w, "cup", &q.stability)?;
         let v = predicates::visible(&w, &q.camera, "milk", &q.visibility)?;
-        let r = predicates::reachable(&w, "pr2", "cup", None, &q.reach)?;
+        let r = q.reachable(&w)?;
         shares[0] += usize::from(!s);
         shares[1] += usize::from(!v);
         shares[2] += usize::from(!r);

@@ -4,8 +4,9 @@
 //!
 //! Unlike the query, nothing short-circuits: `stable`, `visible` and `reachable` are each
 //! evaluated on the world with the cup at the candidate. `reachable` is SCENE.md § 9.3's
-//! (position within 1 cm, the orientation not checked, [`scene_reach`]); spatula's stricter
-//! default (5 mm and 2.9°) is reported beside it as `reachable_spatula`.
+//! ([`Query::reachable`]: its targets, the position within 1 cm, the orientation not checked,
+//! [`scene_reach`]); spatula's own `reachable?` (its grasp points and directions, 5 mm and
+//! 2.9°) is reported beside it as `reachable_spatula`.
 
 use std::path::Path;
 
@@ -14,8 +15,8 @@ use anyhow::{bail, Context, Result};
 use super::query::{Candidates, Query};
 use crate::predicates::{self, ReachParams};
 
-/// SCENE.md § 9.3's `reachable`: the tool within 1 cm of a grasp, its orientation not
-/// checked (the IK still aims for it).
+/// SCENE.md § 9.3's tolerances: the tool within 1 cm of its target, its orientation not
+/// checked (the IK still aims for it). [`Query::reachable`] gives the targets.
 pub fn scene_reach() -> ReachParams {
     let mut p = ReachParams::default();
     p.ik.position_tolerance = 0.01;
@@ -44,7 +45,7 @@ pub struct Verdicts {
     pub visible: bool,
     /// The milk's visibility ratio.
     pub ratio: f64,
-    /// § 9.3 ([`scene_reach`]).
+    /// § 9.3 ([`Query::reachable`]).
     pub reachable: bool,
     /// spatula's default `reachable` (5 mm, 0.05 rad).
     pub reachable_spatula: bool,
@@ -105,7 +106,7 @@ pub fn check(q: &Query, seed: u64, i: usize, x: f64, y: f64) -> Result<Verdicts>
         a: m.rotation,
         visible: seen.visible,
         ratio: seen.ratio,
-        reachable: predicates::reachable(&w, "pr2", "cup", None, &scene_reach())?,
+        reachable: q.reachable(&w)?,
         reachable_spatula: predicates::reachable(&w, "pr2", "cup", None, &ReachParams::default())?,
     })
 }
