@@ -276,3 +276,53 @@ fn what_is_in_doubt_is_simulated() {
     };
     assert!(simulated(&w, "mug", &off));
 }
+
+#[test]
+fn an_object_placed_inside_another_is_not_stable_and_not_simulated() {
+    use spatula::predicates::stability_report;
+    let params = StabilityParams::default();
+    // The mug's base 1 cm inside a box standing on the table, on the side away from its
+    // handle.
+    let w = put(table(), "box", "box", Pose::from_xyz(0.0, 0.0, TOP));
+    let w = put(
+        w,
+        "mug",
+        "mug",
+        Pose::from_xyz(0.15 + 0.041 - 0.01, 0.0, TOP + 0.03),
+    );
+    let i = w.resolve("mug").unwrap().object();
+    let r = stability_report(&w, "mug", &params).unwrap();
+    assert_eq!(r.steps, 0);
+    let o = r.overlaps.first().expect("the mug starts inside the box");
+    assert_eq!((o.object, o.other), (i, w.resolve("box").unwrap().object()));
+    assert!((o.depth - 0.01).abs() < 1e-3, "depth {}", o.depth);
+    assert!(!is_stable(&w, "mug"));
+    assert!(!world_stable(&w, &params).unwrap());
+    assert!(!stable_objects(&w, &params)
+        .unwrap()
+        .contains(&"mug".to_string()));
+    // With no limit it is simulated: the box pushes it out.
+    let any = StabilityParams {
+        max_overlap: f64::INFINITY,
+        ..params
+    };
+    let r = stability_report(&w, "mug", &any).unwrap();
+    assert!(r.steps > 0 && r.overlaps.is_empty());
+    // 1 mm inside is within the default 2 mm: simulated, and it stands.
+    let w = put(table(), "box", "box", Pose::from_xyz(0.0, 0.0, TOP));
+    let w = put(
+        w,
+        "mug",
+        "mug",
+        Pose::from_xyz(0.15 + 0.041 - 0.001, 0.0, TOP),
+    );
+    let r = stability_report(&w, "mug", &params).unwrap();
+    assert!(r.overlaps.is_empty() && r.steps > 0);
+    // A bad limit is an error naming it.
+    let bad = StabilityParams {
+        max_overlap: 0.0,
+        ..params
+    };
+    let e = stable(&w, "mug", &bad).unwrap_err().to_string();
+    assert!(e.contains("max-overlap is 0"), "{e}");
+}

@@ -26,15 +26,18 @@ pub struct Perturbation {
     /// Those whose verdict changed under one of [`MOVES`], with where and the motion
     /// (displacement, rotation) at the candidate itself.
     pub flips: Vec<((f64, f64), (f64, f64))>,
-    /// The median of the cup's rotation, radians, over the candidates judged stable: at the
-    /// end with [`crate::physics::Judge::Final`], the largest seen with `Largest`.
+    /// The median of how far the cup ends turned from upright, radians, over the candidates
+    /// judged stable (whichever motion the judge compares).
     pub median_tilt: f64,
 }
 
-/// The cup's end motion at `(x, y)`: (verdict, displacement, rotation).
-fn judged(q: &Query, params: &StabilityParams, x: f64, y: f64) -> Result<(bool, f64, f64)> {
-    let m = q.cup_motion(&q.place(x, y)?, params)?;
-    Ok((!m.moved, m.translation, m.rotation))
+/// The cup's motion at `(x, y)`: (verdict, displacement and rotation as judged, the
+/// rotation at the end).
+fn judged(q: &Query, params: &StabilityParams, x: f64, y: f64) -> Result<(bool, f64, f64, f64)> {
+    let w = q.place(x, y)?;
+    let m = q.cup_motion(&w, params)?;
+    let tilt = m.end.angle_to(w.object("cup")?.pose());
+    Ok((!m.moved, m.translation, m.rotation, tilt))
 }
 
 /// The first `n` candidates of `seed`, judged with `params` at the candidate and after
@@ -48,9 +51,9 @@ pub fn perturbation(
     let mut flips = Vec::new();
     let mut tilts = Vec::new();
     for (x, y) in Candidates::new(seed).take(n) {
-        let (stable, d, a) = judged(q, params, x, y)?;
+        let (stable, d, a, tilt) = judged(q, params, x, y)?;
         if stable {
-            tilts.push(a);
+            tilts.push(tilt);
         }
         for (dx, dy) in MOVES {
             if judged(q, params, x + dx, y + dy)?.0 != stable {
@@ -68,8 +71,9 @@ pub fn perturbation(
 }
 
 /// The report's section: the first `n` candidates of seed 7 (not one of the peer's),
-/// under SCENE.md's stability (final pose, 1 cm, 0.03 rad) and spatula's default (largest
-/// motion, 1 cm, 5°).
+/// under SCENE.md's stability (final pose, 1 cm, 0.03 rad, a cup placed into another object
+/// simulated like any other) and spatula's default (largest motion, 1 cm, 5°; a cup starting
+/// more than 2 mm inside another is not stable, not simulated).
 pub fn section(report: &mut super::report::Report, q: &Query, n: usize) -> Result<()> {
     report.section(&format!(
         "stability under perturbation, simulated (seed 7, {n} candidates, each moved ±1 µm in x and y and 0.1 mm in x)"
@@ -88,13 +92,8 @@ pub fn section(report: &mut super::report::Report, q: &Query, n: usize) -> Resul
             None,
             format!("{} of {}", p.flips.len(), p.candidates),
         );
-        // What the judge compares: the tilt at the end, or the largest seen on the way.
-        let tilt = match params.judge {
-            crate::physics::Judge::Final => "final tilt",
-            crate::physics::Judge::Largest => "largest tilt on the way",
-        };
         report.row(
-            &format!("{label}: median {tilt} of the cups that stay"),
+            &format!("{label}: median final tilt of the cups that stay"),
             None,
             format!("{:.5} rad", p.median_tilt),
         );

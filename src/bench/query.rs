@@ -141,9 +141,12 @@ impl Query {
     /// The query on the benchmark scene of `dir` (`../shared/data/pycram`), in its base
     /// state: the objects settled for 2 s (§ 4).
     pub fn on_bench_scene(dir: &std::path::Path) -> Result<Query> {
+        // § 9.1 simulates whatever the placement: a cup placed into the bowl is pushed
+        // out, and stays stable if by less than 1 cm.
         let stability = StabilityParams {
             max_rotation: 0.03,
             judge: Judge::Final,
+            max_overlap: f64::INFINITY,
             ..StabilityParams::default()
         };
         let nominal = crate::bench_scene::bench_world_with_objects(dir)?;

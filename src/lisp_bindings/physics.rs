@@ -54,6 +54,10 @@ pub const PARAMETERS: &[(&str, &str)] = &[
         "length-unit",
         "the size of the things simulated, metres; the solver's tolerances scale with it (default 0.1)",
     ),
+    (
+        "max-overlap",
+        "an object starting deeper inside another is not stable, metres (default 0.002; #f: no limit)",
+    ),
 ];
 
 fn judge_name(j: Judge) -> &'static str {
@@ -74,6 +78,7 @@ fn get(p: &StabilityParams, key: &str) -> f64 {
         "neighbourhood" => p.neighbourhood,
         "solver-iterations" => p.solver_iterations as f64,
         "length-unit" => p.length_unit,
+        "max-overlap" => p.max_overlap,
         _ => p.contact.distance,
     }
 }
@@ -90,6 +95,7 @@ fn set(p: &mut StabilityParams, key: &str, v: f64) {
         // Checked to be a whole number by the caller; `validate` checks the range.
         "solver-iterations" => p.solver_iterations = v as usize,
         "length-unit" => p.length_unit = v,
+        "max-overlap" => p.max_overlap = v,
         _ => p.contact.distance = v,
     }
 }
@@ -239,11 +245,15 @@ fn stability_report(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
     let rests_on = r
         .rest
         .map_or(SteelVal::BoolV(false), |rest| symbol(&names[rest.support]));
+    let inside = r.overlaps.first().map_or(SteelVal::BoolV(false), |o| {
+        make_list(vec![symbol(&names[o.other]), SteelVal::NumV(o.depth)])
+    });
     Ok(make_list(vec![
         make_list(vec![symbol("simulated"), SteelVal::NumV(r.time)]),
         make_list(vec![symbol("steps"), SteelVal::IntV(r.steps as isize)]),
         make_list(vec![symbol("objects"), make_list(rows)]),
         make_list(vec![symbol("rests-on"), rests_on]),
+        make_list(vec![symbol("starts-inside"), inside]),
     ]))
 }
 
@@ -254,6 +264,7 @@ fn physics_parameters(_fname: &str, _a: &[SteelVal]) -> SResult<SteelVal> {
         .map(|(k, _)| {
             let v = match *k {
                 "solver-iterations" => SteelVal::IntV(p.solver_iterations as isize),
+                "max-overlap" if p.max_overlap.is_infinite() => SteelVal::BoolV(false),
                 _ => SteelVal::NumV(get(&p, k)),
             };
             make_list(vec![symbol(k), v])
@@ -305,7 +316,10 @@ fn set_physics_parameter(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
             known.join(" ")
         )));
     }
-    let v = finite(fname, "the value", &a[1])?;
+    let v = match &a[1] {
+        SteelVal::BoolV(false) if key == "max-overlap" => f64::INFINITY,
+        v => finite(fname, "the value", v)?,
+    };
     if key == "solver-iterations" && v.fract() != 0.0 {
         return Err(error(format!(
             "{fname}: 'solver-iterations must be a whole number from 1 to 64; got {}",

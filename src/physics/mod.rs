@@ -4,10 +4,12 @@
 //! simulations run on private rapier copies.
 
 mod collision;
+pub mod overlap;
 pub mod rest;
 mod stability;
 
 pub use collision::{CollisionScene, ContactParams, ContactPoint};
+pub use overlap::Overlap;
 pub use rest::Rest;
 pub use stability::{
     settled, simulate, Judge, ObjectMotion, SimulationReport, StabilityParams, StopWhen,

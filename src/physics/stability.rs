@@ -21,6 +21,7 @@ use rapier3d::prelude::{
 };
 
 use super::collision::{CollisionScene, ContactParams};
+use super::overlap::{overlap, Overlap};
 use super::rest::Rest;
 use crate::world::{to_parry_pose, Object, Pose, World};
 
@@ -58,6 +59,11 @@ pub struct StabilityParams {
     /// without simulating (default true; see [`super::rest`]). The verdicts are the
     /// simulation's (`spatula bench` compares them); false always simulates.
     pub shortcut: bool,
+    /// An object starting deeper than this inside another is not stable: it cannot be put
+    /// there, and how a simulation pushes the two apart is chaotic (default 0.002 m;
+    /// infinite: simulate whatever the overlap, the paper's and SCENE.md's). See
+    /// [`super::overlap`].
+    pub max_overlap: f64,
 }
 
 /// Which motion of an object is compared with the thresholds.
@@ -88,6 +94,7 @@ impl Default for StabilityParams {
             solver_iterations: 4,
             length_unit: 0.1,
             shortcut: true,
+            max_overlap: 0.002,
         }
     }
 }
@@ -126,6 +133,12 @@ impl StabilityParams {
             ),
             ("length-unit", self.length_unit, self.length_unit > 0.0),
         ];
+        if self.max_overlap.is_nan() || self.max_overlap <= 0.0 {
+            return Err(format!(
+                "stability parameter max-overlap is {}; it must be a positive number of metres (or #f: no limit)",
+                self.max_overlap
+            ));
+        }
         if !(1..=64).contains(&self.solver_iterations) {
             return Err(format!(
                 "stability parameter solver-iterations is {}; it must be an integer from 1 to 64",
@@ -182,6 +195,9 @@ pub struct SimulationReport {
     /// When the answer was read off the scene instead of simulated ([`super::rest`]): how
     /// far the one object falls and what it comes to rest on.
     pub rest: Option<Rest>,
+    /// Watched objects that started deeper than `max_overlap` inside another: not stable,
+    /// whatever the simulation did (when one decided the answer, nothing was simulated).
+    pub overlaps: Vec<Overlap>,
 }
 
 impl SimulationReport {
@@ -246,7 +262,18 @@ pub fn simulate(
             time: 0.0,
             fixed: 0,
             rest: None,
+            overlaps: Vec::new(),
         };
+    }
+    let overlaps: Vec<Overlap> = watch
+        .iter()
+        .filter(|&&w| objects[w].is_dynamic())
+        .filter_map(|&w| overlap(&scene, w, &island.adjacency, params))
+        .collect();
+    if let Some(&first) = overlaps.first() {
+        if watch.len() == 1 || stop == StopWhen::AnyWatchedMoved {
+            return placed_inside(objects[first.object], first);
+        }
     }
     let fixed = island.fixed_parts(&scene, params.neighbourhood);
     if let ([w], [part]) = (watch, &island.dynamic[..]) {
@@ -262,13 +289,39 @@ pub fn simulate(
     let mut phys = physics_world(world, params);
     let bodies = insert_dynamic(&mut phys, &scene, &objects, &island.dynamic, &lift, params);
     insert_fixed(&mut phys, &scene, &objects, &fixed);
-    let (motions, steps) = run(&mut phys, &bodies, &objects, watch, params, stop);
+    let (mut motions, steps) = run(&mut phys, &bodies, &objects, watch, params, stop);
+    for m in motions.iter_mut() {
+        if overlaps.iter().any(|o| o.object == m.object) && !m.moved {
+            m.moved = true;
+            m.moved_at = Some(0.0);
+        }
+    }
     SimulationReport {
         motions,
         steps,
         time: steps as f64 * params.dt,
         fixed: fixed.len(),
         rest: None,
+        overlaps,
+    }
+}
+
+/// The report of an object that starts inside another: not stable, not simulated.
+fn placed_inside(o: &Object, overlap: Overlap) -> SimulationReport {
+    SimulationReport {
+        motions: vec![ObjectMotion {
+            object: overlap.object,
+            translation: 0.0,
+            rotation: 0.0,
+            moved: true,
+            moved_at: Some(0.0),
+            end: *o.pose(),
+        }],
+        steps: 0,
+        time: 0.0,
+        fixed: 0,
+        rest: None,
+        overlaps: vec![overlap],
     }
 }
 
@@ -289,6 +342,7 @@ fn rested(o: &Object, i: usize, rest: Rest, fixed: usize) -> SimulationReport {
         time: 0.0,
         fixed,
         rest: Some(rest),
+        overlaps: Vec::new(),
     }
 }
 

@@ -30,6 +30,14 @@ pub fn explain_stable(
         Judge::Largest => "largest motion at any time",
         Judge::Final => "pose at the end against the start",
     };
+    if let (Some(o), 0) = (r.overlaps.iter().find(|o| o.object == i), r.steps) {
+        return Ok(format!(
+            "{object} is not stable: it starts {} inside {} (more than the {} max-overlap), so it cannot be put there. Not simulated (set-physics-parameter! 'max-overlap #f to simulate it).\n",
+            mm(o.depth),
+            names[o.other],
+            mm(params.max_overlap)
+        ));
+    }
     let mut out = match r.motion(i) {
         None => format!(
             "{object} is stable: it is static (fixed in the world), so nothing is simulated.\n"

@@ -48,7 +48,7 @@
 
 (test "physics parameters have the documented defaults"
   (map car (physics-parameters))
-  '(duration dt max-translation max-rotation time-until-sleep placement-gap neighbourhood contact-distance solver-iterations length-unit judge shortcut))
+  '(duration dt max-translation max-rotation time-until-sleep placement-gap neighbourhood contact-distance solver-iterations length-unit max-overlap judge shortcut))
 (test "motions are judged by the largest seen unless told otherwise"
   (cadr (assoc 'judge (physics-parameters))) 'largest)
 (test "judged by where it ends, a cup on the floor after a fall has still moved"
@@ -88,6 +88,21 @@
       (list (> (cadr (assoc 'steps r)) 0) (cadr (assoc 'rests-on r)) s)))
   '(#t #f #t))
 (test "a falling cup is simulated" (cadr (assoc 'rests-on (stability-report (assert-pose k 'cup-1 (make-pose 1.3 0.55 1.2)) 'cup-1))) #f)
+(test "a cup placed into the bowl is not stable, and says what it is inside"
+  (let* ((inside (assert-pose k 'cup-1 (pose k 'bowl-1)))
+         (r (stability-report inside 'cup-1)))
+    (list (stable? inside 'cup-1) (cadr (assoc 'steps r)) (car (cadr (assoc 'starts-inside r)))))
+  '(#f 0 bowl-1))
+(test "with no overlap limit it is simulated"
+  (begin
+    (set-physics-parameter! 'max-overlap #f)
+    (let ((r (stability-report (assert-pose k 'cup-1 (pose k 'bowl-1)) 'cup-1)))
+      (set-physics-parameter! 'max-overlap 0.002)
+      (list (> (cadr (assoc 'steps r)) 0) (cadr (assoc 'starts-inside r)))))
+  '(#t #f))
+(test-error "the overlap limit is a positive length" (set-physics-parameter! 'max-overlap 0)
+  "max-overlap is 0; it must be a positive number of metres (or #f: no limit)")
+(test "a bad overlap limit changes nothing" (cadr (assoc 'max-overlap (physics-parameters))) 0.002)
 (test-error "the shortcut is on or off" (set-physics-parameter! 'shortcut 1) "'shortcut is #t")
 (test "a bad shortcut value changes nothing" (cadr (assoc 'shortcut (physics-parameters))) #t)
 (test-error "judge takes largest or final" (set-physics-parameter! 'judge 'median) "'judge is 'largest")
