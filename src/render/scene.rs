@@ -286,6 +286,11 @@ fn local_planes(shape: &SharedShape) -> Arc<Vec<[f32; 4]>> {
             normal = -normal;
         }
         let d = -normal.dot(a);
+        // A sliver triangle's normal is rounding noise: a plane that leaves some vertex
+        // outside is not a face of the hull, and would cut a slice off it.
+        if vs.iter().any(|v| normal.dot(*v) + d > 1e-5) {
+            continue;
+        }
         let same = planes.iter().any(|p| {
             glam::Vec3::new(p[0], p[1], p[2]).dot(normal) > 0.99999 && (p[3] - d).abs() < 1e-6
         });
@@ -350,4 +355,67 @@ pub(crate) fn ray_convex(
         (exit, exit_n)
     };
     (t >= 0.0 && t <= max && enter <= exit).then_some((t, n))
+}
+
+#[cfg(test)]
+mod test {
+    use super::*;
+
+    /// Every vertex of `shape` (a convex polyhedron) is where a ray from outside, aimed
+    /// at it from its centroid's side, first meets the planes: none cuts into the hull.
+    fn hull_is_whole(shape: &SharedShape) -> Result<(), String> {
+        let c = shape.as_convex_polyhedron().expect("a hull");
+        let planes = local_planes(shape);
+        let n = c.points().len() as f32;
+        let centre = c.points().iter().fold(glam::Vec3::ZERO, |a, v| a + *v) / n;
+        for &v in c.points() {
+            let out = (v - centre).normalize();
+            let from = v + out * 0.5;
+            let (t, _) = ray_convex(&planes, from, -out, 1.0).ok_or("a ray missed")?;
+            let short = 0.5 - t;
+            if short < -2e-4 {
+                return Err(format!(
+                    "the ray to {v:?} enters {:.2} mm inside",
+                    -short * 1e3
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    #[test]
+    fn hulls_are_drawn_whole() {
+        // A finely tessellated cylinder: its hull's merged faces triangulate into slivers,
+        // whose normals are rounding noise.
+        let mut points = Vec::new();
+        for k in 0..96 {
+            let a = k as f32 * std::f32::consts::TAU / 96.0;
+            for z in [0.0, 0.16] {
+                points.push(glam::Vec3::new(
+                    0.035 * a.cos(),
+                    0.035 * a.sin(),
+                    z + 1e-6 * (k % 3) as f32,
+                ));
+            }
+        }
+        let cylinder = SharedShape::convex_hull(&points).expect("a hull");
+        hull_is_whole(&cylinder).unwrap();
+        // The benchmark's meshes, where present.
+        if let Some(dir) = crate::bench_scene::data_dir() {
+            for file in [
+                "jeroen_cup.stl",
+                "milk.stl",
+                "breakfast_cereal.stl",
+                "bowl.stl",
+            ] {
+                let path = dir.join("resources/objects").join(file);
+                let s =
+                    crate::geometry::mesh_shape(&path, crate::geometry::MeshMode::Convex, [1.0; 3])
+                        .unwrap();
+                hull_is_whole(s.collider())
+                    .map_err(|e| format!("{file}: {e}"))
+                    .unwrap();
+            }
+        }
+    }
 }
