@@ -273,20 +273,27 @@ fn on_the_real_scene_gpu_and_cpu_count_the_same_pixels() {
         let e = world.resolve(target).unwrap();
         let a = three_renders(world, e, &cam, Backend::Cpu).unwrap();
         let b = three_renders(world, e, &cam, Backend::Gpu).unwrap();
-        let seen = |r: &spatula::render::ThreeRenders| r.seen.iter().flatten().count();
         let close =
             |x: usize, y: usize| (x as f64 - y as f64).abs() <= 3.0 + 0.03 * x.max(y) as f64;
+        // Pixel by pixel: what the scene render shows at each of the target's pixels (the
+        // target itself, an occluder, nothing) is the same part on both backends.
+        let gpu_seen: std::collections::HashMap<u32, Option<usize>> =
+            b.mask.iter().copied().zip(b.seen.iter().copied()).collect();
+        let differing = a
+            .mask
+            .iter()
+            .zip(&a.seen)
+            .filter(|(px, part)| gpu_seen.get(px) != Some(part))
+            .count();
         assert!(
             close(a.expected, b.expected)
                 && close(a.mask.len(), b.mask.len())
-                && close(seen(&a), seen(&b)),
-            "{target}: cpu {} {} {} vs gpu {} {} {}",
+                && differing as f64 <= 3.0 + 0.03 * a.mask.len() as f64,
+            "{target}: cpu {} {}, gpu {} {}, {differing} pixels see different parts",
             a.expected,
             a.mask.len(),
-            seen(&a),
             b.expected,
             b.mask.len(),
-            seen(&b)
         );
     }
 }
