@@ -617,3 +617,38 @@ fn the_shortcut_gives_the_simulations_verdicts_on_the_real_counter() {
         assert!(c.largest_difference < 5e-4, "{}", c.largest_difference);
     }
 }
+
+/// Under SCENE.md's stability (no overlap limit), cups placed 10-40 mm inside the bowl or
+/// the cereal box keep their verdict when moved by 1 µm or 0.1 mm: they are pushed out of
+/// the overlap before the simulation, as PyBullet's position correction does. Rapier's own
+/// push was chaotic: these five of seed 7's first 500 candidates flipped.
+#[test]
+fn cups_placed_inside_others_keep_their_verdict_under_a_micrometre() {
+    use spatula::bench::perturbation::MOVES;
+    use spatula::bench::query::Query;
+    let Some(dir) = data_dir() else { return };
+    let q = Query::on_bench_scene(&dir).unwrap();
+    let params = spatula::physics::StabilityParams {
+        shortcut: false,
+        ..q.stability
+    };
+    let moved = |x: f64, y: f64| q.cup_motion(&q.place(x, y).unwrap(), &params).unwrap();
+    for (x, y) in [
+        (1.575074208, 0.601030269),
+        (1.423157389, 0.361613813),
+        (1.496310119, 0.530547003),
+        (1.505512433, 0.529663874),
+        (1.507191298, 0.632570662),
+    ] {
+        let at = moved(x, y);
+        for (dx, dy) in MOVES {
+            let m = moved(x + dx, y + dy);
+            assert_eq!(
+                m.moved, at.moved,
+                "({x}, {y}) moved by ({dx}, {dy}): {:.5} m there, {:.5} m here",
+                at.translation, m.translation
+            );
+            assert!((m.translation - at.translation).abs() < 1e-3);
+        }
+    }
+}

@@ -308,6 +308,25 @@ fn an_object_placed_inside_another_is_not_stable_and_not_simulated() {
     };
     let r = stability_report(&w, "mug", &any).unwrap();
     assert!(r.steps > 0 && r.overlaps.is_empty());
+    // ... pushed out first (the way out shared by mass: the mug, 0.32 kg against the box's
+    // 0.4, goes 56 % of it), measured from where it was placed, and smoothly: a micrometre
+    // changes where it ends by well under a tenth of a millimetre.
+    let pushed = r.motion(i).unwrap();
+    assert!(pushed.translation > 0.005, "{}", pushed.translation);
+    let nudged = put(table(), "box", "box", Pose::from_xyz(0.0, 0.0, TOP));
+    let nudged = put(
+        nudged,
+        "mug",
+        "mug",
+        Pose::from_xyz(0.15 + 0.041 - 0.01 + 1e-6, 0.0, TOP + 0.03),
+    );
+    let r2 = stability_report(&nudged, "mug", &any).unwrap();
+    let d2 = r2.motion(i).unwrap().translation;
+    assert!(
+        (d2 - pushed.translation).abs() < 1e-4,
+        "{d2} vs {}",
+        pushed.translation
+    );
     // 1 mm inside is within the default 2 mm: simulated, and it stands.
     let w = put(table(), "box", "box", Pose::from_xyz(0.0, 0.0, TOP));
     let w = put(

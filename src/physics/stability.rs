@@ -252,6 +252,29 @@ pub fn simulate(
     params: &StabilityParams,
     stop: StopWhen,
 ) -> SimulationReport {
+    // With no overlap limit, what starts inside something is pushed out first, and its
+    // motion is measured from where it was placed (the shortcut does not apply).
+    if params.max_overlap.is_infinite() {
+        if let Some(apart) = super::overlap::separated(world, watch, &params.contact) {
+            let simulated = StabilityParams {
+                shortcut: false,
+                ..*params
+            };
+            return simulate_from(&apart, world, watch, &simulated, stop);
+        }
+    }
+    simulate_from(world, world, watch, params, stop)
+}
+
+/// [`simulate`] of `world`, each object's motion measured from where it is in `placed`
+/// (the same objects, in the same order).
+fn simulate_from(
+    world: &World,
+    placed: &World,
+    watch: &[usize],
+    params: &StabilityParams,
+    stop: StopWhen,
+) -> SimulationReport {
     let scene = CollisionScene::of(world);
     let objects: Vec<&Object> = world.objects().map(|o| o.as_ref()).collect();
     let island = Island::grow(&scene, &objects, watch, &params.contact);
@@ -289,7 +312,8 @@ pub fn simulate(
     let mut phys = physics_world(world, params);
     let bodies = insert_dynamic(&mut phys, &scene, &objects, &island.dynamic, &lift, params);
     insert_fixed(&mut phys, &scene, &objects, &fixed);
-    let (mut motions, steps) = run(&mut phys, &bodies, &objects, watch, params, stop);
+    let placed: Vec<&Object> = placed.objects().map(|o| o.as_ref()).collect();
+    let (mut motions, steps) = run(&mut phys, &bodies, &placed, watch, params, stop);
     for m in motions.iter_mut() {
         if overlaps.iter().any(|o| o.object == m.object) && !m.moved {
             m.moved = true;
