@@ -65,8 +65,8 @@ const PUSHES: usize = 8;
 /// a solver's position correction would, without momentum: along the contact's shortest
 /// way out (never down), shared with a dynamic other by their masses (the lighter moves
 /// more; a static other does not move). `None` when nothing starts inside anything by
-/// more than [`SLOP`]. Simulating the pushed world is smooth where rapier's own
-/// push is chaotic (see the module docs).
+/// more than [`SLOP`]. Where the pushed cup ends varies by at most 0.5 mm over 1 µm
+/// moves, where rapier's own push varied by up to 3 mm (see the module docs).
 pub(crate) fn separated(world: &World, watch: &[usize], contact: &ContactParams) -> Option<World> {
     let mut w = world.clone();
     let mut moved = false;
