@@ -5,7 +5,7 @@
 //! up to 0.5 mm), so such an object is not stable, decided without simulating.
 //!
 //! With no limit (`max_overlap` infinite: the paper's definition, SCENE.md's), the object is
-//! simulated anyway, but first pushed out of what it starts inside ([`separated`]), as
+//! simulated anyway, but first pushed out of what it starts inside (`separated`), as
 //! PyBullet's position correction does: then its verdict no longer hangs on a micrometre.
 
 use super::collision::{CollisionScene, ContactParams, ContactPoint};
