@@ -34,19 +34,30 @@ pub(crate) fn overlap(
     if params.max_overlap.is_infinite() {
         return None;
     }
-    let mut deepest: Option<Overlap> = None;
+    deepest_contact(scene, i, |p| touching[p].clone(), &params.contact)
+        .filter(|(c, _)| -c.distance > params.max_overlap)
+        .map(|(c, other)| Overlap {
+            object: i,
+            other,
+            depth: -c.distance,
+        })
+}
+
+/// The deepest contact of object `i` with another object's part among those `touching`
+/// each of its parts gives: (the contact, the other object).
+fn deepest_contact(
+    scene: &CollisionScene,
+    i: usize,
+    touching: impl Fn(usize) -> Vec<usize>,
+    contact: &ContactParams,
+) -> Option<(ContactPoint, usize)> {
+    let mut deepest: Option<(ContactPoint, usize)> = None;
     for p in scene.object_parts(i) {
-        for &q in &touching[p] {
-            let Some(c) = scene.part_contact(p, q, &params.contact) else {
-                continue;
-            };
-            let depth = -c.distance;
-            if depth > params.max_overlap && deepest.is_none_or(|d| depth > d.depth) {
-                deepest = Some(Overlap {
-                    object: i,
-                    other: scene.part_object(q),
-                    depth,
-                });
+        for q in touching(p) {
+            if let Some(c) = scene.part_contact(p, q, contact) {
+                if deepest.is_none_or(|(d, _)| c.distance < d.distance) {
+                    deepest = Some((c, scene.part_object(q)));
+                }
             }
         }
     }
@@ -102,16 +113,7 @@ fn deepest_push(
         if !w.objects().nth(i).is_some_and(|o| o.is_dynamic()) {
             continue;
         }
-        let mut deepest: Option<(ContactPoint, usize)> = None;
-        for p in scene.object_parts(i) {
-            for q in scene.touching_part(p, contact) {
-                if let Some(c) = scene.part_contact(p, q, contact) {
-                    if deepest.is_none_or(|(d, _)| c.distance < d.distance) {
-                        deepest = Some((c, scene.part_object(q)));
-                    }
-                }
-            }
-        }
+        let deepest = deepest_contact(&scene, i, |p| scene.touching_part(p, contact), contact);
         if let Some((c, j)) = deepest.filter(|(c, _)| c.distance < -SLOP) {
             // point1 lies on the object, point2 on the other, each inside the other one:
             // moving the object by point2 - point1 separates them.
