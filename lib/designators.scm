@@ -420,6 +420,9 @@
    (list 'on
          (lambda (w o v) (on-topo w o (if (designator? v) (reference v w) v)))
          (lambda (v) `(on-topo w o ,(%value-form v))))
+   (list 'in
+         (lambda (w o v) (insideo w o (if (designator? v) (reference v w) v)))
+         (lambda (v) `(insideo w o ,(%value-form v))))
    (list 'reachable-by
          (lambda (w o v) (reachableo w v o))
          (lambda (v) `(reachableo w ',v o)))
@@ -439,7 +442,12 @@
 
 (define (object-goals d w o)
   (map (lambda (prop) ((cadr (%object-property (car prop))) w o (cadr prop)))
-       (sort-properties (designator-properties d))))
+       (%checked-properties d)))
+
+;; The properties checked after the source: all but the type that generates.
+(define (%checked-properties d)
+  (filter (lambda (p) (not (equal? (car p) 'type)))
+          (sort-properties (designator-properties d))))
 
 ;; Cheap properties first: name, type, on, then the predicates.
 (define (sort-properties props)
@@ -447,7 +455,7 @@
 
 (define (%property-rank p)
   (let ((k (car p)))
-    (cond ((equal? k 'name) 0) ((equal? k 'type) 1) ((equal? k 'on) 2) (else 3))))
+    (cond ((equal? k 'name) 0) ((equal? k 'type) 1) ((equal? k 'on) 2) ((equal? k 'in) 2) (else 3))))
 
 (define (%properties-from-rank props r acc)
   (if (> r 3)
@@ -465,7 +473,7 @@
                         (fail-with 'object-not-found d
                           (string-append "no object `" (symbol->string n) "` in the world; known: "
                                          (value->string (object-names w)))))
-                      (let ((c (run* (o) (objecto w o) (conj-list (object-goals d w o)))))
+                      (let ((c (run* (o) (%object-source d w o) (conj-list (object-goals d w o)))))
                         (%designator-set-candidates! d c)
                         (%designator-set-world! d w)
                         c))))
@@ -481,10 +489,20 @@
                                (value->string cands))))
           #f))))
 
+;; What an object designator ranges over: the world's objects, and with a (type T) the
+;; links of that class too (a drawer, a door: see object-classes).
+(define (%object-source d w o)
+  (let ((t (designator-get d 'type)))
+    (if t (typeo w o t) (objecto w o))))
+
+(define (%object-source-form d)
+  (let ((t (designator-get d 'type)))
+    (if t `(typeo w o ',t) '(objecto w o))))
+
 (define (object-query d w)
-  `(run* (o) (objecto w o)
+  `(run* (o) ,(%object-source-form d)
      ,@(map (lambda (prop) ((caddr (%object-property (car prop))) (cadr prop)))
-            (sort-properties (designator-properties d)))))
+            (%checked-properties d))))
 
 ;; ---------------------------------------------------------------------------
 ;; Actions: their parameters, with object and location designators resolved.

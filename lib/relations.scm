@@ -15,7 +15,7 @@
 (require-builtin spatula/render)
 (require-builtin spatula/costmap)
 
-(provide objecto typeo poseo assert-poseo similar-worldo contacto on-topo stableo world-stableo
+(provide objecto typeo insideo poseo assert-poseo similar-worldo contacto on-topo stableo world-stableo
          pose-ono costmap-poseo link-poseo reachableo reachable-armo blockingo not-blockingo
          visibleo occludingo not-occludingo only-toucheso collision-freeo drivableo)
 
@@ -67,8 +67,9 @@
         ((and (symbol? o) (object? w o)) st)
         (else #f)))))
 
-;; typeo: W bound; T bound. O bound (its type is T) or fresh (each object of type T, in
-;; world order).
+;; typeo: W bound; T bound, a type or a class (see object-classes). O bound (its type or
+;; link class is T or a kind of T) or fresh (each object of that kind in world order, then
+;; each link of that class).
 (define (typeo w o t)
   (lambda (st)
     (let ((w (need-world "typeo" (walked st w)))
@@ -76,10 +77,25 @@
           (t (walked st t)))
       (cond
         ((%mk-var? t) (mode-error "typeo" "the type T must be bound, e.g. 'cup"))
+        ((not (class? w t)) #f)
         ((%mk-var? o)
          (%mk-disj-list st (list o)
-                        (map list (filter (lambda (x) (equal? (object-type w x) t)) (object-names w)))))
-        ((and (symbol? o) (object? w o)) (if (equal? (object-type w o) t) st #f))
+                        (map list (append (filter (lambda (x) (is-a? w x t)) (object-names w))
+                                          (links-of-class w t)))))
+        ((and (symbol? o) (is-a? w o t)) st)
+        (else #f)))))
+
+;; insideo: W bound; C bound, a container link (see containers). O bound (it is inside C)
+;; or fresh (each object inside C, in world order).
+(define (insideo w o c)
+  (lambda (st)
+    (let ((w (need-world "insideo" (walked st w)))
+          (o (walked st o))
+          (c (walked st c)))
+      (cond
+        ((%mk-var? c) (mode-error "insideo" "the container C must be bound, e.g. 'sink_area_left_upper_drawer_main"))
+        ((%mk-var? o) (%mk-disj-list st (list o) (map list (contents w c))))
+        ((symbol? o) (if (inside? w o c) st #f))
         (else #f)))))
 
 ;; poseo: W bound; O bound (P unified with its pose) or fresh (one answer per object).

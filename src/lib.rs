@@ -4,7 +4,7 @@
 //!
 //! ```text
 //!  geometry ──► robot ──► world ──► physics ─┐
-//!                                  render  ──┴─► predicates ──► costmap ──► motion ──► designators
+//!                                  render  ──┴─► predicates ──► containers ──► costmap ──► motion ──► designators
 //!                                                                            │
 //!        lisp_bindings (Steel: relations, designators, failures, plans) ◄────┘ ──► cli
 //! ```
@@ -13,10 +13,13 @@
 //! - [`render`]: cameras, ID images (CPU ray casting, wgpu), pictures.
 //! - [`robot`]: URDF models (read as ROS and PyBullet read them, with warnings), kinematic
 //!   chains, IK, arms, grasps, robot descriptions.
-//! - [`world`]: the immutable [`world::World`] value: objects, shapes, types, poses.
+//! - [`world`]: the immutable [`world::World`] value: objects, shapes, types, poses, and
+//!   the classes of types and links (object knowledge).
 //! - [`physics`]: collision scenes cached per world value, stability simulations on copies.
 //! - [`predicates`]: the paper's predicates (contact, stable, reachable, blocking, visible,
 //!   occluding) as functions of `&World`.
+//! - [`containers`]: drawers, doors and fridges of URDF models: what opens them, their
+//!   insides and floors.
 //! - [`costmap`]: generative models: constraints compiled into grid distributions, sampled
 //!   for candidate poses.
 //! - [`motion`]: the motions projection checks: a base's path on the floor, an arm's
@@ -41,6 +44,7 @@
 pub mod bench;
 #[cfg(feature = "bench")]
 pub mod bench_scene;
+pub mod containers;
 pub mod costmap;
 pub mod designators;
 pub mod examples;

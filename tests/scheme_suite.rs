@@ -19,6 +19,7 @@ const FILES: &[&str] = &[
     "costmap.scm",
     "designators.scm",
     "plans.scm",
+    "containers.scm",
 ];
 
 fn check(file: &str) {
@@ -58,6 +59,7 @@ scheme_tests! {
     relations => "relations.scm",
     world => "world.scm",
     physics => "physics.scm",
+    containers => "containers.scm",
     bad_input => "bad-input.scm",
     descriptions => "descriptions.scm",
     robots => "robots.scm",

@@ -92,6 +92,13 @@ pub enum Constraint {
         /// Keep the placed object's whole footprint on the surface (default true).
         shrink: bool,
     },
+    /// The floors inside a container (a drawer's bottom, a fridge's shelves) seen from
+    /// above, within its walls, shrunk so the placed object's footprint stays inside; a
+    /// floor with less room above it than the object is tall is left out.
+    Inside {
+        /// The container: a link [`crate::containers::container`] accepts.
+        container: String,
+    },
     /// Where an arm's tool can reach at the placing height: a ring around the shoulder.
     Reachable {
         /// The robot.
@@ -162,6 +169,7 @@ impl Constraint {
                     format!("on {support} (overhang allowed)")
                 }
             }
+            Constraint::Inside { container } => format!("inside {container}"),
             Constraint::Reachable { robot, arm, .. } => {
                 if arm == ANY_ARM {
                     format!("reachable by an arm of {robot}")
@@ -230,6 +238,7 @@ impl Constraint {
                     format!("(on '{support} 'shrink #f)")
                 }
             }
+            Constraint::Inside { container } => format!("(inside '{container})"),
             Constraint::Reachable {
                 robot,
                 arm,

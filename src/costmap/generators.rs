@@ -3,7 +3,7 @@
 
 use super::constraint::{Anchor, Constraint, Frame, Relation, ANY_ARM};
 use super::grid::{Grid, Region};
-use super::raster::{dilate, erode, mark_covered, top_heights, Footprint};
+use super::raster::{dilate, erode, mark_covered, top_heights, top_heights_below, Footprint};
 use super::CostmapError;
 use crate::physics::CollisionScene;
 use crate::predicates;
@@ -47,6 +47,18 @@ pub(crate) fn bounds(c: &Constraint, ctx: &Context) -> Result<Option<Region>, Co
         Constraint::Region(r) => Some(*r),
         Constraint::On { support, .. } => {
             let (lo, hi) = w.entity_aabb(w.resolve(support)?);
+            Some(Region::new(lo[0], lo[1], hi[0], hi[1]))
+        }
+        Constraint::Inside { container } => {
+            let c = crate::containers::container(w, container)?;
+            let corners = c.inside.corners();
+            let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+            for p in corners {
+                for k in 0..2 {
+                    lo[k] = lo[k].min(p[k]);
+                    hi[k] = hi[k].max(p[k]);
+                }
+            }
             Some(Region::new(lo[0], lo[1], hi[0], hi[1]))
         }
         Constraint::Reachable {
@@ -94,6 +106,7 @@ pub(crate) fn evaluate(c: &Constraint, ctx: &Context, grid: &Grid) -> Result<Gri
     let mut out = grid.filled(0.0);
     match c {
         Constraint::On { support, shrink } => return on(ctx, grid, support, *shrink),
+        Constraint::Inside { container } => return inside(ctx, grid, container),
         Constraint::Occupancy { padding, ignore } => return occupancy(ctx, grid, *padding, ignore),
         Constraint::Reachable {
             robot,
@@ -274,6 +287,65 @@ fn on(ctx: &Context, grid: &Grid, support: &str, shrink: bool) -> Result<Grid, C
         if mask.nonzero() == 0 && before > 0 && whole {
             return Err(CostmapError::NoSurface(format!(
                 "no place on `{support}` holds all of `{}`'s footprint ({}); pass 'shrink #f to (on ...) to let it overhang",
+                p.name,
+                describe_footprint(fp)
+            )));
+        }
+    }
+    Ok(crop(grid, &mask))
+}
+
+/// A container's floor at `ctx.level`: cells of it inside the walls, where nothing of the
+/// container stands higher below the floor's ceiling, eroded by the placed footprint.
+fn inside(ctx: &Context, grid: &Grid, container: &str) -> Result<Grid, CostmapError> {
+    let w = ctx.world;
+    let c = crate::containers::container(w, container)?;
+    let level = ctx.level.expect("an inside costmap is built per floor");
+    let room = c
+        .inside
+        .floors
+        .iter()
+        .find(|(z, _)| (z - level).abs() < 1e-9)
+        .map_or(0.0, |&(_, r)| r);
+    if let Some(p) = &ctx.placed {
+        if p.height + ctx.gap > room {
+            return Err(CostmapError::NoSurface(format!(
+                "`{}` is {:.3} m high and the floor of `{container}` at z {level:.3} has {room:.3} m above it: it does not fit",
+                p.name, p.height
+            )));
+        }
+    }
+    let scene = CollisionScene::of(w);
+    let mut walls = Vec::new();
+    for n in c.walls() {
+        walls.extend(scene.entity_parts(w.resolve(&n)?));
+    }
+    let r = grid.resolution();
+    let footprint = ctx.placed.as_ref().map(|p| p.footprint);
+    let big = grown(grid, footprint.map_or(0.0, reach_of) + 2.0 * r)?;
+    let ceiling = level + room - 1e-4;
+    let heights = top_heights_below(w, &walls, &big, ceiling);
+    let stride = big.nx() + 1;
+    let tol = ctx.surface_tolerance;
+    let at = |i: usize, j: usize| {
+        let h = heights[j * stride + i];
+        let (x, y) = big.corner(i, j);
+        (h - level).abs() <= tol && c.inside.contains([x, y, level + 1e-3], 1e-6)
+    };
+    let mut mask = big.filled(0.0);
+    for j in 0..big.ny() {
+        for i in 0..big.nx() {
+            if at(i, j) && at(i + 1, j) && at(i, j + 1) && at(i + 1, j + 1) {
+                mask.set(i, j, 1.0);
+            }
+        }
+    }
+    if let (Some(fp), Some(p)) = (footprint, ctx.placed.as_ref()) {
+        let before = mask.nonzero();
+        mask = erode(&mask, &fp.offsets(r));
+        if mask.nonzero() == 0 && before > 0 {
+            return Err(CostmapError::NoSurface(format!(
+                "no place inside `{container}` at z {level:.3} holds all of `{}`'s footprint ({})",
                 p.name,
                 describe_footprint(fp)
             )));

@@ -86,7 +86,14 @@ impl Costmap {
             check(c)?;
         }
         let setup = Setup::new(world, constraints)?;
+        let inside = constraints
+            .iter()
+            .any(|c| matches!(c, Constraint::Inside { .. }));
         let levels = match setup.supports.first() {
+            Some((name, _)) if inside => {
+                let c = crate::containers::container(world, name)?;
+                c.inside.floors.iter().map(|&(z, _)| Some(z)).collect()
+            }
             Some((name, e)) if levels::has_levels(world, *e) => {
                 let tops =
                     levels::levels(world, *e, options.resolution, options.surface_tolerance)?;
@@ -120,6 +127,10 @@ impl Costmap {
         };
         let (mut grid, cell_z) = if !surfaces {
             (first.grid.clone(), None)
+        } else if inside {
+            // A container's floors are flat where its cells are kept: each at its height.
+            let (grid, z) = combine(&made)?;
+            (grid, Some(z))
         } else {
             let (_, support) = setup.supports[0];
             let (grid, mut z) = combine(&made)?;
@@ -380,6 +391,7 @@ impl Setup {
             .iter()
             .filter_map(|c| match c {
                 Constraint::On { support, .. } => Some(support),
+                Constraint::Inside { container } => Some(container),
                 _ => None,
             })
             .map(|s| world.resolve(s).map(|e| (s.clone(), e)))

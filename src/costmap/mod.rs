@@ -7,6 +7,7 @@
 //! | constraint | values |
 //! |---|---|
 //! | [`Constraint::On`] | 1 on a support's top surface seen from above (cells whose four corners lie within 1 cm of its top), shrunk so the placed object's footprint stays on it |
+//! | [`Constraint::Inside`] | 1 on a container's floors inside its walls (a drawer's bottom, a fridge's shelves: see [`crate::containers`]), shrunk so the footprint stays inside; floors with too little room above them for the placed object left out |
 //! | [`Constraint::Reachable`] | 1 on a ring around an arm's shoulder at the grasp height, optionally × a Gaussian around the robot |
 //! | [`Constraint::Gaussian`] | `exp(-(dx²/σx² + dy²/σy²)/2)` around a point or an object, cut at 4σ |
 //! | [`Constraint::VisibilityRange`] | 1 where the placed object's centre is in a camera's view and within a detection distance |

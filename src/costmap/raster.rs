@@ -52,9 +52,25 @@ pub fn top_heights(world: &World, parts: &[usize], grid: &Grid) -> Vec<f64> {
     top_view(world, parts, grid).0
 }
 
+/// [`top_heights`] of what lies at or below `ceiling`: the highest point of `parts` under
+/// it above each lattice point (a drawer's floor under its rim, a fridge's shelf under its
+/// top).
+pub fn top_heights_below(world: &World, parts: &[usize], grid: &Grid, ceiling: f64) -> Vec<f64> {
+    top_view_below(world, parts, grid, ceiling).0
+}
+
 /// [`top_heights`] and, for each lattice point, which part is highest there (its index in
 /// `parts` plus 1; 0 for none).
 pub fn top_view(world: &World, parts: &[usize], grid: &Grid) -> (Vec<f64>, Vec<u32>) {
+    top_view_below(world, parts, grid, f64::INFINITY)
+}
+
+fn top_view_below(
+    world: &World,
+    parts: &[usize],
+    grid: &Grid,
+    ceiling: f64,
+) -> (Vec<f64>, Vec<u32>) {
     let (nx, ny) = (grid.nx() + 1, grid.ny() + 1);
     let mut h = vec![f64::NEG_INFINITY; nx * ny];
     let mut ids = vec![0u32; nx * ny];
@@ -93,7 +109,7 @@ pub fn top_view(world: &World, parts: &[usize], grid: &Grid) -> (Vec<f64>, Vec<u
                     }
                     let z = l0 * a[2] + l1 * b[2] + l2 * c[2];
                     let k = j * nx + i;
-                    if z > h[k] {
+                    if z > h[k] && z <= ceiling {
                         h[k] = z;
                         ids[k] = n as u32 + 1;
                     }

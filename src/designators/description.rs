@@ -57,6 +57,8 @@ impl Kind {
                 ("on", Support),
                 ("name", Name),
                 ("for", Thing),
+                // A container's inside: a drawer, a fridge.
+                ("in", Thing),
                 ("visible", Thing),
                 ("in-reach", Thing),
                 ("not-occluding", Thing),
@@ -80,6 +82,7 @@ impl Kind {
                 ("type", Name),
                 ("name", Name),
                 ("on", Thing),
+                ("in", Thing),
                 ("visible-from", Name),
                 ("reachable-by", Name),
             ],

@@ -217,7 +217,7 @@ fn standing(
                 "(to {purpose}) needs the object: add (object name)"
             ))
         })?;
-    for key in ["on", "name", "for"] {
+    for key in ["on", "in", "name", "for"] {
         if d.get(key).is_some() {
             return Err(DesignatorError::Malformed(format!(
                 "(to {purpose}) is where the robot stands; `{key}` is for placing objects"
@@ -311,21 +311,33 @@ fn placing(d: &Designator, w: &World, parts: &Parts) -> Result<LocationPlan, Des
             "(arm {arm}) goes with (to reach); where a held object is put, (in-reach name) asks the arm holding it"
         )));
     }
-    let support = support(d, w, parts)?;
     let placed = parts.get("for");
     let mut constraints = Vec::new();
+    let mut walls = Vec::new();
     if let Some(o) = &placed {
         constraints.push(Constraint::Placing(o.clone()));
         constraints.push(Constraint::Orientation(YawMode::Keep));
     }
-    constraints.push(Constraint::On {
-        support,
-        shrink: placed.is_some(),
-    });
+    match parts.get("in") {
+        Some(container) => {
+            if d.get("on").is_some() || d.get("name").is_some() {
+                return Err(DesignatorError::Malformed(format!(
+                    "(in {container}) is the place already; leave out (on ...) and (name ...)"
+                )));
+            }
+            // What bounds the inside is the inside's business, not an obstacle.
+            walls = crate::containers::container(w, &container)?.walls();
+            constraints.push(Constraint::Inside { container });
+        }
+        None => constraints.push(Constraint::On {
+            support: support(d, w, parts)?,
+            shrink: placed.is_some(),
+        }),
+    }
     if placed.is_some() {
         constraints.push(Constraint::Occupancy {
             padding: PLACING_PADDING,
-            ignore: vec![],
+            ignore: walls,
         });
     }
     let mut validators = Vec::new();

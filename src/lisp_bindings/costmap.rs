@@ -208,6 +208,7 @@ const FUNCTIONS: &[Native] = &[
     native!("placing", "object", placing),
     native!("region", "x0 y0 x1 y1", region),
     native!("on", "support . options", on),
+    native!("inside", "container", inside),
     native!("reachable", "robot arm . options", reachable),
     native!("gaussian", "center sigma", gaussian),
     native!(
@@ -270,6 +271,11 @@ fn on(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
         shrink = boolean(fname, "'shrink", &v)?;
     }
     constraint(Constraint::On { support, shrink })
+}
+
+fn inside(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    let container = name(fname, "the container", &a[0])?;
+    constraint(Constraint::Inside { container })
 }
 
 fn reachable(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {

@@ -45,6 +45,8 @@ macro_rules! native {
 }
 
 mod base;
+mod classes;
+mod containers;
 mod convert;
 mod costmap;
 mod description;

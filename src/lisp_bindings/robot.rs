@@ -247,6 +247,7 @@ pub fn module() -> BuiltInModule {
     add_functions(&mut m, super::description::FUNCTIONS);
     add_functions(&mut m, super::grasping::FUNCTIONS);
     add_functions(&mut m, super::motion::FUNCTIONS);
+    add_functions(&mut m, super::containers::FUNCTIONS);
     add_functions(&mut m, FUNCTIONS);
     m
 }
@@ -338,10 +339,8 @@ fn set_joint_state(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
     let (w, r, _) = robot_arg(fname, a)?;
     let values = joint_values(fname, &a[2])?;
     let set: Vec<(&str, f64)> = values.iter().map(|(j, v)| (j.as_str(), *v)).collect();
-    world_value(
-        w.update_articulation(&r, |art| art.with_joints(&set))
-            .map_err(fail(fname))?,
-    )
+    let params = current_state().lock().checks.physics.contact;
+    world_value(predicates::set_joints(&w, &r, &set, &params).map_err(fail(fname))?)
 }
 
 fn look_at(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {

@@ -109,6 +109,7 @@ fn pair(key: &str, v: SteelVal) -> SteelVal {
 pub fn module() -> BuiltInModule {
     let mut m = BuiltInModule::new("spatula/world");
 
+    add_functions(&mut m, super::classes::FUNCTIONS);
     add_functions(&mut m, FUNCTIONS);
     m
 }

@@ -301,26 +301,61 @@ impl CollisionScene {
     /// The height of the highest point of `parts` straight under `(x, y)`, at or below
     /// `from` (metres), by a ray cast down; `None` when nothing of them lies there.
     pub fn height_under(&self, parts: &[usize], x: f64, y: f64, from: f64) -> Option<f64> {
+        self.cast(parts, [x, y, from], [0.0, 0.0, -1.0], f64::MAX)
+            .map(|t| from - t)
+    }
+
+    /// How far a ray from `origin` along the unit vector `dir` travels before it meets one
+    /// of `parts`, up to `max` metres; 0 when `origin` lies inside one (shapes are solid);
+    /// `None` when it meets none.
+    pub fn cast(&self, parts: &[usize], origin: [f64; 3], dir: [f64; 3], max: f64) -> Option<f64> {
+        self.cast_with_normal(parts, origin, dir, max)
+            .map(|(t, _)| t)
+    }
+
+    /// [`CollisionScene::cast`] with the normal of the face met (as parry reports it: the
+    /// face's outward normal for convex shapes and the triangle's normal for meshes).
+    pub fn cast_with_normal(
+        &self,
+        parts: &[usize],
+        origin: [f64; 3],
+        dir: [f64; 3],
+        max: f64,
+    ) -> Option<(f64, [f64; 3])> {
         use parry3d::query::Ray;
-        let ray = Ray::new(
-            parry3d::math::Vector::new(x as f32, y as f32, from as f32),
-            parry3d::math::Vector::new(0.0, 0.0, -1.0),
+        let v = |a: [f64; 3]| parry3d::math::Vector::new(a[0] as f32, a[1] as f32, a[2] as f32);
+        let ray = Ray::new(v(origin), v(dir));
+        let end: [f64; 3] = std::array::from_fn(|k| origin[k] + dir[k] * max.min(1e3));
+        let (lo, hi): ([f64; 3], [f64; 3]) = (
+            std::array::from_fn(|k| origin[k].min(end[k])),
+            std::array::from_fn(|k| origin[k].max(end[k])),
         );
-        let hit = parts
+        parts
             .iter()
             .filter(|&&p| {
                 let b = &self.parts[p].aabb;
-                (b.mins.x as f64) <= x
-                    && x <= b.maxs.x as f64
-                    && (b.mins.y as f64) <= y
-                    && y <= b.maxs.y as f64
+                let (bl, bh) = (
+                    [b.mins.x, b.mins.y, b.mins.z],
+                    [b.maxs.x, b.maxs.y, b.maxs.z],
+                );
+                (0..3).all(|k| bl[k] as f64 <= hi[k] && lo[k] <= bh[k] as f64)
             })
             .flat_map(|&p| self.parts[p].shapes.iter())
-            .filter_map(|(shape, pose)| shape.cast_ray(pose, &ray, f32::MAX, true))
-            .fold(None, |best: Option<f32>, t| {
-                Some(best.map_or(t, |b| b.min(t)))
-            })?;
-        Some(from - hit as f64)
+            .filter_map(|(shape, pose)| shape.cast_ray_and_get_normal(pose, &ray, max as f32, true))
+            .fold(
+                None,
+                |best: Option<parry3d::query::RayIntersection>, h| match best {
+                    Some(b) if b.time_of_impact <= h.time_of_impact => Some(b),
+                    _ => Some(h),
+                },
+            )
+            .map(|h| {
+                let n = h.normal;
+                (
+                    f64::from(h.time_of_impact),
+                    [n.x as f64, n.y as f64, n.z as f64],
+                )
+            })
     }
 
     /// Parts of other objects touching any of `parts`, sorted.

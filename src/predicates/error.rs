@@ -16,6 +16,9 @@ pub enum PredicateError {
     /// A parameter out of range; the message names it and what is accepted.
     #[error("{0}")]
     BadParameter(String),
+    /// A name that is no container where one is needed; the message lists the containers.
+    #[error("{0}")]
+    NotContainer(String),
 }
 
 impl From<crate::robot::RobotError> for PredicateError {

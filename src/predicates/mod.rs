@@ -9,6 +9,7 @@ mod error;
 pub mod explain;
 mod gaze;
 mod reachability;
+mod ride;
 mod stability;
 mod support;
 mod visibility;
@@ -22,6 +23,7 @@ pub use reachability::{
     arm_chain, free_arms, grasps_of, holding_arm, reach_attempts, reach_pose, reachable,
     reachable_arms, robot, ReachAttempt, ReachParams,
 };
+pub use ride::set_joints;
 pub use stability::{stability_report, stable, stable_objects, world_stable};
 pub use support::{collisions, stands_on, supports};
 pub use visibility::{

@@ -40,8 +40,9 @@ const RESTING: f64 = 0.01;
 /// Does `o` stand on `s`? It touches `s`, and its lowest point rests on `s`'s top: within
 /// 1 cm of it and above `s`'s own bottom, its centre over `s` (so a cup on the counter does
 /// not stand on the table beside it, nor an object beside a thin tray on the tray). For a
-/// model read from a URDF (a kitchen, a tray), "its top" is the surface straight under
-/// `o`'s centre: a counter at its height, a tray's floor.
+/// model read from a URDF (a kitchen, a tray) and for a link of one, "its top" is the
+/// surface straight under `o`'s centre: a counter at its height, a tray's floor, a
+/// drawer's floor between its walls.
 pub fn stands_on(
     w: &World,
     o: &str,
@@ -56,9 +57,14 @@ pub fn stands_on(
         return Ok(false);
     }
     let bottom = olo[2];
-    let whole_model = matches!(support, Entity::Object(i)
-        if w.objects().nth(i).is_some_and(|x| x.articulation().is_some()));
-    if whole_model {
+    let model_part = match support {
+        Entity::Object(i) => w
+            .objects()
+            .nth(i)
+            .is_some_and(|x| x.articulation().is_some()),
+        Entity::Link(..) => true,
+    };
+    if model_part {
         let scene = CollisionScene::of(w);
         let parts = scene.entity_parts(support);
         let Some(top) = scene.height_under(&parts, cx, cy, bottom + RESTING) else {

@@ -9,7 +9,7 @@
 use std::collections::BTreeMap;
 use std::sync::{Arc, OnceLock};
 
-use super::{Geometry, Motion, Object, Physical, Pose, Shape, WorldError};
+use super::{Classes, Geometry, Motion, Object, Physical, Pose, Shape, WorldError};
 
 /// A template for objects: shapes in the object frame plus physical properties.
 #[derive(Clone, Debug, PartialEq)]
@@ -74,16 +74,36 @@ impl ObjectType {
     }
 }
 
-/// A set of object types by name.
-#[derive(Clone, Debug, Default, PartialEq)]
+/// A set of object types by name, and the classes they and the links of models belong to.
+#[derive(Clone, Debug, PartialEq)]
 pub struct Catalog {
     types: BTreeMap<Arc<str>, Arc<ObjectType>>,
+    classes: Arc<Classes>,
+}
+
+impl Default for Catalog {
+    fn default() -> Self {
+        Catalog {
+            types: BTreeMap::new(),
+            classes: Classes::shipped(),
+        }
+    }
 }
 
 impl Catalog {
-    /// An empty catalog.
+    /// A catalog with no types and the household classes.
     pub fn new() -> Self {
         Catalog::default()
+    }
+
+    /// The class hierarchy and the link naming table.
+    pub fn classes(&self) -> &Classes {
+        &self.classes
+    }
+
+    /// Replaces the classes.
+    pub fn set_classes(&mut self, classes: Classes) {
+        self.classes = Arc::new(classes);
     }
 
     /// The household catalog (built once, shared).
@@ -231,6 +251,23 @@ fn household_catalog() -> Catalog {
         ],
         dynamic(0.07),
         "kitchen turner lying flat: 0.32 long along x (handle on -x, blade 0.12 x 0.08 on +x); 0.07 kg; origin at the centre of its footprint's base",
+    );
+    add(
+        "spoon",
+        vec![
+            // Handle, x in [-0.0875, 0.0375], 6 mm thick.
+            cuboid([0.125, 0.012, 0.006], -0.025, 0.0, 0.0),
+            // Bowl, x in [0.0375, 0.0875].
+            cuboid([0.05, 0.035, 0.012], 0.0625, 0.0, 0.0),
+        ],
+        dynamic(0.03),
+        "table spoon lying flat: 0.175 long along x (handle on -x, bowl 0.05 x 0.035 on +x); 0.03 kg; origin at the centre of its footprint's base",
+    );
+    add(
+        "milk",
+        vec![cuboid([0.065, 0.065, 0.195], 0.0, 0.0, 0.0)],
+        dynamic(1.0),
+        "milk carton: 0.065 x 0.065 x 0.195; 1.0 kg full; origin at the centre of its base",
     );
     add(
         "pancake-maker",

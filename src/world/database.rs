@@ -315,6 +315,17 @@ impl World {
     pub fn with_type(&self, object_type: ObjectType) -> World {
         let mut catalog = (*self.data.catalog).clone();
         catalog.insert(object_type);
+        self.with_catalog(catalog)
+    }
+
+    /// A new world whose catalog has the classes `classes`.
+    pub fn with_classes(&self, classes: super::Classes) -> World {
+        let mut catalog = (*self.data.catalog).clone();
+        catalog.set_classes(classes);
+        self.with_catalog(catalog)
+    }
+
+    fn with_catalog(&self, catalog: Catalog) -> World {
         World::from_parts(
             self.data.objects.clone(),
             self.data.index.clone(),

@@ -44,6 +44,9 @@ pub enum WorldError {
     /// that moves).
     #[error("bad shape: {0}")]
     BadShape(String),
+    /// A class definition or link naming pattern that cannot be used.
+    #[error("bad class: {0}")]
+    BadClass(String),
     /// A robot operation on an object that is not articulated.
     #[error("`{name}` is a `{type_name}`, not a robot or an articulated model")]
     NotArticulated {

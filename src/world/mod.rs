@@ -5,6 +5,7 @@
 mod articulation;
 mod attachment;
 mod catalog;
+mod classes;
 mod database;
 mod entity;
 mod error;
@@ -13,6 +14,7 @@ mod object;
 
 pub use articulation::Articulation;
 pub use catalog::{Catalog, ObjectType};
+pub use classes::{classes_entry, Class, Classes, CLASS_KEYS};
 pub use database::{ObjectOptions, World, GRAVITY};
 pub use entity::Entity;
 pub use error::WorldError;

@@ -1,0 +1,97 @@
+;; Containers in PyCRAM's kitchen (read in place from ../shared): what rides with a drawer,
+;; what a closed drawer hides, places inside drawers and the fridge, object knowledge.
+
+(define pc "../shared/data/pycram/resources/")
+(define kw0 (assert-urdf (make-world) 'kitchen (string-append pc "worlds/kitchen.urdf") (make-pose 0 0 0)))
+(define kw (park (assert-urdf kw0 'pr2 (string-append pc "robots/pr2.urdf") (make-pose 0.3 0.9 0)) 'pr2))
+(define drawer 'sink_area_left_upper_drawer_main)
+(define drawer-joint 'sink_area_left_upper_drawer_main_joint)
+(define (x-of w o) (car (car (pose w o))))
+
+;; ---------------------------------------------------------------------------
+;; What spatula finds in the URDF.
+
+(test "the kitchen's containers: its drawers, the fridge, the oven, the dishwasher"
+  (list (length (containers kw 'kitchen))
+        (length (filter (lambda (c) (equal? (cadr (assoc 'class (cdr c))) 'drawer)) (containers kw 'kitchen))))
+  '(16 13))
+(test "a drawer opens by its own joint and has its handle"
+  (map (lambda (k) (cadr (assoc k (cdr (container-info kw drawer))))) '(class joint opener handle))
+  (list 'drawer drawer-joint drawer 'sink_area_left_upper_drawer_handle))
+(test "the fridge opens by its door, whose handle it has, closed at 0 and open at 90 degrees"
+  (map (lambda (k) (cdr (assoc k (cdr (container-info kw 'iai_fridge_main))))) '(joint opener handle travel))
+  '((iai_fridge_door_joint) (iai_fridge_door) (iai_fridge_door_handle) (0.0 1.57079632679)))
+(test "the fridge's floors: a shelf and its bottom, each with the room above it"
+  (map (lambda (f) (list (< 0.0 (car f) 1.3) (> (cadr f) 0.1)))
+       (cdr (assoc 'floors (cdr (container-info kw 'iai_fridge_main)))))
+  '((#t #t) (#t #t)))
+(test-error "a counter is no container; the error lists the containers"
+  (container-info kw 'sink_area)
+  "the containers of `kitchen`: sink_area_trash_drawer_main")
+(test "a user renames what the drawers are, and they are no containers any more"
+  (filter (lambda (c) (equal? (cadr (assoc 'class (cdr c))) 'drawer))
+          (containers (define-link-class kw "*_drawer_main" 'handle) 'kitchen))
+  '())
+
+;; ---------------------------------------------------------------------------
+;; Places inside, and objects riding with the drawer.
+
+(define w1 (assert-object (assert-object kw 'spoon 'spoon-1 (make-pose 0 0 2))
+                          'milk 'milk-1 (make-pose 0 2 2)))
+(define spoon-place (reference (a location ((in ,drawer) (for spoon-1))) w1))
+(define w2 (assert-pose w1 'spoon-1 spoon-place))
+(test "a place in the drawer is on its floor, inside its walls, and the spoon stands there"
+  (list (< (abs (- (caddr (car spoon-place)) 0.7325)) 0.002)
+        (inside? w2 'spoon-1 drawer) (stable? w2 'spoon-1) (contents w2 drawer))
+  '(#t #t #t (spoon-1)))
+(define (all-clear? d n)
+  (or (= n 0)
+      (let ((w (assert-pose w1 'spoon-1 (reference d w1))))
+        (and (inside? w 'spoon-1 drawer) (null? (collisions w 'spoon-1))
+             (all-clear? (next-solution d w1) (- n 1))))))
+(test "every place in the drawer keeps the spoon clear of the walls"
+  (all-clear? (a location ((in ,drawer) (for spoon-1))) 5) #t)
+(define milk-place (reference (a location ((in iai_fridge_main) (for milk-1))) w2))
+(define w3 (assert-pose w2 'milk-1 milk-place))
+(test "the milk goes in the fridge, on a floor with room for it, and stands"
+  (list (inside? w3 'milk-1 'iai_fridge_main) (stable? w3 'milk-1)) '(#t #t))
+(test-error "the milk does not fit in a 9 cm drawer: a failure saying why"
+  (reference (a location ((in ,drawer) (for milk-1))) w3)
+  "does not fit")
+(test-error "(in ...) naming no container lists the containers"
+  (reference (a location ((in sink_area) (for milk-1))) w3)
+  "is no container")
+(test-error "(in ...) and (on ...) together are refused"
+  (reference (a location ((in ,drawer) (on kitchen) (for milk-1))) w3)
+  "leave out (on ...)")
+
+(define opened (set-joint-state w3 'kitchen (list (cons drawer-joint 0.4))))
+(define closed (set-joint-state opened 'kitchen (list (cons drawer-joint 0.0))))
+(test-approx "the spoon rides out with the drawer (the kitchen faces -x)"
+  (- (x-of w3 'spoon-1) (x-of opened 'spoon-1)) 0.4 1e-9)
+(test "and stays in it, standing"
+  (list (inside? opened 'spoon-1 drawer) (stable? opened 'spoon-1)) '(#t #t))
+(test-approx "closing brings it back where it was" (pose closed 'spoon-1) (pose w3 'spoon-1) 1e-9)
+(test "the milk in the fridge stays where it is" (equal? (pose opened 'milk-1) (pose w3 'milk-1)) #t)
+(test-error "a joint past its limit is refused" (set-joint-state w3 'kitchen (list (cons drawer-joint 0.9))) "0.48")
+(test "and the world it was asked of is unchanged" (equal? (pose w3 'spoon-1) spoon-place) #t)
+
+;; A closed drawer hides what is inside; open, seen from above, it does not.
+(define (seen? w)
+  (let ((v (look-at w 'pr2 (car (pose w 'spoon-1)))))
+    (visible? v (robot-camera v 'pr2) 'spoon-1)))
+(test "closed, the spoon is hidden; open, the robot sees it" (list (seen? w3) (seen? opened)) '(#f #t))
+
+;; ---------------------------------------------------------------------------
+;; Object knowledge: designators match subclasses and containers' contents.
+
+(test "(in drawer) finds the spoon" (reference (an object ((in ,drawer))) w3) 'spoon-1)
+(test "(type container) finds the milk and the kitchen's containers, objects first"
+  (let ((found (begin (set-current-world! w3) (designator-solutions (an object ((type container))) 40))))
+    (list (car found) (and (member drawer found) #t) (and (member 'iai_fridge_main found) #t)
+          (member 'spoon-1 found)))
+  '(milk-1 #t #t #f))
+(test "(type cutlery) finds the spoon" (reference (an object ((type cutlery))) w3) 'spoon-1)
+(test "in the default kitchen, (type drinking-vessel) finds its cups"
+  (begin (set-current-world! (kitchen-world)) (designator-solutions (an object ((type drinking-vessel))) 5))
+  '(cup-1))
