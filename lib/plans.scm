@@ -326,6 +326,8 @@
         (list 'turning (lambda (a) (turn a)) '(object) '(angle))
         (list 'park-arms (lambda (a) (park-arms a)) '() '(arm) (lambda (w a) (%check-arm w a)))
         (list 'moving-torso (lambda (a) (move-torso a)) '(position) '() (lambda (w a) (%check-torso w a)))
+        (list 'opening (lambda (a) (open-container a #f)) '(object) '(distance angle arm) (lambda (w a) (%check-opening w a)))
+        (list 'closing (lambda (a) (open-container a #t)) '(object) '(arm) (lambda (w a) (%check-arm w a)))
         (list 'opening-gripper (lambda (a) (gripper-action a 'open)) '() '(arm) (lambda (w a) (%check-arm w a)))
         (list 'closing-gripper (lambda (a) (gripper-action a 'closed)) '() '(arm) (lambda (w a) (%check-arm w a)))))
 
@@ -652,6 +654,83 @@
 
 ;; The arms (or `arm`) to their park posture: the description's park values of their joints
 ;; (the torso and head stay). What a fixed arm holds moves with its hand.
+;; ---------------------------------------------------------------------------
+;; Opening and closing containers: the hand on the handle while the joint moves
+;; (opening-motion), what stands inside riding along. An opening goes (distance d) metres
+;; for a drawer or (angle a) radians for a door from closed, by default all the way.
+
+(define (%container-field info key) (cdr (assoc key (cdr info))))
+
+(define (%check-opening w action)
+  (%check-arm w action)
+  (when (and (designator-get action 'distance) (designator-get action 'angle))
+    (raise-error "perform: opening takes (distance ...) for a drawer or (angle ...) for a door, not both")))
+
+;; The joint value an opening or closing moves to; a value past the joint's limits is an
+;; error naming them.
+(define (%opening-target w info action closing)
+  (let* ((travel (%container-field info 'travel))
+         (closed (car travel))
+         (open (cadr travel))
+         (joint (car (%container-field info 'joint)))
+         (env (car (%container-field info 'object)))
+         (limits (joint-limits w env joint))
+         (sign (if (< open closed) -1 1))
+         (distance (designator-get action 'distance))
+         (angle (designator-get action 'angle))
+         (how (or distance angle))
+         (target (cond (closing closed)
+                       (how (+ closed (* sign how)))
+                       (else open))))
+    (when (and how (<= how 0))
+      (raise-error (string-append "perform: opening " (value->string (car info)) " by "
+                                  (value->string how) ": it must be more than 0")))
+    (when (or (< target (car limits)) (> target (cadr limits)))
+      (raise-error (string-append "perform: opening " (value->string (car info)) " by "
+                                  (value->string how) " goes past " (value->string joint)
+                                  "'s limits " (value->string limits) "; at most "
+                                  (value->string (abs (- open closed))))))
+    target))
+
+(define (open-container action closing)
+  (let* ((w (current-world))
+         (robot (robot-of w action))
+         (c (param action 'object))
+         (info (container-info w c))
+         (verb (if closing "close " "open "))
+         (joint (car (%container-field info 'joint)))
+         (env (car (%container-field info 'object))))
+    (when (not joint)
+      (fail-with 'container-opening-failure action
+        (string-append "cannot " verb (value->string c) ": it has no joint that opens it")))
+    (let* ((target (%opening-target w info action closing))
+           (now (cdr (assoc joint (joint-state w env)))))
+      (when (< (abs (- now target)) 0.000001)
+        (fail-with 'container-opening-failure action
+          (string-append (value->string c) " is " (if closing "closed" "open") " already ("
+                         (value->string joint) " at " (fixed3 now) ")")))
+      (let* ((wanted (designator-get action 'arm))
+             (busy (map cadr (%in-hands w robot)))
+             (arms (if wanted (list wanted) (filter (lambda (a) (not (member a busy))) (robot-arms w robot))))
+             (done (%first-opening w robot arms c target #f)))
+        (when (not (car done))
+          (fail-with 'container-opening-failure action
+            (string-append "cannot " verb (value->string c) ": "
+                           (or (cadr done) "every arm of the robot is holding something"))))
+        (set-current-world! (car done))
+        (trace! "    " (if closing "closed " "opened ") c " (" joint " at " (fixed3 target) ")")
+        target))))
+
+;; The world after the first of `arms` whose hand moves the container to `target`:
+;; (world #f), else (#f why) with the first arm's reason.
+(define (%first-opening w robot arms c target why)
+  (if (null? arms)
+      (list #f why)
+      (let ((m (opening-motion w robot (car arms) c target)))
+        (if (equal? (car m) 'done)
+            (list (cadr m) #f)
+            (%first-opening w robot (cdr arms) c target (or why (list-ref m 4)))))))
+
 (define (park-arms action)
   (let* ((w (current-world))
          (robot (robot-of w action))

@@ -35,6 +35,8 @@ const MIN_ROOM: f64 = 0.05;
 pub struct Container {
     /// The container link, as [`World::entity_name`] names it.
     pub name: String,
+    /// The model it is a link of (the kitchen).
+    pub object: String,
     /// Its class: the naming table's, or `container` for an unnamed link.
     pub class: String,
     /// The joint that opens it, when it opens.
@@ -240,6 +242,7 @@ fn container_at(w: &World, i: usize, l: usize, model: &Model) -> Option<Containe
     });
     Some(Container {
         name: name(l),
+        object: w.objects().nth(i).expect("object index").name().to_string(),
         class,
         joint: joint.map(|j| model.joints()[j].name.clone()),
         opener: opener.map(name),

@@ -95,6 +95,8 @@ impl Kind {
                 ("tool", Thing),
                 ("robot", Name),
                 ("angle", Number),
+                // How far an opening moves a drawer, metres.
+                ("distance", Number),
                 ("grasp", Name),
                 ("position", Height),
             ],

@@ -5,7 +5,7 @@ use steel::rvals::SteelVal;
 use super::convert::{fail, make_list, name, symbol, world, Native, SResult};
 use crate::containers::{self, Container};
 
-/// `(name (class c) (joint j) (opener l) (handle h) (travel closed open) (inside (lo) (hi))
+/// `(name (object env) (class c) (joint j) (opener l) (handle h) (travel closed open) (inside (lo) (hi))
 /// (floors (z room) ...))`: what spatula knows of a container, as data.
 fn container_value(c: &Container) -> SteelVal {
     let opt = |key: &str, v: &Option<String>| {
@@ -17,6 +17,7 @@ fn container_value(c: &Container) -> SteelVal {
     let nums = |v: &[f64]| make_list(v.iter().map(|x| SteelVal::NumV(*x)).collect());
     make_list(vec![
         symbol(&c.name),
+        make_list(vec![symbol("object"), symbol(&c.object)]),
         make_list(vec![symbol("class"), symbol(&c.class)]),
         opt("joint", &c.joint),
         opt("opener", &c.opener),

@@ -87,6 +87,37 @@ fn outcome(m: ArmMotion) -> SteelVal {
     }
 }
 
+/// `(opening-motion world robot arm container target)`: the joint opening `container` moved
+/// to `target` with `arm` holding its handle: `(done world samples)` or `(failed step of
+/// (name ...) message)`.
+fn opening_motion(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    let (w, r, _) = robot_arg(fname, a)?;
+    let arm = name(fname, "the arm", &a[2])?;
+    let container = name(fname, "the container", &a[3])?;
+    let target = super::convert::finite(fname, "the target (metres or radians)", &a[4])?;
+    let m = motion::open_motion(&w, &r, &arm, &container, target, &motion_params())
+        .map_err(fail(fname))?;
+    Ok(match m {
+        motion::Opening::Done { world, checked } => make_list(vec![
+            symbol("done"),
+            super::world::world_value(world)?,
+            SteelVal::IntV(checked as isize),
+        ]),
+        motion::Opening::Failed {
+            step,
+            of,
+            hit,
+            message,
+        } => make_list(vec![
+            symbol("failed"),
+            SteelVal::IntV(step as isize),
+            SteelVal::IntV(of as isize),
+            symbols(&hit),
+            SteelVal::StringV(message.into()),
+        ]),
+    })
+}
+
 fn grasp_arg(fname: &str, v: &SteelVal) -> SResult<GraspKind> {
     let g = name(fname, "the grasp", v)?;
     GraspKind::parse(&g).ok_or_else(|| {
@@ -165,6 +196,11 @@ fn path_png(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
 /// The motion functions of `spatula/robot`: Scheme name, parameters, the Rust function.
 pub(super) const FUNCTIONS: &[Native] = &[
     native!("base-path", "world robot goal [carried]", base_path),
+    native!(
+        "opening-motion",
+        "world robot arm container target",
+        opening_motion
+    ),
     native!(
         "pick-motion",
         "world robot arm object grasp [load]",

@@ -174,11 +174,7 @@ pub fn grasp_poses(
         GraspKind::Left => (-own(Vector3::y()), up),
         GraspKind::Right => (own(Vector3::y()), up),
     };
-    let frame = |a: Vector3<f64>, u: Vector3<f64>| Matrix3::from_columns(&[a, u, a.cross(&u)]);
-    let (a, u) = (Vector3::from(hand.0), Vector3::from(hand.1));
-    let rotation = UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(
-        frame(approach, hand_up) * frame(a, u).transpose(),
-    ));
+    let rotation = hand_rotation(approach, hand_up, hand);
     let back = match kind {
         GraspKind::Top => params.top_offset,
         _ => params.side_offset,
@@ -191,6 +187,21 @@ pub fn grasp_poses(
         ))
     };
     (at(back), at(back + params.pre_grasp_distance))
+}
+
+/// The orientation of a tool frame with the axes `hand` = (approach, up) whose approach
+/// axis points along the world direction `approach` and whose up axis along `up` (unit
+/// vectors, perpendicular).
+pub fn hand_rotation(
+    approach: Vector3<f64>,
+    up: Vector3<f64>,
+    hand: (Axis, Axis),
+) -> UnitQuaternion<f64> {
+    let frame = |a: Vector3<f64>, u: Vector3<f64>| Matrix3::from_columns(&[a, u, a.cross(&u)]);
+    let (a, u) = (Vector3::from(hand.0), Vector3::from(hand.1));
+    UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(
+        frame(approach, up) * frame(a, u).transpose(),
+    ))
 }
 
 #[cfg(test)]

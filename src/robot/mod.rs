@@ -20,7 +20,7 @@ pub use arm::{Arm, Axis, GripperJoint};
 pub use builtin::{spatula_pr2, SPATULA_PR2_URDF};
 pub use description::{Base, CameraMount, Convention, Datum, Description, Lens};
 pub use error::{close_names, RobotError};
-pub use grasp::{grasp_poses, GraspKind, GraspParams, PR2_HAND};
+pub use grasp::{grasp_poses, hand_rotation, GraspKind, GraspParams, PR2_HAND};
 pub use ik::{random_configuration, solve as solve_ik, IkParams, IkResult};
 pub use kinematics::Chain;
 pub use model::{joint_motion, Inertial, Joint, JointKind, Limits, Link, Mimic, Model, Visual};

@@ -95,3 +95,49 @@
 (test "in the default kitchen, (type drinking-vessel) finds its cups"
   (begin (set-current-world! (kitchen-world)) (designator-solutions (an object ((type drinking-vessel))) 5))
   '(cup-1))
+
+;; ---------------------------------------------------------------------------
+;; Opening and closing in projection: the hand on the handle, the joint moved, what is
+;; inside riding along; blocked motions fail with the step and the reason.
+
+(define near-drawer (assert-pose w2 'pr2 (make-pose 0.35 0.9 0)))
+(define (perform-in w action)
+  (car (top-level (set-current-world! w) (perform action))))
+(define (failure-of w action)
+  (caddr (top-level
+           (set-current-world! w)
+           (with-failure-handling ((container-opening-failure (f) (return (list (failure-kind f) (failure-message f)))))
+             (perform action)
+             'performed))))
+(define opened-by-hand (perform-in near-drawer (an action ((type opening) (object ,drawer) (distance 0.4) (arm right)))))
+(test-approx "opening pulls the drawer 0.4 m out" (cdr (assoc drawer-joint (joint-state opened-by-hand 'kitchen))) 0.4 1e-9)
+(test-approx "and the spoon comes out with it" (- (x-of near-drawer 'spoon-1) (x-of opened-by-hand 'spoon-1)) 0.4 1e-9)
+(define closed-by-hand (perform-in opened-by-hand (an action ((type closing) (object ,drawer) (arm right)))))
+(test-approx "closing pushes it back, the spoon with it" (pose closed-by-hand 'spoon-1) (pose near-drawer 'spoon-1) 1e-9)
+(test "closing what is closed is a failure saying so"
+  (failure-of near-drawer (an action ((type closing) (object ,drawer))))
+  (list 'container-opening-failure
+        "sink_area_left_upper_drawer_main is closed already (sink_area_left_upper_drawer_main_joint at 0.000)"))
+(test-error "opening past the joint's limits is an error naming them"
+  (perform-in near-drawer (an action ((type opening) (object ,drawer) (distance 0.9))))
+  "goes past sink_area_left_upper_drawer_main_joint's limits (0.0 0.48)")
+(test-error "opening what is no container lists the containers"
+  (perform-in near-drawer (an action ((type opening) (object sink_area))))
+  "the containers of `kitchen`")
+(define boxed (assert-object near-drawer 'box 'box-1 (make-pose 1.0 1.15 0.6)))
+(test "a box in front of the drawer stops it, at the step it is met"
+  (let ((f (failure-of boxed (an action ((type opening) (object ,drawer) (distance 0.4) (arm right))))))
+    (list (car f) (string-contains? (cadr f) "sink_area_left_upper_drawer_main would hit box-1 while it moves (step 6 of 22")))
+  '(container-opening-failure #t))
+(test "a robot too far away cannot hold the handle"
+  (let ((f (failure-of (assert-pose w2 'pr2 (make-pose 0.0 0.9 0)) (an action ((type opening) (object ,drawer))))))
+    (string-contains? (cadr f) "cannot hold the handle of sink_area_left_upper_drawer_main"))
+  #t)
+(test-approx "the fridge door opens all the way with the right hand from in front of it"
+  (let ((w (perform-in (assert-pose w3 'pr2 (make-pose 0.35 -0.9 0)) (an action ((type opening) (object iai_fridge_main) (arm right))))))
+    (cdr (assoc 'iai_fridge_door_joint (joint-state w 'kitchen))))
+  1.57079632679 1e-9)
+(test "a door swinging into the arm that pulls it stops"
+  (let ((f (failure-of (assert-pose w3 'pr2 (make-pose 0.8 -1.1 0)) (an action ((type opening) (object iai_fridge_main) (arm right))))))
+    (string-contains? (cadr f) "would hit iai_fridge_door while moving iai_fridge_main"))
+  #t)
