@@ -24,6 +24,18 @@ use crate::world::{Entity, World};
 /// A joint this close to its target is there, metres or radians.
 pub const AT_TARGET: f64 = 1e-6;
 
+/// How many times a sample's step may be halved where the arm cannot follow the handle.
+const MAX_HALVINGS: usize = 4;
+
+/// Why the arm cannot hold the handle at a sample.
+enum Why {
+    /// IK misses the hand's pose there by this much, metres.
+    Miss(Pose, f64),
+    /// Holding it there would turn a joint by this much at once.
+    Jump(f64),
+}
+use Why::{Jump, Miss};
+
 /// What [`open_motion`] found.
 #[derive(Clone, Debug)]
 pub enum Opening {
@@ -150,6 +162,7 @@ pub fn open_motion(
         .collect();
     let mut q: Vec<f64> = chain.joints.iter().map(|&j| ra.state()[j]).collect();
     let mut state = ra.state().to_vec();
+    let state0 = state.clone();
     let carried = w.attached_to(robot);
     let Entity::Link(_, opener_link) = w.resolve(&opener)? else {
         unreachable!("what opens a container is a link");
@@ -167,12 +180,60 @@ pub fn open_motion(
         })
         .map(|(j, _)| j)
         .collect();
+    // The hand's pose with the joint at v: the hold carried with the handle.
+    let env_obj = w.objects().nth(ei).expect("index");
+    let env_art = env_obj.articulation().expect("a container's model");
+    let Entity::Link(_, grip_l) = grip else {
+        unreachable!("a handle or a drawer is a link");
+    };
+    let tcp_at = |v: f64| -> Result<Pose, PredicateError> {
+        let a = env_art.with_joints(&[(joint.as_str(), v)])?;
+        let g = env_obj.pose().compose(&a.link_poses()[grip_l]);
+        Ok(Pose::from_isometry(
+            g.isometry() * grip0.isometry().inverse() * tcp0.isometry(),
+        ))
+    };
+    // The arm's joints holding the hand there from `start`, or why not.
+    let hold = |v: f64,
+                start: &[f64],
+                check_jump: bool|
+     -> Result<Result<Vec<f64>, Why>, PredicateError> {
+        let tcp = tcp_at(v)?;
+        let mut r = solve_ik(
+            rmodel,
+            &chain,
+            &base,
+            &arm_def.tool_target(&tcp),
+            &state0,
+            start,
+            &params.reach.ik,
+        )?;
+        // A continuous joint turned by whole turns is where it was.
+        for (m, &j) in chain.joints.iter().enumerate() {
+            if rmodel.joints()[j].kind == JointKind::Continuous {
+                let d = r.q[m] - start[m];
+                r.q[m] = start[m] + (d + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU)
+                    - std::f64::consts::PI;
+            }
+        }
+        if !r.success {
+            return Ok(Err(Miss(tcp, r.position_error)));
+        }
+        let jump =
+            r.q.iter()
+                .zip(start)
+                .map(|(x, y)| (x - y).abs())
+                .fold(0.0, f64::max);
+        if check_jump && jump > params.max_joint_step {
+            return Ok(Err(Jump(jump)));
+        }
+        Ok(Ok(r.q))
+    };
+    let mut prev_v = current;
     let mut last = w.clone();
     for i in 0..=n {
         let v = current + (target - current) * i as f64 / n as f64;
-        let (wi, grip_i) = at(v)?;
-        let tcp =
-            Pose::from_isometry(grip_i.isometry() * grip0.isometry().inverse() * tcp0.isometry());
+        let (wi, _) = at(v)?;
         let (step, of) = (i + 1, n + 1);
         let fail = |hit: Vec<String>, message: String| Opening::Failed {
             step,
@@ -180,49 +241,40 @@ pub fn open_motion(
             hit,
             message,
         };
-        let mut r = solve_ik(
-            rmodel,
-            &chain,
-            &base,
-            &arm_def.tool_target(&tcp),
-            &state,
-            &q,
-            &params.reach.ik,
-        )?;
-        // A continuous joint turned by whole turns is where it was.
-        for (m, &j) in chain.joints.iter().enumerate() {
-            if rmodel.joints()[j].kind == JointKind::Continuous {
-                let d = r.q[m] - q[m];
-                r.q[m] = q[m] + (d + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU)
-                    - std::f64::consts::PI;
+        // From the last sample's joints; where the arm cannot follow in one go, through
+        // samples halfway (up to four halvings), as a controller following the handle would.
+        let mut pending = vec![v];
+        let mut from = (prev_v, q.clone());
+        let mut reached = None;
+        while let Some(&t) = pending.last() {
+            match hold(t, &from.1, i > 0)? {
+                Ok(q1) => {
+                    from = (t, q1);
+                    pending.pop();
+                    if pending.is_empty() {
+                        reached = Some(from.1.clone());
+                    }
+                }
+                Err(why) if pending.len() > MAX_HALVINGS => {
+                    return Ok(fail(
+                        Vec::new(),
+                        match why {
+                            Miss(tcp, by) => format!(
+                                "the {arm} arm of {robot} cannot hold the handle of {container} at {} (step {step} of {of}, {joint} at {v:.3}): IK misses by {by:.3} m",
+                                tcp.short()
+                            ),
+                            Jump(jump) => format!(
+                                "the {arm} arm of {robot} would have to jump {jump:.2} in one joint to follow the handle of {container} (step {step} of {of}, {joint} at {v:.3})"
+                            ),
+                        },
+                    ));
+                }
+                Err(_) => pending.push((from.0 + t) / 2.0),
             }
         }
-        if !r.success {
-            return Ok(fail(
-                Vec::new(),
-                format!(
-                    "the {arm} arm of {robot} cannot hold the handle of {container} at {} (step {step} of {of}, {joint} at {v:.3}): IK misses by {:.3} m",
-                    tcp.short(),
-                    r.position_error
-                ),
-            ));
-        }
-        if i > 0 {
-            let jump =
-                r.q.iter()
-                    .zip(&q)
-                    .map(|(x, y)| (x - y).abs())
-                    .fold(0.0, f64::max);
-            if jump > params.max_joint_step {
-                return Ok(fail(
-                    Vec::new(),
-                    format!(
-                        "the {arm} arm of {robot} would have to jump {jump:.2} in one joint to follow the handle of {container} (step {step} of {of}, {joint} at {v:.3})"
-                    ),
-                ));
-            }
-        }
-        q = r.q;
+        let r_q = reached.expect("the loop ends on reaching v");
+        prev_v = v;
+        q = r_q;
         for (m, &j) in chain.joints.iter().enumerate() {
             state[j] = q[m];
         }
