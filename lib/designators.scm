@@ -319,6 +319,9 @@
            (if (%lets-go? o robot placed)
                `(project (,world) (reachableo (detach ,world ',placed) ',robot ',o))
                `(reachableo ,world ',robot ',o))))
+   (list 'pickable
+         (lambda (w2 o robot placed) (pickableo w2 robot o))
+         (lambda (world o robot placed) `(pickableo ,world ',robot ',o)))
    ;; Its arguments are the object and the arm.
    (list 'reachable-by-arm
          (lambda (w2 o-arm robot placed) (reachable-armo w2 robot (car o-arm) (cadr o-arm)))

@@ -16,7 +16,7 @@
 (require-builtin spatula/costmap)
 
 (provide objecto typeo insideo poseo assert-poseo similar-worldo contacto on-topo stableo world-stableo
-         pose-ono costmap-poseo link-poseo reachableo reachable-armo blockingo not-blockingo
+         pose-ono costmap-poseo link-poseo reachableo reachable-armo pickableo blockingo not-blockingo
          visibleo occludingo not-occludingo only-toucheso collision-freeo drivableo)
 
 ;; Term -> Boolean: no logic variable anywhere inside.
@@ -238,6 +238,15 @@
           (%mk-disj-list st (list o)
                          (map list (filter (lambda (x) (reachable? w r x)) (graspable-objects w))))
           (if (reachable? w r o) st #f)))))
+
+;; pickableo: W, R, O bound: a free arm of R takes O with its pick motions free.
+(define (pickableo w r o)
+  (lambda (st)
+    (let* ((w (need-world "pickableo" (walked st w)))
+           (r (need-robot "pickableo" w (walked st r)))
+           (o (walked st o)))
+      (when (%mk-var? o) (mode-error "pickableo" "the object O must be bound"))
+      (if (pickable? w r o) st #f))))
 
 ;; reachable-armo: W, R bound; O bound or fresh; the arm S bound or fresh.
 (define (reachable-armo w r o s)

@@ -275,7 +275,18 @@ fn standing(
                         busy.join(", ")
                     )));
                 }
-                validators.push(Validator::Reachable(obj))
+                // Inside a drawer or a fridge, reaching is not enough: the hand must get
+                // in and out past the walls and the door.
+                let inside = w.objects().filter(|o| o.articulation().is_some()).any(|o| {
+                    crate::containers::containers(w, o.name()).is_ok_and(|cs| {
+                        cs.iter()
+                            .any(|c| crate::containers::is_inside(w, &obj, c).unwrap_or(false))
+                    })
+                });
+                validators.push(Validator::Reachable(obj.clone()));
+                if inside {
+                    validators.push(Validator::Pickable(obj));
+                }
             }
         }
     } else {

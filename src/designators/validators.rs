@@ -23,6 +23,9 @@ pub enum Validator {
     Reachable(String),
     /// This arm of the robot (the second name) can grasp the object (the first).
     ReachableBy(String, String),
+    /// A free arm of the robot can take the object, its pick motions free
+    /// ([`motion::pickable`]): asked where the object is inside a container.
+    Pickable(String),
     /// The placed object is not among the object's occluders.
     NotOccluding(String),
     /// The placed object blocks no grasp of the object (`blocking`).
@@ -66,6 +69,19 @@ impl Default for Checks {
 }
 
 impl Checks {
+    /// The arm motions' parameters: their defaults, reaching as `reachable` reaches (the
+    /// torso too, as picking up does) and touching as `collision-free` touches.
+    pub fn motion(&self) -> motion::MotionParams {
+        motion::MotionParams {
+            reach: ReachParams {
+                include_torso: true,
+                ..self.reach
+            },
+            contact: self.physics.contact,
+            ..motion::MotionParams::default()
+        }
+    }
+
     /// The base path's parameters: its defaults, touching as `collision-free` touches.
     pub fn path(&self) -> PathParams {
         PathParams {
@@ -119,6 +135,7 @@ impl Validator {
             Validator::Visible(_) => "visible",
             Validator::Reachable(_) => "reachable",
             Validator::ReachableBy(..) => "reachable-by-arm",
+            Validator::Pickable(_) => "pickable",
             Validator::NotOccluding(_) => "not-occluding",
             Validator::NotBlocking(_) => "not-blocking",
             Validator::CollisionFree => "collision-free",
@@ -130,7 +147,7 @@ impl Validator {
     /// Whether it costs far more than the others (a base path's search): run after them,
     /// never beside them.
     pub fn is_dear(&self) -> bool {
-        matches!(self, Validator::Drivable(_))
+        matches!(self, Validator::Drivable(_) | Validator::Pickable(_))
     }
 
     /// The names it is about: the object checked (none for `collision-free` and
@@ -141,6 +158,7 @@ impl Validator {
             Validator::Stable(o)
             | Validator::Visible(o)
             | Validator::Reachable(o)
+            | Validator::Pickable(o)
             | Validator::NotOccluding(o)
             | Validator::NotBlocking(o)
             | Validator::Seen(o) => vec![o],
@@ -155,6 +173,7 @@ impl Validator {
             Validator::Visible(o) => format!("hid {o}"),
             Validator::Reachable(o) => format!("left {o} out of reach"),
             Validator::ReachableBy(o, arm) => format!("left {o} out of the {arm} arm's reach"),
+            Validator::Pickable(o) => format!("could not pick up {o}"),
             Validator::NotOccluding(o) => format!("occluded {o}"),
             Validator::NotBlocking(o) => format!("blocked a grasp of {o}"),
             Validator::CollisionFree => "in collision".to_string(),
@@ -170,6 +189,7 @@ impl Validator {
             Validator::Visible(o) => format!("{o} visible"),
             Validator::Reachable(o) => format!("{o} in reach"),
             Validator::ReachableBy(o, arm) => format!("{o} in reach of the {arm} arm"),
+            Validator::Pickable(o) => format!("{o} picked up with its motions free"),
             Validator::NotOccluding(o) => format!("{o} not occluded"),
             Validator::NotBlocking(o) => format!("no grasp of {o} blocked"),
             Validator::CollisionFree => "touching nothing but what it stands on".into(),
@@ -199,6 +219,7 @@ impl Validator {
             Validator::ReachableBy(o, arm) => {
                 predicates::reachable(w, ctx.robot()?, o, Some(arm), &c.reach)?
             }
+            Validator::Pickable(o) => motion::pickable(w, ctx.robot()?, o, &c.motion())?,
             Validator::Visible(o) => predicates::visible(w, &ctx.view(w)?, o, &c.visibility)?,
             Validator::Seen(o) => {
                 // Turned towards it when the robot has a head to turn.

@@ -87,6 +87,16 @@ fn outcome(m: ArmMotion) -> SteelVal {
     }
 }
 
+/// `(pickable? world robot object)`: a free arm takes the object with its motions free.
+fn is_pickable(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    let (w, r, _) = robot_arg(fname, a)?;
+    let object = name(fname, "the object", &a[2])?;
+    w.object(&object).map_err(fail(fname))?;
+    Ok(SteelVal::BoolV(
+        motion::pickable(&w, &r, &object, &motion_params()).map_err(fail(fname))?,
+    ))
+}
+
 /// `(opening-motion world robot arm container target)`: the joint opening `container` moved
 /// to `target` with `arm` holding its handle: `(done world samples)` or `(failed step of
 /// (name ...) message)`.
@@ -196,6 +206,7 @@ fn path_png(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
 /// The motion functions of `spatula/robot`: Scheme name, parameters, the Rust function.
 pub(super) const FUNCTIONS: &[Native] = &[
     native!("base-path", "world robot goal [carried]", base_path),
+    native!("pickable?", "world robot object", is_pickable),
     native!(
         "opening-motion",
         "world robot arm container target",

@@ -48,6 +48,45 @@ pub fn pick_motion(
     arm_motion(w, robot, arm, &strokes, params)
 }
 
+/// Whether a free arm of `robot` can take `object` where it stands: one of the grasps that
+/// suit it (its class's `grasps` the arm offers, else the arm's own) whose pick motions
+/// ([`pick_motion`]: approach, lift, retreat) are free. What a robot reaching into a drawer
+/// or a fridge needs besides `reachable`.
+pub fn pickable(
+    w: &World,
+    robot: &str,
+    object: &str,
+    params: &MotionParams,
+) -> Result<bool, PredicateError> {
+    let (_, _, a) = predicates::robot(w, robot)?;
+    let classes = w.catalog().classes();
+    let suited: Vec<GraspKind> = w
+        .classes_of(object)?
+        .iter()
+        .find_map(|c| classes.property(c, "grasps"))
+        .map(|v| {
+            v.iter()
+                .filter_map(|d| d.symbol().and_then(GraspKind::parse))
+                .collect()
+        })
+        .unwrap_or_default();
+    for arm in predicates::free_arms(w, robot, a) {
+        let both: Vec<GraspKind> = suited
+            .iter()
+            .copied()
+            .filter(|g| arm.grasps.contains(g))
+            .collect();
+        let kinds = if both.is_empty() { &arm.grasps } else { &both };
+        for &kind in kinds {
+            let m = pick_motion(w, robot, &arm.name, object, kind, &[], params)?;
+            if matches!(m, ArmMotion::Done { .. }) {
+                return Ok(true);
+            }
+        }
+    }
+    Ok(false)
+}
+
 /// The motions of `arm`, holding `object` with a `kind` grasp, putting it down at `place`.
 pub fn place_motion(
     w: &World,

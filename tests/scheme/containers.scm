@@ -141,3 +141,18 @@
   (let ((f (failure-of (assert-pose w3 'pr2 (make-pose 0.8 -1.1 0)) (an action ((type opening) (object iai_fridge_main) (arm right))))))
     (string-contains? (cadr f) "would hit iai_fridge_door while moving iai_fridge_main"))
   #t)
+
+;; Taking from a container: the hand must get past its walls and its door (pickable?), which
+;; a (to reach) location asks of an object inside one.
+(define milk-shelf (assert-pose (assert-pose w3 'milk-1 (make-pose 1.5675 -1.111 0.5322)) 'pr2 (make-pose 0.85 -0.9 0)))
+(test "the milk on the fridge's shelf: reachable either way, taken only with the door open"
+  (list (reachable? milk-shelf 'pr2 'milk-1)
+        (pickable? milk-shelf 'pr2 'milk-1)
+        (pickable? (set-joint-state milk-shelf 'kitchen '((iai_fridge_door_joint . 1.5))) 'pr2 'milk-1))
+  '(#t #f #t))
+(define (asks-pickable? w o)
+  (set-current-world! w)
+  (string-contains? (value->string (designator->query (a location ((to reach) (object ,o))))) "pickableo"))
+(test "a place to reach what is in the fridge asks that the robot can take it; on a counter not"
+  (list (asks-pickable? milk-shelf 'milk-1) (asks-pickable? (kitchen-world) 'cup-1))
+  '(#t #f))
