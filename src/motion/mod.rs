@@ -16,4 +16,4 @@ pub use base::{base_path, search_base_path, BasePath, PathParams, Route};
 pub use manipulation::{
     pick_motion, pickable, place_motion, pour_motion, pour_pose, LIFT, POUR_CLEARANCE,
 };
-pub use opening::{open_motion, Opening, AT_TARGET};
+pub use opening::{open_motion, Opening, MAX_HALVINGS};
