@@ -441,6 +441,22 @@
   (let* ((w (current-world))
          (robot (robot-of w action))
          (target (param action 'target)))
+    (if (pose? target)
+        (look-at-point w robot target)
+        (look-at-object w robot target action))))
+
+;; A pose as the target: the camera turns onto its position (several things to keep in
+;; view, a place between them).
+(define (look-at-point w robot p)
+  (when (not (robot-can-look? w robot))
+    (raise-error (string-append "perform: looking-at a pose needs a robot that turns its camera; "
+                                (value->string robot) " cannot")))
+  (set-current-world! (look-at w robot (car p)))
+  (trace! "    looking at " (describe-pose p))
+  p)
+
+(define (look-at-object w robot target action)
+  (begin
     (when (not (object? w target))
       (fail-with 'object-not-found action
         (%no-object w target "to look at")))
@@ -620,21 +636,35 @@
 ;; the projection.
 (define (%reach-to-place w robot arm o p action)
   (let* ((there (assert-pose w o p))
-         ;; Any grasp of the holding arm, as `in-reach` asks (the grasp it was picked up
-         ;; with is not kept: a regrasp is free in projection).
-         (g (grasp-of there robot o arm)))
-    (when (not g)
+         ;; The grasps that suit o (its class's, else the arm's), as `in-reach` asks any of
+         ;; the arm's (the grasp it was picked up with is not kept: a regrasp is free in
+         ;; projection).
+         (kinds (%grasps-for w robot arm o))
+         (reaching (filter (lambda (k) (grasp-of there robot o arm k)) kinds)))
+    (when (null? reaching)
       (fail-with 'manipulation-failure action
         (%out-of-reach there robot arm o p (string-append "put " (value->string o) " at " (describe-pose p)))))
-    ;; The hand lowers it onto the place with that grasp, lets go and pulls back.
-    (let ((m (place-motion w robot arm o p (cadr g))))
-      (when (equal? (car m) 'failed)
+    ;; The hand lowers it onto the place with the first of them whose way down and back is
+    ;; free, lets go and pulls back.
+    (let ((found (%free-place w there robot arm o p reaching #f)))
+      (when (not (car found))
         (fail-with 'manipulation-failure action
-          (string-append "cannot put " (value->string o) " down at " (describe-pose p) ": the "
-                         (value->string arm) " arm's " (value->string (cadr g)) " grasp: " (cadddr m)))))
-    (if (%fixed-base? w robot)
-        (park (%open-gripper (set-joint-state w robot (cadddr g)) robot arm) robot)
-        w)))
+          (string-append "cannot put " (value->string o) " down at " (describe-pose p) ": " (cadr found))))
+      (if (%fixed-base? w robot)
+          (park (%open-gripper (set-joint-state w robot (cadddr (car found))) robot arm) robot)
+          w))))
+
+;; (grasp-of's answer #f) for the first of `kinds` whose place motion is free, else
+;; (#f why) with the first one's failure.
+(define (%free-place w there robot arm o p kinds why)
+  (if (null? kinds)
+      (list #f why)
+      (let ((m (place-motion w robot arm o p (car kinds))))
+        (if (equal? (car m) 'failed)
+            (%free-place w there robot arm o p (cdr kinds)
+                         (or why (string-append "the " (value->string arm) " arm's "
+                                                (value->string (car kinds)) " grasp: " (cadddr m))))
+            (list (grasp-of there robot o arm (car kinds)) #f)))))
 
 ;; "the left arm of pr2 cannot put bowl-2 at (1.196 0.770 0.900): out of reach from where
 ;; it stands at (0.154 -1.543 0.000), 2.694 m away; the closest grasp misses by 1.805 m"

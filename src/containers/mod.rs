@@ -183,6 +183,36 @@ pub fn contents(w: &World, container: &Container) -> Result<Vec<String>, Predica
     Ok(out)
 }
 
+/// The horizontal direction (world frame, unit) out of the container's front: the side of
+/// its inside where its handle is (a door's with the door closed; a drawer's handle moves
+/// with its inside). `None` without a handle.
+pub fn front(w: &World, c: &Container) -> Option<[f64; 2]> {
+    let Ok(Entity::Link(i, h)) = w.resolve(c.handle.as_deref()?) else {
+        return None;
+    };
+    let o = w.objects().nth(i)?;
+    let a = o.articulation()?;
+    let door = c.opener.as_ref().is_some_and(|d| *d != c.name);
+    let closed = match (&c.joint, c.travel) {
+        (Some(j), Some((closed, _))) if door => a.with_joints(&[(j.as_str(), closed)]).ok()?,
+        _ => (**a).clone(),
+    };
+    let handle = o.pose().compose(&closed.link_poses()[h]).xyz();
+    let corners = c.inside.corners();
+    let mid: [f64; 3] =
+        std::array::from_fn(|k| corners.iter().map(|p| p[k]).sum::<f64>() / corners.len() as f64);
+    let rot = c.inside.frame.isometry().rotation;
+    let d = rot.inverse() * nalgebra::Vector3::new(handle[0] - mid[0], handle[1] - mid[1], 0.0);
+    let axis = if d.x.abs() >= d.y.abs() {
+        nalgebra::Vector3::new(d.x.signum(), 0.0, 0.0)
+    } else {
+        nalgebra::Vector3::new(0.0, d.y.signum(), 0.0)
+    };
+    let out = rot * axis;
+    let n = out.x.hypot(out.y);
+    (n > 1e-9).then(|| [out.x / n, out.y / n])
+}
+
 fn container_at(w: &World, i: usize, l: usize, model: &Model) -> Option<Container> {
     let classes = w.catalog().classes();
     let link = &model.links()[l];

@@ -234,7 +234,7 @@ fn standing(
         frame: Frame::World,
         distance,
     };
-    let constraints = vec![
+    let mut constraints = vec![
         Constraint::Placing(r.clone()),
         around(Relation::Near, near),
         around(Relation::FarFrom, far),
@@ -275,17 +275,15 @@ fn standing(
                         busy.join(", ")
                     )));
                 }
-                // Inside a drawer or a fridge, reaching is not enough: the hand must get
-                // in and out past the walls and the door.
-                let inside = w.objects().filter(|o| o.articulation().is_some()).any(|o| {
-                    crate::containers::containers(w, o.name()).is_ok_and(|cs| {
-                        cs.iter()
-                            .any(|c| crate::containers::is_inside(w, &obj, c).unwrap_or(false))
-                    })
-                });
                 validators.push(Validator::Reachable(obj.clone()));
-                if inside {
+                // Inside a drawer or a fridge, reaching is not enough: the hand must get
+                // in and out past the walls and the door, so the robot stands in front of
+                // the opening.
+                if let Some(c) = container_holding(w, &obj) {
                     validators.push(Validator::Pickable(obj));
+                    if let Some(front) = crate::containers::front(w, &c) {
+                        constraints.push(in_front_of_opening(&c, front));
+                    }
                 }
             }
         }
@@ -428,6 +426,36 @@ fn support(d: &Designator, w: &World, parts: &Parts) -> Result<String, Designato
             "a location to place something needs a support, (on counter) or (on plane) (name counter), or a purpose, (to reach) or (to see)"
                 .to_string(),
         )),
+    }
+}
+
+/// How far in front of a container's opening the robot's base prefers to stand to take
+/// what is inside, metres from the face (a PR2's half-width and a margin), and how widely.
+const OPENING_STANDOFF: (f64, f64) = (0.5, 0.2);
+
+/// The container `o` is inside, when it is inside one.
+fn container_holding(w: &World, o: &str) -> Option<crate::containers::Container> {
+    w.objects()
+        .filter(|x| x.articulation().is_some())
+        .filter_map(|x| crate::containers::containers(w, x.name()).ok())
+        .flatten()
+        .find(|c| crate::containers::is_inside(w, o, c).unwrap_or(false))
+}
+
+/// A Gaussian around the point [`OPENING_STANDOFF`] out from the middle of the opening.
+fn in_front_of_opening(c: &crate::containers::Container, front: [f64; 2]) -> Constraint {
+    let corners = c.inside.corners();
+    let mid: [f64; 2] =
+        std::array::from_fn(|k| corners.iter().map(|p| p[k]).sum::<f64>() / corners.len() as f64);
+    // How far the inside reaches along the front direction from its middle.
+    let depth = corners
+        .iter()
+        .map(|p| (p[0] - mid[0]) * front[0] + (p[1] - mid[1]) * front[1])
+        .fold(0.0, f64::max);
+    let d = depth + OPENING_STANDOFF.0;
+    Constraint::Gaussian {
+        center: Anchor::Point(mid[0] + front[0] * d, mid[1] + front[1] * d),
+        sigma: (OPENING_STANDOFF.1, OPENING_STANDOFF.1),
     }
 }
 

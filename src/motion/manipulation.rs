@@ -189,6 +189,19 @@ fn below(w: &World, object: &str, params: &MotionParams) -> Result<Vec<String>, 
             }
         }
     }
+    // The links of a model just under it (within the 2 cm fingers reach below a flat
+    // object): a kitchen's island under the slab of its top.
+    let scene = crate::physics::CollisionScene::of(w);
+    let i = w.index_of(object).ok_or_else(|| w.unknown(object))?;
+    let own: Vec<usize> = scene.object_parts(i).collect();
+    for q in predicates::parts_below(&scene, &own) {
+        if let e @ crate::world::Entity::Link(..) = scene.part_entity(q) {
+            let n = w.entity_name(e);
+            if !out.contains(&n) {
+                out.push(n);
+            }
+        }
+    }
     Ok(out)
 }
 

@@ -124,7 +124,7 @@ pub(crate) fn links_at(
 
 /// Parts whose top lies at most 2 cm under the bottom of `parts` and that overlap them in x
 /// and y: what they stand on, even when placed a little above it.
-fn parts_below(scene: &CollisionScene, parts: &[usize]) -> Vec<usize> {
+pub(crate) fn parts_below(scene: &CollisionScene, parts: &[usize]) -> Vec<usize> {
     const BELOW: f32 = 0.02;
     let mut out = Vec::new();
     for &p in parts {

@@ -14,8 +14,8 @@ mod stability;
 mod support;
 mod visibility;
 
-pub(crate) use blocking::links_at;
 pub use blocking::{blocking, BlockingParams};
+pub(crate) use blocking::{links_at, parts_below};
 pub use contact::{contact, contact_pairs, contact_point, contacts};
 pub use error::PredicateError;
 pub use gaze::{can_aim, link_camera, look_at, robot_camera, target_point};

@@ -524,3 +524,9 @@
                                              (location ((1.25 0.75 0.9) (0 0 0 1))))))))
         'cup-1)
   '((1.25 0.75 0.9) (0.0 0.0 0.0 1.0)))
+
+;; Looking at a pose: the head turns onto its position (several things kept in view).
+(test "looking at a pose turns the camera onto it"
+  (let ((r (top-level (perform (an action ((type looking-at) (target ((1.3 0.6 0.9) (0 0 0 1)))))))))
+    (list (cadr r) (visible? (car r) (robot-camera (car r) 'pr2) 'cup-1)))
+  '(("step 1: looking-at" "    looking at (1.300 0.600 0.900)") #t))

@@ -1,0 +1,148 @@
+;; Breakfast in PyCRAM's kitchen with the real PR2 (both read in place from ../shared):
+;; the milk is in the fridge, a spoon in the drawer left of the sink, the bowl on the
+;; counter. The robot opens the fridge, takes the milk and closes the fridge; opens the
+;; drawer, takes the spoon and closes it; and puts bowl, milk and spoon on the kitchen
+;; island so that each stands there and the others stay visible and within reach.
+;;
+;; Run: spatula run plans/breakfast-real-kitchen.scm   (--render DIR: a picture per step)
+
+(define pycram "../shared/data/pycram/resources/")
+(define fridge 'iai_fridge_main)
+(define drawer 'sink_area_left_upper_drawer_main)
+(define island 'kitchen_island_surface)
+
+;; The belief state: the kitchen, the robot between its counters, the things where they are.
+(define kitchen
+  (assert-urdf (make-world) 'kitchen (string-append pycram "worlds/kitchen.urdf") (make-pose 0 0 0)))
+(define with-robot
+  (park (assert-urdf kitchen 'pr2 (string-append pycram "robots/pr2.urdf") (make-pose 0.2 0.3 0)) 'pr2))
+(define (put-in w type name place)
+  (let ((w1 (assert-object w type name (make-pose 0 0 3))))
+    (assert-pose w1 name (reference place w1))))
+(define w0
+  (let* ((w1 (put-in with-robot 'milk 'milk-1 (a location ((in ,fridge) (for milk-1)))))
+         (w2 (put-in w1 'spoon 'spoon-1 (a location ((in ,drawer) (for spoon-1) (near sink_area_left_upper_drawer_handle)))))
+         (w3 (put-in w2 'bowl 'bowl-1 (a location ((on kitchen) (for bowl-1) (near spoon-1))))))
+    w3))
+
+(define milk (an object ((type milk) (in ,fridge))))
+(define spoon (an object ((type cutlery) (in ,drawer))))
+(define bowl (an object ((type bowl))))
+
+;; As a CRAM plan does: the arms parked and the torso down before the robot drives.
+(define (go-to loc)
+  (perform (an action ((type park-arms))))
+  (perform (an action ((type moving-torso) (position low))))
+  (perform (an action ((type navigating) (location ,loc)))))
+
+;; Opens (or closes) a container from a place where the robot reaches its handle; when the
+;; hand cannot follow the handle from there, from the place's next solution.
+(define (handle-of c) (cadr (assoc 'handle (cdr (container-info (current-world) c)))))
+(define (move-container action c)
+  (let ((here (box #f)))
+    (with-retry-counters ((tries 25))
+      (with-failure-handling
+          ((container-opening-failure (f)
+             (displayln "    " (failure-message f) "; from another place")
+             (do-retry tries
+               (set-box! here (if (unbox here)
+                                  (next-solution (unbox here))
+                                  (a location ((to reach) (object ,(handle-of c))))))
+               (when (unbox here) (retry)))))
+        ;; First from where the robot stands, then from places where it reaches the handle.
+        (when (unbox here) (go-to (unbox here)))
+        (perform action)))))
+
+(define (middle-of objects)
+  (let* ((w (current-world))
+         (ps (map (lambda (o) (car (pose w o))) objects))
+         (n (length ps))
+         (mean (lambda (k) (/ (apply + (map (lambda (p) (list-ref p k)) ps)) n))))
+    (make-pose (mean 0) (mean 1) (mean 2))))
+
+(define (take obj)
+  ;; From a place where it is in reach; where the robot does not see it or cannot take it
+  ;; from there, from the place's next solution.
+  (let ((here (box (a location ((to reach) (object ,obj))))))
+    (with-retry-counters ((tries 6))
+      (with-failure-handling
+          ((object-not-visible (f)
+             (displayln "    " (failure-message f) "; from the next place")
+             (do-retry tries (set-box! here (next-solution (unbox here))) (when (unbox here) (retry))))
+           (manipulation-failure (f)
+             (displayln "    " (failure-message f) "; from the next place")
+             (do-retry tries (set-box! here (next-solution (unbox here))) (when (unbox here) (retry)))))
+        (go-to (unbox here))
+        (perform (an action ((type looking-at) (target ,obj))))
+        (perform (an action ((type picking-up) (object ,obj))))))))
+
+;; Puts obj on the island near the others (breakfast is laid together), where it stands and
+;; the others stay visible and reachable: from a place where the robot reaches the island,
+;; looking at the middle of the others; if the hand cannot lower it there, the location's
+;; next solution; if no place there keeps the others in view and reach, from the next place.
+(define (put-on-island obj others)
+  (let ((stand (box (a location ((to reach) (object ,island) (arm ,(holding-arm (current-world) obj)))))))
+    (with-retry-counters ((places 4))
+      (with-failure-handling
+          ((location-not-found (f)
+             (displayln "    " (failure-message f) "; from the next place")
+             (do-retry places
+               (set-box! stand (next-solution (unbox stand)))
+               (when (unbox stand) (retry)))))
+        (go-to (unbox stand))
+        (when (pair? others)
+          (perform (an action ((type looking-at) (target ,(middle-of others))))))
+        (put-down-near obj others)))))
+
+(define (put-down-near obj others)
+  (let ((here (box (make-designator 'location
+                     (append (list (list 'on island) (list 'for obj) (list 'in-reach obj))
+                             (map (lambda (o) (list 'near o)) others)
+                             (map (lambda (o) (list 'visible o)) others)
+                             (map (lambda (o) (list 'in-reach o)) others))))))
+    (with-retry-counters ((tries 8))
+      (with-failure-handling
+          ((manipulation-failure (f)
+             (displayln "    " (failure-message f) "; trying the next solution")
+             (do-retry tries
+               (set-box! here (next-solution (unbox here)))
+               (when (unbox here) (retry)))))
+        (perform (an action ((type putting-down) (object ,obj) (location ,(unbox here)))))))))
+
+;; In front of the open fridge the robot has a few hand-widths to stand in: give the
+;; searches more samples than the default 500.
+(set-designator-parameter! 'max-samples 2000)
+
+(define (breakfast)
+  (top-level
+    (set-current-world! w0)
+    (let ((m (reference milk)) (s (reference spoon)) (b (reference bowl)))
+      ;; The bowl first: what comes later is put down beside it, not reached over.
+      (take b)
+      (put-on-island b '())
+      ;; Holding the handle from one place the robot swings the fridge's door about 60
+      ;; degrees; it takes the handle again from another to open it the rest of the way.
+      (move-container (an action ((type opening) (object ,fridge) (angle 1.1))) fridge)
+      (move-container (an action ((type opening) (object ,fridge) (angle 1.5))) fridge)
+      (take m)
+      ;; Closing too, in two holds: the door swung back to about 30 degrees, then shut.
+      (move-container (an action ((type opening) (object ,fridge) (angle 0.5))) fridge)
+      (move-container (an action ((type closing) (object ,fridge))) fridge)
+      (put-on-island m (list b))
+      ;; Two hands: one holds the spoon while the other closes the drawer.
+      (move-container (an action ((type opening) (object ,drawer) (distance 0.45))) drawer)
+      (take s)
+      (move-container (an action ((type closing) (object ,drawer))) drawer)
+      (put-on-island s (list b m))
+      (list m s b))))
+
+(define result (breakfast))
+(define final (car result))
+(displayln "")
+(for-each (lambda (o)
+            (displayln o " stands on " (contacts final o) ", stable? " (stable? final o)))
+          (caddr result))
+(displayln "the fridge and the drawer are closed: "
+           (map (lambda (j) (cdr (assoc j (joint-state final 'kitchen))))
+                '(iai_fridge_door_joint sink_area_left_upper_drawer_main_joint)))
+(displayln (length (cadr result)) " trace lines")
