@@ -1,8 +1,9 @@
 ;; Breakfast in PyCRAM's kitchen with the real PR2 (both read in place from ../shared):
 ;; the milk is in the fridge, a spoon in the drawer left of the sink, the bowl on the
-;; counter. The robot opens the fridge, takes the milk and closes the fridge; opens the
-;; drawer, takes the spoon and closes it; and puts bowl, milk and spoon on the kitchen
-;; island so that each stands there and the others stay visible and within reach.
+;; counter. The robot takes the bowl to the kitchen island; opens the fridge, takes the
+;; milk and closes the fridge; opens the drawer, takes the spoon and closes it; and puts
+;; each down beside what is there already, so that it stands and the others stay visible
+;; and within reach.
 ;;
 ;; Run: spatula run plans/breakfast-real-kitchen.scm   (--render DIR: a picture per step)
 
