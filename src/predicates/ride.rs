@@ -4,7 +4,7 @@
 //! Support is [`stands_on`] in the world before the joints move (it touches the link and
 //! rests on the surface under its centre, within 1 cm), so a spoon on a drawer's floor
 //! rides and a cup on the counter above the drawer does not. What stands on a rider rides
-//! too (a cup on a plate in the drawer), and what anything rider holds moves with its
+//! too (a cup on a plate in the drawer), and what a rider holds moves with its
 //! holder as [`World::move_objects`] moves it. Objects held by a robot's arm stay in
 //! their holder's care and are not decided here.
 
