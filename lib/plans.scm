@@ -531,7 +531,7 @@
   (if (null? arms)
       (list #f #f why)
       (let ((kind (%free-grasp w robot (car arms) o
-                               (if grasp (list grasp) (%grasps-for w robot (car arms) o)) load)))
+                               (if grasp (list grasp) (suited-grasps w robot (car arms) o)) load)))
         (if (symbol? kind)
             (list (car arms) kind #f)
             (%free-pick w robot (cdr arms) o grasp load (or why kind))))))
@@ -551,13 +551,6 @@
                           (string-append "the " (value->string arm) " arm's " (value->string (car kinds))
                                          " grasp: " (cadddr m)))))))))
 
-;; The grasps to try for o with arm: those o's class suits (class-property 'grasps) that
-;; the arm offers, in the class's order; the arm's own when its class names none of them.
-(define (%grasps-for w robot arm o)
-  (let* ((own (%arm-grasps w robot arm))
-         (suited (or (class-property w o 'grasps) '()))
-         (both (filter (lambda (g) (member g own)) suited)))
-    (if (null? both) own both)))
 
 (define (%arm-grasps w robot arm)
   (let ((entry (assoc 'grasps (cddr (%arm-description w robot arm)))))
@@ -639,7 +632,7 @@
          ;; The grasps that suit o (its class's, else the arm's), as `in-reach` asks any of
          ;; the arm's (the grasp it was picked up with is not kept: a regrasp is free in
          ;; projection).
-         (kinds (%grasps-for w robot arm o))
+         (kinds (suited-grasps w robot arm o))
          (reaching (filter (lambda (k) (grasp-of there robot o arm k)) kinds)))
     (when (null? reaching)
       (fail-with 'manipulation-failure action

@@ -87,6 +87,18 @@ fn outcome(m: ArmMotion) -> SteelVal {
     }
 }
 
+/// `(suited-grasps world robot arm object)`: the grasps the arm tries on the object.
+fn suited_grasps(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    let (w, r, art) = robot_arg(fname, a)?;
+    let arm = name(fname, "the arm", &a[2])?;
+    let object = name(fname, "the object", &a[3])?;
+    let arm = art
+        .arm(&arm)
+        .map_err(|e| error(format!("{fname}: {}", e.about(&r))))?;
+    let kinds = motion::suited_grasps(&w, arm, &object).map_err(fail(fname))?;
+    Ok(symbols(&kinds.iter().map(|k| k.name()).collect::<Vec<_>>()))
+}
+
 /// `(pickable? world robot object)`: a free arm takes the object with its motions free.
 fn is_pickable(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
     let (w, r, _) = robot_arg(fname, a)?;
@@ -207,6 +219,7 @@ fn path_png(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
 pub(super) const FUNCTIONS: &[Native] = &[
     native!("base-path", "world robot goal [carried]", base_path),
     native!("pickable?", "world robot object", is_pickable),
+    native!("suited-grasps", "world robot arm object", suited_grasps),
     native!(
         "opening-motion",
         "world robot arm container target",

@@ -59,6 +59,25 @@ pub fn pickable(
     params: &MotionParams,
 ) -> Result<bool, PredicateError> {
     let (_, _, a) = predicates::robot(w, robot)?;
+    for arm in predicates::free_arms(w, robot, a) {
+        for kind in suited_grasps(w, arm, object)? {
+            let m = pick_motion(w, robot, &arm.name, object, kind, &[], params)?;
+            if matches!(m, ArmMotion::Done { .. }) {
+                return Ok(true);
+            }
+        }
+    }
+    Ok(false)
+}
+
+/// The grasps `arm` tries on `object`: those its class suits (`grasps` of the nearest
+/// class that says) that the arm offers, in the class's order; the arm's own when its class
+/// names none of them.
+pub fn suited_grasps(
+    w: &World,
+    arm: &crate::robot::Arm,
+    object: &str,
+) -> Result<Vec<GraspKind>, PredicateError> {
     let classes = w.catalog().classes();
     let suited: Vec<GraspKind> = w
         .classes_of(object)?
@@ -67,24 +86,15 @@ pub fn pickable(
         .map(|v| {
             v.iter()
                 .filter_map(|d| d.symbol().and_then(GraspKind::parse))
+                .filter(|g| arm.grasps.contains(g))
                 .collect()
         })
         .unwrap_or_default();
-    for arm in predicates::free_arms(w, robot, a) {
-        let both: Vec<GraspKind> = suited
-            .iter()
-            .copied()
-            .filter(|g| arm.grasps.contains(g))
-            .collect();
-        let kinds = if both.is_empty() { &arm.grasps } else { &both };
-        for &kind in kinds {
-            let m = pick_motion(w, robot, &arm.name, object, kind, &[], params)?;
-            if matches!(m, ArmMotion::Done { .. }) {
-                return Ok(true);
-            }
-        }
-    }
-    Ok(false)
+    Ok(if suited.is_empty() {
+        arm.grasps.clone()
+    } else {
+        suited
+    })
 }
 
 /// The motions of `arm`, holding `object` with a `kind` grasp, putting it down at `place`.

@@ -14,6 +14,7 @@ mod sweep;
 pub use arm::{arm_motion, ArmMotion, MotionParams, Stroke};
 pub use base::{base_path, search_base_path, BasePath, PathParams, Route};
 pub use manipulation::{
-    pick_motion, pickable, place_motion, pour_motion, pour_pose, LIFT, POUR_CLEARANCE,
+    pick_motion, pickable, place_motion, pour_motion, pour_pose, suited_grasps, LIFT,
+    POUR_CLEARANCE,
 };
 pub use opening::{open_motion, Opening, MAX_HALVINGS};
