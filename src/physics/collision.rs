@@ -196,6 +196,24 @@ impl CollisionScene {
         best
     }
 
+    /// Whether parts `p` and `q` (of different objects) touch: [`Self::part_contact`] is
+    /// some, told without finding the closest of their contacts.
+    pub fn parts_touch(&self, p: usize, q: usize, params: &ContactParams) -> bool {
+        let (a, b) = (&self.parts[p], &self.parts[q]);
+        if a.object == b.object {
+            return false;
+        }
+        let eps = params.distance as f32;
+        if !a.aabb.loosened(eps).intersects(&b.aabb) {
+            return false;
+        }
+        a.shapes.iter().any(|(sa, pa)| {
+            b.shapes
+                .iter()
+                .any(|(sb, pb)| shapes_touch(sa, pa, sb, pb, eps))
+        })
+    }
+
     /// The closest contact between any part of `a` and any part of `b`.
     pub fn contact(
         &self,
@@ -240,7 +258,7 @@ impl CollisionScene {
                 if lo(j) > hi {
                     break;
                 }
-                if self.part_contact(i, j, params).is_some() {
+                if self.parts_touch(i, j, params) {
                     pairs.push((i.min(j), i.max(j)));
                 }
             }
@@ -257,7 +275,7 @@ impl CollisionScene {
         let near = self.parts[p].aabb.loosened(eps);
         (0..self.parts.len())
             .filter(|&q| q != p && near.intersects(&self.parts[q].aabb))
-            .filter(|&q| self.part_contact(p, q, params).is_some())
+            .filter(|&q| self.parts_touch(p, q, params))
             .collect()
     }
 
@@ -289,7 +307,7 @@ impl CollisionScene {
                     && part
                         .shapes
                         .iter()
-                        .any(|(sb, pb)| shape_contact(sa, pa, sb, pb, eps).is_some())
+                        .any(|(sb, pb)| shapes_touch(sa, pa, sb, pb, eps))
             });
             if hit {
                 out.push(q);
@@ -358,26 +376,52 @@ impl CollisionScene {
             })
     }
 
-    /// Parts of other objects touching any of `parts`, sorted.
+    /// Parts of other objects touching any of `parts`, sorted. From the scene's pair list
+    /// when it has been made already; else part by part ([`CollisionScene::touching_part`]),
+    /// so a robot tried at a candidate pose pays for what is near it, not for every pair
+    /// of a kitchen's links.
     pub fn touching(&self, parts: &[usize], params: &ContactParams) -> Vec<usize> {
-        let pairs = self.touching_pairs(params);
-        let mut out: Vec<usize> = pairs
-            .iter()
-            .filter_map(|&(a, b)| {
-                if parts.contains(&a) {
-                    Some(b)
-                } else if parts.contains(&b) {
-                    Some(a)
-                } else {
-                    None
-                }
-            })
-            .filter(|q| !parts.contains(q))
-            .collect();
+        let cached = (*params == ContactParams::default())
+            .then(|| self.default_pairs.get())
+            .flatten();
+        let mut out: Vec<usize> = match cached {
+            Some(pairs) => pairs
+                .iter()
+                .filter_map(|&(a, b)| {
+                    if parts.contains(&a) {
+                        Some(b)
+                    } else if parts.contains(&b) {
+                        Some(a)
+                    } else {
+                        None
+                    }
+                })
+                .collect(),
+            None => parts
+                .iter()
+                .flat_map(|&p| self.touching_part(p, params))
+                .collect(),
+        };
+        out.retain(|q| !parts.contains(q));
         out.sort_unstable();
         out.dedup();
         out
     }
+}
+
+/// Whether two placed shapes touch (within `eps`): what [`shape_contact`] says, without
+/// the contact's points. Shapes that overlap are told by an intersection test (GJK), not
+/// by the penetration depth (EPA) a contact would compute; only shapes that do not overlap
+/// ask the contact query whether they are within `eps`.
+fn shapes_touch(sa: &SharedShape, pa: &PPose, sb: &SharedShape, pb: &PPose, eps: f32) -> bool {
+    let ba = sa.compute_aabb(pa).loosened(eps);
+    if !ba.intersects(&sb.compute_aabb(pb)) {
+        return false;
+    }
+    if query::intersection_test(pa, &*sa.0, pb, &*sb.0).is_ok_and(|i| i.intersecting) {
+        return true;
+    }
+    shape_contact(sa, pa, sb, pb, eps).is_some()
 }
 
 fn shape_contact(
@@ -404,4 +448,51 @@ fn shape_contact(
         point2: p(c.point2),
         distance: c.dist as f64,
     })
+}
+
+#[cfg(test)]
+mod test {
+    use super::*;
+    use crate::world::kitchen_world;
+
+    #[test]
+    fn touching_part_by_part_is_what_the_pair_list_says() {
+        // The robot (many links, some touching the floor) and every object of the kitchen.
+        let w = kitchen_world();
+        let params = ContactParams::default();
+        let fresh = CollisionScene::build(&w);
+        let listed = CollisionScene::build(&w);
+        listed.touching_pairs(&params);
+        let mut some = 0;
+        for (i, _) in w.objects().enumerate() {
+            let parts: Vec<usize> = fresh.object_parts(i).collect();
+            let by_parts = fresh.touching(&parts, &params);
+            assert_eq!(by_parts, listed.touching(&parts, &params), "object {i}");
+            some += by_parts.len();
+        }
+        assert!(some > 0, "the kitchen's objects touch something");
+    }
+
+    #[test]
+    fn parts_touch_when_and_only_when_they_have_a_contact() {
+        // Every pair of the kitchen's parts, overlapping, within the contact distance or
+        // apart, and the robot moved into the counter so that its links overlap it.
+        let w = kitchen_world();
+        let into = w
+            .move_object("pr2", crate::world::Pose::from_xyz(1.2, 0.6, 0.0))
+            .unwrap();
+        let params = ContactParams::default();
+        for world in [&w, &into] {
+            let scene = CollisionScene::build(world);
+            let mut touching = 0;
+            for p in 0..scene.parts.len() {
+                for q in 0..scene.parts.len() {
+                    let c = scene.part_contact(p, q, &params).is_some();
+                    assert_eq!(scene.parts_touch(p, q, &params), c, "parts {p} and {q}");
+                    touching += c as usize;
+                }
+            }
+            assert!(touching > 0);
+        }
+    }
 }
