@@ -56,6 +56,23 @@ fn breakfast(c: &mut Criterion) {
             })
         },
     );
+    // The scene alone (the file up to its projection), so that the projection's own time is
+    // the difference, with the seeds it draws in `spatula run`.
+    let text = std::fs::read_to_string(&plan).unwrap();
+    let setup = text
+        .split("(define result (breakfast))")
+        .next()
+        .unwrap()
+        .to_string();
+    g.bench_function(
+        "set up the scene of plans/breakfast-real-kitchen.scm (its file before the projection)",
+        |b| {
+            b.iter(|| {
+                s.eval("(set-seed! 0)").unwrap();
+                s.eval(&setup).unwrap();
+            })
+        },
+    );
     g.finish();
 }
 

@@ -322,6 +322,12 @@
    (list 'pickable
          (lambda (w2 o robot placed) (pickableo w2 robot o))
          (lambda (world o robot placed) `(pickableo ,world ',robot ',o)))
+   ;; Its arguments are the container, the joint's target and the arm (#f: any free one).
+   (list 'opens
+         (lambda (w2 c-t-arm robot placed)
+           (openso w2 robot (car c-t-arm) (cadr c-t-arm) (caddr c-t-arm)))
+         (lambda (world c-t-arm robot placed)
+           `(openso ,world ',robot ',(car c-t-arm) ,(cadr c-t-arm) ',(caddr c-t-arm))))
    ;; Its arguments are the object and the arm.
    (list 'reachable-by-arm
          (lambda (w2 o-arm robot placed) (reachable-armo w2 robot (car o-arm) (cadr o-arm)))
@@ -353,8 +359,8 @@
          (lambda (world start robot placed) `(drivableo ,world ',placed ',start)))))
 
 ;; The entry of a validator spec (name arguments...); collision-free has no argument,
-;; drivable its start pose, reachable-by-arm the list (object arm), the others their one
-;; object.
+;; drivable its start pose, reachable-by-arm the list (object arm), opens the list
+;; (container target arm), the others their one object.
 (define (%validator-entry spec)
   (let ((entry (assoc (car spec) %validators)))
     (when (not entry)

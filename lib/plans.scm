@@ -697,31 +697,12 @@
   (when (and (designator-get action 'distance) (designator-get action 'angle))
     (raise-error "perform: opening takes (distance ...) for a drawer or (angle ...) for a door, not both")))
 
-;; The joint value an opening or closing moves to; a value past the joint's limits is an
-;; error naming them.
+;; The joint value an opening or closing moves to (opening-target: a value past the
+;; joint's travel is an error naming it).
 (define (%opening-target w info action closing)
-  (let* ((travel (%container-field info 'travel))
-         (closed (car travel))
-         (open (cadr travel))
-         (joint (car (%container-field info 'joint)))
-         (env (car (%container-field info 'object)))
-         (limits (joint-limits w env joint))
-         (sign (if (< open closed) -1 1))
-         (distance (designator-get action 'distance))
-         (angle (designator-get action 'angle))
-         (how (or distance angle))
-         (target (cond (closing closed)
-                       (how (+ closed (* sign how)))
-                       (else open))))
-    (when (and how (<= how 0))
-      (raise-error (string-append "perform: opening " (value->string (car info)) " by "
-                                  (value->string how) ": it must be more than 0")))
-    (when (or (< target (car limits)) (> target (cadr limits)))
-      (raise-error (string-append "perform: opening " (value->string (car info)) " by "
-                                  (value->string how) " goes past " (value->string joint)
-                                  "'s limits " (value->string limits) "; at most "
-                                  (value->string (abs (- open closed))))))
-    target))
+  (if closing
+      (car (%container-field info 'travel))
+      (opening-target w (car info) (or (designator-get action 'distance) (designator-get action 'angle)))))
 
 (define (open-container action closing)
   (let* ((w (current-world))

@@ -16,7 +16,7 @@
 (require-builtin spatula/costmap)
 
 (provide objecto typeo insideo poseo assert-poseo similar-worldo contacto on-topo stableo world-stableo
-         pose-ono costmap-poseo link-poseo reachableo reachable-armo pickableo blockingo not-blockingo
+         pose-ono costmap-poseo link-poseo reachableo reachable-armo pickableo openso blockingo not-blockingo
          visibleo occludingo not-occludingo only-toucheso collision-freeo drivableo)
 
 ;; Term -> Boolean: no logic variable anywhere inside.
@@ -247,6 +247,19 @@
            (o (walked st o)))
       (when (%mk-var? o) (mode-error "pickableo" "the object O must be bound"))
       (if (pickable? w r o) st #f))))
+
+;; openso: W, R, C (a container), T (its joint's target) bound, the arm S bound or #f (any
+;; free arm): the robot's hand moves C to T from where the robot stands (opens?).
+(define (openso w r c t s)
+  (lambda (st)
+    (let* ((w (need-world "openso" (walked st w)))
+           (r (need-robot "openso" w (walked st r)))
+           (c (walked st c))
+           (t (walked st t))
+           (s (walked st s)))
+      (when (or (%mk-var? c) (%mk-var? t) (%mk-var? s))
+        (mode-error "openso" "the container C, the target T and the arm S must be bound"))
+      (if (opens? w r c t s) st #f))))
 
 ;; reachable-armo: W, R bound; O bound or fresh; the arm S bound or fresh.
 (define (reachable-armo w r o s)

@@ -36,23 +36,27 @@
   (perform (an action ((type moving-torso) (position low))))
   (perform (an action ((type navigating) (location ,loc)))))
 
-;; Opens (or closes) a container from a place where the robot reaches its handle; when the
-;; hand cannot follow the handle from there, from the place's next solution.
-(define (handle-of c) (cadr (assoc 'handle (cdr (container-info (current-world) c)))))
+;; Opens (or closes) a container: from where the robot stands if its hand can follow the
+;; handle from there, else from a place where it can (a (to open) or (to close) location
+;; makes the opening motion at each place it tries).
 (define (move-container action c)
-  (let ((here (box #f)))
-    (with-retry-counters ((tries 25))
-      (with-failure-handling
-          ((container-opening-failure (f)
-             (displayln "    " (failure-message f) "; from another place")
-             (do-retry tries
-               (set-box! here (if (unbox here)
-                                  (next-solution (unbox here))
-                                  (a location ((to reach) (object ,(handle-of c))))))
-               (when (unbox here) (retry)))))
-        ;; First from where the robot stands, then from places where it reaches the handle.
-        (when (unbox here) (go-to (unbox here)))
-        (perform action)))))
+  (with-retry-counters ((tries 1))
+    (with-failure-handling
+        ((container-opening-failure (f)
+           (displayln "    " (failure-message f) "; from a place where the robot can")
+           (do-retry tries
+             (go-to (place-to-move action c))
+             (retry))))
+      (perform action))))
+
+(define (place-to-move action c)
+  (let ((how (or (designator-get action 'angle) (designator-get action 'distance))))
+    (make-designator 'location
+      (append (list (list 'to (if (equal? (designator-get action 'type) 'closing) 'close 'open))
+                    (list 'object c))
+              (if how
+                  (list (list (if (designator-get action 'angle) 'angle 'distance) how))
+                  '())))))
 
 (define (middle-of objects)
   (let* ((w (current-world))
@@ -87,6 +91,11 @@
       (with-failure-handling
           ((location-not-found (f)
              (displayln "    " (failure-message f) "; from the next place")
+             (do-retry places
+               (set-box! stand (next-solution (unbox stand)))
+               (when (unbox stand) (retry))))
+           (manipulation-failure (f)
+             (displayln "    no place tried there lets the hand lower " obj "; from the next place")
              (do-retry places
                (set-box! stand (next-solution (unbox stand)))
                (when (unbox stand) (retry)))))
@@ -124,7 +133,7 @@
       ;; Holding the handle from one place the robot swings the fridge's door about 60
       ;; degrees; it takes the handle again from another to open it the rest of the way.
       (move-container (an action ((type opening) (object ,fridge) (angle 1.1))) fridge)
-      (move-container (an action ((type opening) (object ,fridge) (angle 1.5))) fridge)
+      (move-container (an action ((type opening) (object ,fridge))) fridge)
       (take m)
       ;; Closing too, in two holds: the door swung back to about 30 degrees, then shut.
       (move-container (an action ((type opening) (object ,fridge) (angle 0.5))) fridge)

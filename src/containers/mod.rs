@@ -63,6 +63,33 @@ impl Container {
         out.extend(self.shelves.iter().cloned());
         out
     }
+
+    /// The joint value that opens it `how` far from closed (metres for a drawer, radians
+    /// for a door), all the way when `None`. Errors name the container for one that does
+    /// not open, and the travel for a `how` that is not more than 0 or goes past it.
+    pub fn target(&self, how: Option<f64>) -> Result<f64, PredicateError> {
+        let (Some(joint), Some((closed, open))) = (&self.joint, self.travel) else {
+            return Err(PredicateError::NotContainer(format!(
+                "`{}` does not open: no joint of its model moves it or a door of it",
+                self.name
+            )));
+        };
+        let Some(how) = how else { return Ok(open) };
+        let most = (open - closed).abs();
+        if !how.is_finite() || how <= 0.0 {
+            return Err(PredicateError::BadParameter(format!(
+                "opening `{}` by {how}: it must be more than 0 and at most {most:.3}",
+                self.name
+            )));
+        }
+        if how > most + 1e-9 {
+            return Err(PredicateError::BadParameter(format!(
+                "opening `{}` by {how} goes past `{joint}`'s travel from {closed:.3} to {open:.3}; at most {most:.3}",
+                self.name
+            )));
+        }
+        Ok(closed + how.min(most) * (open - closed).signum())
+    }
 }
 
 /// A container's inside: a box in the link's frame and its floors.

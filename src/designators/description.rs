@@ -75,8 +75,13 @@ impl Kind {
                 ("object", Thing),
                 ("obj", Thing),
                 ("robot", Name),
-                // The arm that must reach the object of `(to reach)`.
+                // The arm that must reach the object of `(to reach)`, or open that of
+                // `(to open)`.
                 ("arm", Name),
+                // How far `(to open)` opens its container from closed: radians for a
+                // door, metres for a drawer.
+                ("angle", Number),
+                ("distance", Number),
             ],
             Kind::Object => &[
                 ("type", Name),
@@ -104,6 +109,10 @@ impl Kind {
     }
 }
 
+/// What `(to ...)` of a location may say the robot stands there for: to reach an object,
+/// to see it, to open or to close a container.
+pub const PURPOSES: [&str; 4] = ["reach", "see", "open", "close"];
+
 /// The kind of value a key takes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Expect {
@@ -113,7 +122,7 @@ pub enum Expect {
     Thing,
     /// A support: `plane` (with a `name`), an object's name or an object designator.
     Support,
-    /// `reach` or `see`.
+    /// What the robot stands somewhere for: one of [`PURPOSES`].
     Purpose,
     /// A location designator, a pose or an object (its place).
     Place,
@@ -131,7 +140,7 @@ impl Expect {
             Expect::Support => {
                 "plane (with a name property), a support's name or (an object (...))"
             }
-            Expect::Purpose => "reach or see",
+            Expect::Purpose => "reach, see, open or close",
             Expect::Place => "a location designator, a pose or an object's name",
             Expect::Number => "a number",
             Expect::Height => "high, low or a number (the torso joint's value)",
@@ -200,6 +209,14 @@ impl Value {
         }
     }
 
+    /// The number, if it is one.
+    pub fn number(&self) -> Option<f64> {
+        match self {
+            Value::Number(x) => Some(*x),
+            _ => None,
+        }
+    }
+
     /// The nested designator, if it is one.
     pub fn designator(&self) -> Option<&Arc<Designator>> {
         match self {
@@ -213,7 +230,7 @@ impl Value {
             (Expect::Name, Value::Symbol(_)) => true,
             (Expect::Thing | Expect::Support, Value::Symbol(_)) => true,
             (Expect::Thing | Expect::Support, Value::Designator(d)) => d.kind() == Kind::Object,
-            (Expect::Purpose, Value::Symbol(s)) => s == "reach" || s == "see",
+            (Expect::Purpose, Value::Symbol(s)) => PURPOSES.contains(&s.as_str()),
             (Expect::Place, Value::Symbol(_) | Value::Pose(_)) => true,
             (Expect::Place, Value::Designator(d)) => d.kind() != Kind::Action,
             (Expect::Number | Expect::Height, Value::Number(_)) => true,

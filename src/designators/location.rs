@@ -9,13 +9,13 @@ use super::DesignatorError;
 use std::sync::Arc;
 
 use crate::costmap::{
-    default_robot, Anchor, Constraint, Costmap, CostmapOptions, Frame, Relation, YawMode, ANY_ARM,
+    default_robot, Constraint, Costmap, CostmapOptions, Frame, Relation, YawMode, ANY_ARM,
 };
 use crate::predicates;
 use crate::world::World;
 
 /// Checks that `robot` has a camera to look through (its description names one).
-fn need_camera(w: &World, robot: &str) -> Result<bool, DesignatorError> {
+pub(super) fn need_camera(w: &World, robot: &str) -> Result<bool, DesignatorError> {
     predicates::robot_camera(w, robot, Default::default())?;
     Ok(true)
 }
@@ -52,36 +52,26 @@ pub fn nested(d: &Designator) -> Vec<&Designator> {
         .collect()
 }
 
-/// How far from the object a robot stands to reach it at least, metres (its base must not
-/// crowd it).
-const REACH_STANDOFF: f64 = 0.25;
-/// Where a robot may stand to see an object: between these distances of it, metres.
-const SEE_RANGE: (f64, f64) = (0.5, 2.5);
-/// σ of the Gaussian around the robot that prefers places near it (the shorter drive), m.
-const DRIVE_SIGMA: f64 = 1.0;
 /// Clearance around a placed object's footprint, metres.
 const PLACING_PADDING: f64 = 0.01;
 /// The reach ring of a placed object that must stay reachable, as fractions of the arm's
 /// reach: inner, and outer of the horizontal reach at the grasp height.
 const REACH_RING: (f64, f64) = (0.3, 0.95);
-/// The fraction of an arm's reach a standing place keeps within.
-const STANDING_REACH: f64 = 0.9;
-
 /// What a location designator's properties name, checked against the world, and its robot.
-struct Parts {
+pub(super) struct Parts {
     things: Vec<(String, String)>,
-    robot: Option<String>,
+    pub(super) robot: Option<String>,
 }
 
 impl Parts {
-    fn get(&self, key: &str) -> Option<String> {
+    pub(super) fn get(&self, key: &str) -> Option<String> {
         self.things
             .iter()
             .find(|(k, _)| k == key)
             .map(|(_, n)| n.clone())
     }
 
-    fn every(&self, key: &str) -> Vec<String> {
+    pub(super) fn every(&self, key: &str) -> Vec<String> {
         self.things
             .iter()
             .filter(|(k, _)| k == key)
@@ -89,7 +79,7 @@ impl Parts {
             .collect()
     }
 
-    fn robot(&self, why: &str) -> Result<String, DesignatorError> {
+    pub(super) fn robot(&self, why: &str) -> Result<String, DesignatorError> {
         self.robot.clone().ok_or_else(|| {
             DesignatorError::Unresolvable(format!(
                 "{why} needs a robot, and the world has none with arms; add (robot name)"
@@ -146,7 +136,10 @@ pub fn plan(d: &Designator, w: &World, names: &[String]) -> Result<LocationPlan,
     // Every object named must exist: one lookup here gives the clearest error.
     let mut things: Vec<(String, String)> = Vec::new();
     for p in d.properties() {
-        if matches!(p.key.as_str(), "to" | "robot" | "name" | "arm") {
+        if matches!(
+            p.key.as_str(),
+            "to" | "robot" | "name" | "arm" | "angle" | "distance"
+        ) {
             // Checked where they are used.
             continue;
         }
@@ -166,7 +159,7 @@ pub fn plan(d: &Designator, w: &World, names: &[String]) -> Result<LocationPlan,
     };
     let parts = Parts { things, robot };
     let mut plan = match d.get("to").and_then(|v| v.symbol()) {
-        Some(purpose) => standing(d, w, &parts, purpose)?,
+        Some(purpose) => super::standing::standing(d, w, &parts, purpose)?,
         None => placing(d, w, &parts)?,
     };
     for (key, relation) in [
@@ -187,124 +180,6 @@ pub fn plan(d: &Designator, w: &World, names: &[String]) -> Result<LocationPlan,
         }
     }
     Ok(plan)
-}
-
-/// `(to reach)` / `(to see)`: where the robot should stand, around the object, facing it,
-/// its base clear.
-fn standing(
-    d: &Designator,
-    w: &World,
-    parts: &Parts,
-    purpose: &str,
-) -> Result<LocationPlan, DesignatorError> {
-    let r = parts.robot(&format!("(to {purpose})"))?;
-    let (_, _, art) = predicates::robot(w, &r)?;
-    if art.description().base == crate::robot::Base::Fixed {
-        return Err(DesignatorError::Unresolvable(format!(
-            "(to {purpose}) is where `{r}` should stand, and `{r}` has a fixed base: it works from where it is; ask (a location ((on ...) (for ...) (in-reach ...))) for where to put things instead"
-        )));
-    }
-    if parts.get("object").is_some() && parts.get("obj").is_some() {
-        return Err(DesignatorError::Malformed(
-            "`obj` is the old name of `object`: give one of them".to_string(),
-        ));
-    }
-    let obj = parts
-        .get("object")
-        .or_else(|| parts.get("obj"))
-        .ok_or_else(|| {
-            DesignatorError::Malformed(format!(
-                "(to {purpose}) needs the object: add (object name)"
-            ))
-        })?;
-    for key in ["on", "in", "name", "for"] {
-        if d.get(key).is_some() {
-            return Err(DesignatorError::Malformed(format!(
-                "(to {purpose}) is where the robot stands; `{key}` is for placing objects"
-            )));
-        }
-    }
-    let (near, far) = match purpose {
-        "reach" => (standing_reach(w, &r)?, REACH_STANDOFF),
-        _ => (SEE_RANGE.1, SEE_RANGE.0),
-    };
-    let around = |relation, distance| Constraint::Spatial {
-        relation,
-        reference: obj.clone(),
-        frame: Frame::World,
-        distance,
-    };
-    let mut constraints = vec![
-        Constraint::Placing(r.clone()),
-        around(Relation::Near, near),
-        around(Relation::FarFrom, far),
-        Constraint::Facing(Anchor::Object(obj.clone())),
-        // Prefer places near where the robot is: the shorter drive.
-        Constraint::Gaussian {
-            center: Anchor::Object(r.clone()),
-            sigma: (DRIVE_SIGMA, DRIVE_SIGMA),
-        },
-    ];
-    let mut validators = vec![Validator::CollisionFree];
-    let mut camera = false;
-    let arm = d.get("arm").and_then(|v| v.symbol().map(str::to_string));
-    if purpose == "reach" {
-        match arm {
-            Some(arm) => {
-                art.arm(&arm).map_err(|e| {
-                    DesignatorError::Unresolvable(format!("(arm {arm}): {}", e.about(&r)))
-                })?;
-                validators.push(Validator::ReachableBy(obj, arm));
-            }
-            None => {
-                // Only a free hand takes what the robot does not hold already.
-                if w.holder(&obj) != Some(r.as_str())
-                    && !art.arms().is_empty()
-                    && predicates::free_arms(w, &r, art).is_empty()
-                {
-                    let busy: Vec<String> = art
-                        .arms()
-                        .iter()
-                        .filter_map(|a| {
-                            w.held_in(&r, &a.name)
-                                .map(|o| format!("{} holds {o}", a.name))
-                        })
-                        .collect();
-                    return Err(DesignatorError::NoSolution(format!(
-                        "every arm of `{r}` is holding something ({}), so no free arm can reach {obj}; to stand where a holding arm reaches it (to put something on it), add (arm name)",
-                        busy.join(", ")
-                    )));
-                }
-                validators.push(Validator::Reachable(obj.clone()));
-                // Inside a drawer or a fridge, reaching is not enough: the hand must get
-                // in and out past the walls and the door, so the robot stands in front of
-                // the opening.
-                if let Some(c) = container_holding(w, &obj) {
-                    validators.push(Validator::Pickable(obj));
-                    if let Some(front) = crate::containers::front(w, &c) {
-                        constraints.push(in_front_of_opening(&c, front));
-                    }
-                }
-            }
-        }
-    } else {
-        if let Some(arm) = arm {
-            return Err(DesignatorError::Malformed(format!(
-                "(arm {arm}) says which arm must reach: it goes with (to reach), not (to {purpose})"
-            )));
-        }
-        camera = need_camera(w, &r)?;
-        validators.push(Validator::Seen(obj));
-    }
-    // Last, the dearest: the drive there from where the robot stands now.
-    validators.push(Validator::Drivable(w.pose(&r)?));
-    Ok(LocationPlan {
-        constraints,
-        placed: Some(r),
-        robot: parts.robot.clone(),
-        camera,
-        validators,
-    })
 }
 
 /// `(on support) (for o) ...`: where to put an object, and what must hold once it is there.
@@ -429,61 +304,10 @@ fn support(d: &Designator, w: &World, parts: &Parts) -> Result<String, Designato
     }
 }
 
-/// How far in front of a container's opening the robot's base prefers to stand to take
-/// what is inside, metres from the face (a PR2's half-width and a margin), and how widely.
-const OPENING_STANDOFF: (f64, f64) = (0.5, 0.2);
-
-/// The container `o` is inside, when it is inside one.
-fn container_holding(w: &World, o: &str) -> Option<crate::containers::Container> {
-    w.objects()
-        .filter(|x| x.articulation().is_some())
-        .filter_map(|x| crate::containers::containers(w, x.name()).ok())
-        .flatten()
-        .find(|c| crate::containers::is_inside(w, o, c).unwrap_or(false))
-}
-
-/// A Gaussian around the point [`OPENING_STANDOFF`] out from the middle of the opening.
-fn in_front_of_opening(c: &crate::containers::Container, front: [f64; 2]) -> Constraint {
-    let corners = c.inside.corners();
-    let mid: [f64; 2] =
-        std::array::from_fn(|k| corners.iter().map(|p| p[k]).sum::<f64>() / corners.len() as f64);
-    // How far the inside reaches along the front direction from its middle.
-    let depth = corners
-        .iter()
-        .map(|p| (p[0] - mid[0]) * front[0] + (p[1] - mid[1]) * front[1])
-        .fold(0.0, f64::max);
-    let d = depth + OPENING_STANDOFF.0;
-    Constraint::Gaussian {
-        center: Anchor::Point(mid[0] + front[0] * d, mid[1] + front[1] * d),
-        sigma: (OPENING_STANDOFF.1, OPENING_STANDOFF.1),
-    }
-}
-
-/// How far from an object's outline the robot's base may stand to grasp it: the farthest
-/// shoulder's offset from the base plus 0.9 of that arm's reach.
-fn standing_reach(w: &World, robot: &str) -> Result<f64, DesignatorError> {
-    let (_, _, a) = predicates::robot(w, robot)?;
-    let model = a.model();
-    let mut best: f64 = 0.0;
-    for arm in a.arms() {
-        let chain = arm.chain(model);
-        if let Some((k, reach)) = chain.shoulder_reach(model) {
-            let j = &model.joints()[k];
-            let [x, y, _] = a.link_poses()[j.parent].compose(&j.origin).xyz();
-            best = best.max(x.hypot(y) + STANDING_REACH * reach);
-        }
-    }
-    if best <= 0.0 {
-        return Err(DesignatorError::Unresolvable(format!(
-            "`{robot}` has no arm to reach with"
-        )));
-    }
-    Ok(best)
-}
-
 #[cfg(test)]
 mod test {
     use super::*;
+    use crate::costmap::Anchor;
     use crate::world::{kitchen_world, Pose};
     use std::sync::Arc;
 

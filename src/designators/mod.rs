@@ -5,6 +5,7 @@
 //! |---|---|
 //! | [`description`] | `Designator`, `Kind`, `Value`: what a designator says, checked key by key |
 //! | [`location`] | a location designator compiled into a [`plan::LocationPlan`] |
+//! | `standing` | where a robot stands: `(to reach)`, `(to see)`, `(to open)`, `(to close)` |
 //! | [`mod@plan`] | what a location compiles into: constraints and validators |
 //! | [`validators`] | each check of a candidate: its name, check, reason and sentence |
 //! | [`chain`] | the solutions a designator shares with its `next-solution` successors |
@@ -26,6 +27,7 @@ pub mod location;
 pub mod plan;
 pub mod record;
 pub mod resolve;
+mod standing;
 pub mod validators;
 
 pub use chain::{Chain, ChainState, SearchProgress};

@@ -26,6 +26,16 @@ pub enum Validator {
     /// A free arm of the robot can take the object, its pick motions free
     /// ([`motion::pickable`]): asked where the object is inside a container.
     Pickable(String),
+    /// A free arm of the robot (or this one) moves the container's joint to the target
+    /// with its hand on the handle ([`motion::opens`]): where to stand to open or close it.
+    Opens {
+        /// The container.
+        container: String,
+        /// The joint value it opens (or closes) to.
+        target: f64,
+        /// The arm that must do it; any free arm when `None`.
+        arm: Option<String>,
+    },
     /// The placed object is not among the object's occluders.
     NotOccluding(String),
     /// The placed object blocks no grasp of the object (`blocking`).
@@ -136,6 +146,7 @@ impl Validator {
             Validator::Reachable(_) => "reachable",
             Validator::ReachableBy(..) => "reachable-by-arm",
             Validator::Pickable(_) => "pickable",
+            Validator::Opens { .. } => "opens",
             Validator::NotOccluding(_) => "not-occluding",
             Validator::NotBlocking(_) => "not-blocking",
             Validator::CollisionFree => "collision-free",
@@ -147,11 +158,15 @@ impl Validator {
     /// Whether it costs far more than the others (a base path's search): run after them,
     /// never beside them.
     pub fn is_dear(&self) -> bool {
-        matches!(self, Validator::Drivable(_) | Validator::Pickable(_))
+        matches!(
+            self,
+            Validator::Drivable(_) | Validator::Pickable(_) | Validator::Opens { .. }
+        )
     }
 
     /// The names it is about: the object checked (none for `collision-free` and
-    /// `drivable`, which are about the placed object), and the arm for `reachable-by-arm`.
+    /// `drivable`, which are about the placed object), and the arm for `reachable-by-arm`
+    /// (and `opens`, when it names one; its target is a number, not a name).
     pub fn arguments(&self) -> Vec<&str> {
         match self {
             Validator::CollisionFree | Validator::Drivable(_) => Vec::new(),
@@ -163,6 +178,9 @@ impl Validator {
             | Validator::NotBlocking(o)
             | Validator::Seen(o) => vec![o],
             Validator::ReachableBy(o, arm) => vec![o, arm],
+            Validator::Opens { container, arm, .. } => std::iter::once(container.as_str())
+                .chain(arm.as_deref())
+                .collect(),
         }
     }
 
@@ -174,6 +192,9 @@ impl Validator {
             Validator::Reachable(o) => format!("left {o} out of reach"),
             Validator::ReachableBy(o, arm) => format!("left {o} out of the {arm} arm's reach"),
             Validator::Pickable(o) => format!("could not pick up {o}"),
+            Validator::Opens {
+                container, target, ..
+            } => format!("could not move {container} to {target:.3}"),
             Validator::NotOccluding(o) => format!("occluded {o}"),
             Validator::NotBlocking(o) => format!("blocked a grasp of {o}"),
             Validator::CollisionFree => "in collision".to_string(),
@@ -190,6 +211,14 @@ impl Validator {
             Validator::Reachable(o) => format!("{o} in reach"),
             Validator::ReachableBy(o, arm) => format!("{o} in reach of the {arm} arm"),
             Validator::Pickable(o) => format!("{o} picked up with its motions free"),
+            Validator::Opens {
+                container,
+                target,
+                arm,
+            } => match arm {
+                Some(arm) => format!("the {arm} arm moves {container} to {target:.3}"),
+                None => format!("a free arm moves {container} to {target:.3}"),
+            },
             Validator::NotOccluding(o) => format!("{o} not occluded"),
             Validator::NotBlocking(o) => format!("no grasp of {o} blocked"),
             Validator::CollisionFree => "touching nothing but what it stands on".into(),
@@ -220,6 +249,18 @@ impl Validator {
                 predicates::reachable(w, ctx.robot()?, o, Some(arm), &c.reach)?
             }
             Validator::Pickable(o) => motion::pickable(w, ctx.robot()?, o, &c.motion())?,
+            Validator::Opens {
+                container,
+                target,
+                arm,
+            } => motion::opens(
+                w,
+                ctx.robot()?,
+                arm.as_deref(),
+                container,
+                *target,
+                &c.motion(),
+            )?,
             Validator::Visible(o) => predicates::visible(w, &ctx.view(w)?, o, &c.visibility)?,
             Validator::Seen(o) => {
                 // Turned towards it when the robot has a head to turn.

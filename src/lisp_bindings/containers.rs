@@ -1,4 +1,5 @@
-//! Containers in `spatula/robot`: `containers`, `container-info`, `inside?`, `contents`.
+//! Containers in `spatula/robot`: `containers`, `container-info`, `inside?`, `contents`,
+//! `opening-target`.
 
 use steel::rvals::SteelVal;
 
@@ -75,10 +76,28 @@ fn contents(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
     Ok(make_list(names.iter().map(|n| symbol(n)).collect()))
 }
 
+/// `(opening-target world container [how])`: the joint value that opens `container` `how`
+/// far from closed (metres or radians; all the way when left out or `#f`).
+fn opening_target(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    let w = world(fname, &a[0])?;
+    let link = name(fname, "the container", &a[1])?;
+    let how = match a.get(2) {
+        None | Some(SteelVal::BoolV(false)) => None,
+        Some(v) => Some(super::convert::finite(
+            fname,
+            "how far to open it (metres or radians, or #f: all the way)",
+            v,
+        )?),
+    };
+    let c = containers::container(&w, &link).map_err(fail(fname))?;
+    Ok(SteelVal::NumV(c.target(how).map_err(fail(fname))?))
+}
+
 /// The container functions of `spatula/robot`: Scheme name, parameters, the Rust function.
 pub(super) const FUNCTIONS: &[Native] = &[
     native!("containers", "world environment", containers_of),
     native!("container-info", "world container", container_info),
     native!("inside?", "world object container", is_inside),
     native!("contents", "world container", contents),
+    native!("opening-target", "world container [how]", opening_target),
 ];

@@ -174,8 +174,21 @@ fn validator_value(v: &Validator) -> SResult<SteelVal> {
 
 /// A validator as Scheme data: `(stable cup-1)`, `(collision-free)`, `(drivable POSE)`.
 fn validator_spec(v: &Validator) -> SteelVal {
-    if let Validator::Drivable(start) = v {
-        return make_list(vec![symbol(v.name()), pose_value(start)]);
+    match v {
+        Validator::Drivable(start) => return make_list(vec![symbol(v.name()), pose_value(start)]),
+        Validator::Opens {
+            container,
+            target,
+            arm,
+        } => {
+            return make_list(vec![
+                symbol(v.name()),
+                symbol(container),
+                SteelVal::NumV(*target),
+                opt_symbol(arm),
+            ])
+        }
+        _ => {}
     }
     make_list(
         std::iter::once(symbol(v.name()))

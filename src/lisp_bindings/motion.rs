@@ -11,7 +11,6 @@ use super::robot::robot_arg;
 use super::state::current_state;
 use crate::geometry::Pose;
 use crate::motion::{self, ArmMotion, MotionParams, Route};
-use crate::predicates::ReachParams;
 use crate::robot::GraspKind;
 
 fn names_arg(fname: &str, what: &str, v: Option<&SteelVal>) -> SResult<Vec<String>> {
@@ -51,21 +50,9 @@ fn base_path(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
     })
 }
 
+/// The session's arm motion parameters (as a location's checks make them).
 fn motion_params() -> MotionParams {
-    let (reach, contact) = {
-        let state = current_state();
-        let s = state.lock();
-        (s.checks.reach, s.checks.physics.contact)
-    };
-    MotionParams {
-        // A lift may need the torso (the PR2 raises it to lift a tall bottle).
-        reach: ReachParams {
-            include_torso: true,
-            ..reach
-        },
-        contact,
-        ..MotionParams::default()
-    }
+    current_state().lock().checks.motion()
 }
 
 fn outcome(m: ArmMotion) -> SteelVal {
@@ -106,6 +93,22 @@ fn is_pickable(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
     w.object(&object).map_err(fail(fname))?;
     Ok(SteelVal::BoolV(
         motion::pickable(&w, &r, &object, &motion_params()).map_err(fail(fname))?,
+    ))
+}
+
+/// `(opens? world robot container target [arm])`: `arm`, else a free arm, moves the
+/// container's joint to `target` from where the robot stands (`opening-motion` done).
+fn opens(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    let (w, r, _) = robot_arg(fname, a)?;
+    let container = name(fname, "the container", &a[2])?;
+    let target = super::convert::finite(fname, "the target (metres or radians)", &a[3])?;
+    let arm = match a.get(4) {
+        None | Some(SteelVal::BoolV(false)) => None,
+        Some(v) => Some(name(fname, "the arm", v)?),
+    };
+    Ok(SteelVal::BoolV(
+        motion::opens(&w, &r, arm.as_deref(), &container, target, &motion_params())
+            .map_err(fail(fname))?,
     ))
 }
 
@@ -220,6 +223,7 @@ pub(super) const FUNCTIONS: &[Native] = &[
     native!("base-path", "world robot goal [carried]", base_path),
     native!("pickable?", "world robot object", is_pickable),
     native!("suited-grasps", "world robot arm object", suited_grasps),
+    native!("opens?", "world robot container target [arm]", opens),
     native!(
         "opening-motion",
         "world robot arm container target",

@@ -17,4 +17,4 @@ pub use manipulation::{
     pick_motion, pickable, place_motion, pour_motion, pour_pose, suited_grasps, LIFT,
     POUR_CLEARANCE,
 };
-pub use opening::{open_motion, Opening, MAX_HALVINGS};
+pub use opening::{open_motion, opens, Opening, MAX_HALVINGS};

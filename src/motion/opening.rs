@@ -132,6 +132,34 @@ pub fn open_motion(
     })
 }
 
+/// Whether `robot` opens (or closes) `container` to `target` from where it stands: `arm`,
+/// or else the first of its free arms whose [`open_motion`] is done. What a robot choosing
+/// where to stand to open a door checks (a `(to open)` location); errors as `open_motion`'s.
+pub fn opens(
+    w: &World,
+    robot: &str,
+    arm: Option<&str>,
+    container: &str,
+    target: f64,
+    params: &MotionParams,
+) -> Result<bool, PredicateError> {
+    let (_, _, a) = predicates::robot(w, robot)?;
+    let arms: Vec<&str> = match arm {
+        // An arm the robot lacks is open_motion's error.
+        Some(arm) => vec![arm],
+        None => predicates::free_arms(w, robot, a)
+            .into_iter()
+            .map(|a| a.name.as_str())
+            .collect(),
+    };
+    for arm in arms {
+        if let Opening::Done { .. } = open_motion(w, robot, arm, container, target, params)? {
+            return Ok(true);
+        }
+    }
+    Ok(false)
+}
+
 /// Why the arm cannot hold the handle at a sample.
 enum Why {
     /// IK misses the hand's pose there by this much, metres.

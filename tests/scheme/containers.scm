@@ -120,7 +120,7 @@
         "sink_area_left_upper_drawer_main is closed already (sink_area_left_upper_drawer_main_joint at 0.000)"))
 (test-error "opening past the joint's limits is an error naming them"
   (perform-in near-drawer (an action ((type opening) (object ,drawer) (distance 0.9))))
-  "goes past sink_area_left_upper_drawer_main_joint's limits (0.0 0.48)")
+  "goes past `sink_area_left_upper_drawer_main_joint`'s travel from 0.000 to 0.480; at most 0.480")
 (test-error "opening what is no container lists the containers"
   (perform-in near-drawer (an action ((type opening) (object sink_area))))
   "the containers of `kitchen`")
@@ -156,3 +156,49 @@
 (test "a place to reach what is in the fridge asks that the robot can take it; on a counter not"
   (list (asks-pickable? milk-shelf 'milk-1) (asks-pickable? (kitchen-world) 'cup-1))
   '(#t #f))
+
+;; Where to stand to open or close a container: a (to open) / (to close) location makes the
+;; opening motion at each place it tries (opens?), so from its solution the opening works.
+(test "how far an opening goes: by a distance or an angle from closed, else all the way"
+  (list (opening-target w3 drawer 0.3) (opening-target w3 'iai_fridge_main))
+  '(0.3 1.57079632679))
+(test-error "opening by nothing is an error saying what is accepted"
+  (opening-target w3 drawer 0) "it must be more than 0 and at most 0.480")
+(test-error "opening past the travel is an error naming it"
+  (opening-target w3 'iai_fridge_main 2) "at most 1.571")
+(test "from in front of the fridge the right hand opens it; from where the door swings into it, not"
+  (list (opens? (assert-pose w3 'pr2 (make-pose 0.35 -0.9 0)) 'pr2 'iai_fridge_main 1.5 'right)
+        (opens? (assert-pose w3 'pr2 (make-pose 0.8 -1.1 0)) 'pr2 'iai_fridge_main 1.5 'right))
+  '(#t #f))
+(define far-from-fridge (assert-pose w3 'pr2 (make-pose 0.3 0.9 0)))
+(define to-open (a location ((to open) (object iai_fridge_main) (angle 1.1))))
+(define open-place (reference to-open far-from-fridge))
+(test-approx "from the place a (to open) location gives, the door opens as far as it asked"
+  (let ((w (perform-in (assert-pose far-from-fridge 'pr2 open-place)
+                       (an action ((type opening) (object iai_fridge_main) (angle 1.1))))))
+    (cdr (assoc 'iai_fridge_door_joint (joint-state w 'kitchen))))
+  1.1 1e-9)
+(test "the (to open) location's query asks openso and the explanation says what it checks"
+  (begin
+    (set-current-world! far-from-fridge)
+    (list (string-contains? (value->string (designator->query to-open)) "(openso")
+          (string-contains? (%explain-designator to-open) "a free arm moves iai_fridge_main to 1.100")))
+  '(#t #t))
+(test "closing from a place a (to close) location gives"
+  (let* ((open (set-joint-state far-from-fridge 'kitchen '((iai_fridge_door_joint . 1.1))))
+         (here (reference (a location ((to close) (object iai_fridge_main))) open))
+         (w (perform-in (assert-pose open 'pr2 here) (an action ((type closing) (object iai_fridge_main))))))
+    (cdr (assoc 'iai_fridge_door_joint (joint-state w 'kitchen))))
+  0.0)
+(test "a place to close what is closed is no place: a failure saying so"
+  (caddr (top-level
+           (set-current-world! far-from-fridge)
+           (with-failure-handling ((location-not-found (f) (return (failure-message f))))
+             (reference (a location ((to close) (object iai_fridge_main)))))))
+  "iai_fridge_main is closed already (`iai_fridge_door_joint` at 0.000): there is nothing to stand there for")
+(test-error "(to open) of what is no container lists the containers"
+  (reference (a location ((to open) (object sink_area))) far-from-fridge)
+  "the containers of `kitchen`")
+(test-error "how far is for (to open) only"
+  (reference (a location ((to reach) (object milk-1) (angle 1.0))) far-from-fridge)
+  "(angle ...) says how far (to open) opens a container; (to reach) does not take it")

@@ -40,7 +40,7 @@
 (test-error "a description that is not a list of properties" (a location (on counter))
   "a list of (key value) properties")
 (test-error "an action needs a type" (an action ((object cup-1))) "needs a type")
-(test-error "(to ...) takes reach or see" (a location ((to fly) (object cup-1))) "reach or see")
+(test-error "(to ...) takes reach, see, open or close" (a location ((to fly) (object cup-1))) "reach, see, open or close, got fly")
 
 ;; ---------------------------------------------------------------------------
 ;; The paper's Fig. 7 query: the cup on the counter, the pancake mix visible, the cup
@@ -206,7 +206,7 @@
 (test-error "an arm the robot lacks"
   (reference (a location ((to reach) (object cup-1) (arm middle))) k) "(arm middle)")
 (test-error "an arm is for (to reach)"
-  (reference (a location ((to see) (object cup-1) (arm left))) k) "it goes with (to reach), not (to see)")
+  (reference (a location ((to see) (object cup-1) (arm left))) k) "it goes with (to reach), (to open) or (to close), not (to see)")
 (test-error "an arm is not for placing"
   (reference (a location ((on counter) (for cup-1) (arm left))) k) "(in-reach name) asks the arm holding it")
 
