@@ -7,7 +7,7 @@ use criterion::{criterion_group, criterion_main, Criterion};
 use spatula::physics::{ContactParams, StabilityParams};
 use spatula::predicates::{contact_pairs, stable};
 use spatula::world::{kitchen_world, Pose};
-use spatula::Session;
+use spatula::{Session, SessionTemplate};
 
 fn world(c: &mut Criterion) {
     let k = kitchen_world();
@@ -84,5 +84,23 @@ fn scheme(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, world, physics, scheme);
+/// Making a session: from scratch (the vocabulary and libraries compiled, what `spatula run`
+/// pays at start) and from a template (a clone of that engine, what `spatula project` pays
+/// per world); each then evaluates one form.
+fn sessions(c: &mut Criterion) {
+    let mut g = c.benchmark_group("sessions");
+    g.sample_size(10);
+    g.bench_function(
+        "a new session from scratch, to its first evaluated form",
+        |b| b.iter(|| Session::with_seed(0).unwrap().eval("(+ 1 2)").unwrap()),
+    );
+    let t = SessionTemplate::new().unwrap();
+    g.bench_function(
+        "a new session from a template, to its first evaluated form",
+        |b| b.iter(|| t.session(0).unwrap().eval("(+ 1 2)").unwrap()),
+    );
+    g.finish();
+}
+
+criterion_group!(benches, world, physics, scheme, sessions);
 criterion_main!(benches);

@@ -25,7 +25,7 @@
 
 (provide a an %description reference next-solution designator-solutions designator->query
          designator-parameters set-designator-parameter!
-         with-timeout %call-with-timeout)
+         with-timeout %call-with-timeout %fresh-designator-state!)
 
 ;; ---------------------------------------------------------------------------
 ;; Writing designators. The description is data, as if quasi-quoted: `,x` puts a value
@@ -58,6 +58,14 @@
 ;; same solutions, candidates tried and rejection counts.
 (define *search* (box 'parallel))
 (define *threads* (box (%default-threads)))
+
+;; New boxes for a session cloned from a template (Rust's SessionTemplate): an engine's
+;; clone shares its boxes, so each session makes its own.
+(define (%fresh-designator-state!)
+  (set! *max-samples* (box 500))
+  (set! *min-distance* (box 0.05))
+  (set! *search* (box 'parallel))
+  (set! *threads* (box (%default-threads))))
 
 ;; -> ((max-samples . 500) (min-distance . 0.05) (search . parallel) (threads . 2))
 (define (designator-parameters)

@@ -9,7 +9,8 @@
 (require-builtin spatula/designator-core)
 
 (provide make-failure failure? failure-kind failure-designator failure-message failure-step
-         failure->string fail-with signal %current-step %need-failure %attempt)
+         failure->string fail-with signal %current-step %need-failure %attempt
+         %fresh-failure-state!)
 
 ;; The plan step being performed (set by the plan language), kept with each failure.
 (define %current-step (box #f))
@@ -52,6 +53,11 @@
                      "")))
 
 (define %failure-handlers (box '()))
+
+;; New boxes for a session cloned from a template (see %fresh-designator-state!).
+(define (%fresh-failure-state!)
+  (set! %current-step (box #f))
+  (set! %failure-handlers (box '())))
 (define (%push-failure-handler! h) (set-box! %failure-handlers (cons h (unbox %failure-handlers))))
 
 ;; Thunk -> (#t . value) | (#f . failure): the thunk's value, or the failure it signalled.

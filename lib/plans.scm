@@ -30,7 +30,8 @@
 
 (provide top-level seq par try-in-order with-failure-handling retry return
          with-retry-counters do-retry perform plan-trace held-objects
-         set-trace-output! set-render-dir! %top-level %with-failure-handling %try-in-order)
+         set-trace-output! set-render-dir! %top-level %with-failure-handling %try-in-order
+         %fresh-plan-state!)
 
 ;; ---------------------------------------------------------------------------
 ;; Failure handling.
@@ -288,6 +289,14 @@
 ;; With `spatula run --render DIR`: the robot's view after each step, DIR/step-NN.png, and
 ;; the path of each drive from above, DIR/step-NN-path.png.
 (define %render-dir (box #f))
+
+;; New boxes for a session cloned from a template (see %fresh-designator-state!).
+(define (%fresh-plan-state!)
+  (set! %handler-exits (box '()))
+  (set! %trace (box '()))
+  (set! %step (box 0))
+  (set! %trace-output (box #t))
+  (set! %render-dir (box #f)))
 (define (set-render-dir! dir)
   (when (not (or (not dir) (string? dir)))
     (raise-error (string-append "set-render-dir!: expected a folder name (a string) or #f (no pictures), got "

@@ -60,4 +60,4 @@ pub mod robot;
 pub mod testing;
 pub mod world;
 
-pub use lisp_bindings::{EvalError, EvalErrorKind, Interrupter, Session, Value};
+pub use lisp_bindings::{EvalError, EvalErrorKind, Interrupter, Session, SessionTemplate, Value};

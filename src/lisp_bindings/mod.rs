@@ -92,7 +92,7 @@ pub mod vocabulary {
 
 pub use crate::designators::RecordedCostmap;
 pub use forms::top_level_forms;
-pub use session::{EvalError, EvalErrorKind, Interrupter, Session, Value};
+pub use session::{EvalError, EvalErrorKind, Interrupter, Session, SessionTemplate, Value};
 pub use state::SessionState;
 
 /// Embedded Scheme libraries, in load order: (module name, file name, source).

@@ -233,6 +233,56 @@ fn spawn_watchdog(
         });
 }
 
+/// The vocabulary and libraries compiled once, from which sessions are made in
+/// milliseconds: each is a clone of its engine (Steel's `Engine::clone`: the definitions
+/// its programs make are its own) with its own state, seed and watchdog, and its own boxes
+/// for what the libraries keep between calls (the trace, the failure handlers, the
+/// designator parameters), which a clone would otherwise share. An engine is not `Send`:
+/// a template serves the thread that made it.
+///
+/// ```no_run
+/// let t = spatula::SessionTemplate::new().unwrap();
+/// for seed in 0..3 {
+///     let mut s = t.session(seed).unwrap();
+///     s.eval("(define w (kitchen-world))").unwrap();
+/// }
+/// ```
+pub struct SessionTemplate {
+    engine: Engine,
+}
+
+impl SessionTemplate {
+    /// Compiles the vocabulary and the libraries (what [`Session::with_seed`] does for one
+    /// session).
+    pub fn new() -> Result<SessionTemplate, EvalError> {
+        steel_home();
+        let mut engine = catch_unwind(Engine::new).map_err(|p| panic_error(&p))?;
+        for m in builtin_modules() {
+            engine.register_module(m);
+        }
+        for (module, _, source) in SCHEME_LIBRARIES {
+            engine.register_steel_module(module.to_string(), source.to_string());
+        }
+        let mut session = Session::around(engine, 0);
+        session.run_source(PRELUDE, None)?;
+        Ok(SessionTemplate {
+            engine: session.engine,
+        })
+    }
+
+    /// A new session whose samplers draw from `seed`, as [`Session::with_seed`] makes one.
+    pub fn session(&self, seed: u64) -> Result<Session, EvalError> {
+        let engine =
+            catch_unwind(AssertUnwindSafe(|| self.engine.clone())).map_err(|p| panic_error(&p))?;
+        let mut session = Session::around(engine, seed);
+        session.run_source(
+            "(%fresh-designator-state!) (%fresh-failure-state!) (%fresh-plan-state!)",
+            None,
+        )?;
+        Ok(session)
+    }
+}
+
 /// A Scheme session. See the module docs.
 pub struct Session {
     engine: Engine,
@@ -260,27 +310,24 @@ impl Session {
     }
 
     /// A session whose samplers draw from `seed`: the same seed and the same program give
-    /// the same answers.
+    /// the same answers. It compiles the vocabulary and libraries (about a second of CPU);
+    /// a program making many sessions makes them from a [`SessionTemplate`] instead.
     pub fn with_seed(seed: u64) -> Result<Session, EvalError> {
-        steel_home();
+        let template = SessionTemplate::new()?;
+        Ok(Session::around(template.engine, seed))
+    }
+
+    /// A session over `engine`, its state new, with its watchdog.
+    fn around(engine: Engine, seed: u64) -> Session {
         let state = Shared::new(SessionState::new(seed));
-        let mut engine = catch_unwind(Engine::new).map_err(|p| panic_error(&p))?;
-        for m in builtin_modules() {
-            engine.register_module(m);
-        }
-        for (module, _, source) in SCHEME_LIBRARIES {
-            engine.register_steel_module(module.to_string(), source.to_string());
-        }
         let controller = engine.get_thread_state_controller();
         spawn_watchdog(state.downgrade(), controller.clone());
-        let mut session = Session {
+        Session {
             engine,
             state,
             controller,
             time_limit: None,
-        };
-        session.run_source(PRELUDE, None)?;
-        Ok(session)
+        }
     }
 
     /// Evaluates `source` (any number of expressions) and returns their values.

@@ -1,0 +1,57 @@
+//! Contract: sessions made from one `SessionTemplate` are as separate as sessions made each
+//! from scratch: a definition, a designator parameter or a plan's trace in one is not seen
+//! by another, alive at the same time or made later, and each gives the answers a session
+//! of its own with the same seed gives.
+
+use spatula::{Session, SessionTemplate};
+
+fn last(s: &mut Session, src: &str) -> String {
+    s.eval(src).unwrap().last().unwrap().to_string()
+}
+
+#[test]
+fn definitions_stay_in_the_session_that_made_them() {
+    let t = SessionTemplate::new().unwrap();
+    let mut a = t.session(0).unwrap();
+    let mut b = t.session(0).unwrap();
+    a.eval("(define only-in-a 42)").unwrap();
+    assert_eq!(last(&mut a, "only-in-a"), "42");
+    let e = b.eval("only-in-a").unwrap_err().to_string();
+    assert!(e.contains("only-in-a"), "{e}");
+    let mut c = t.session(0).unwrap();
+    assert!(c.eval("only-in-a").is_err());
+}
+
+#[test]
+fn the_libraries_state_is_each_sessions_own() {
+    let t = SessionTemplate::new().unwrap();
+    let mut a = t.session(0).unwrap();
+    let mut b = t.session(0).unwrap();
+    a.eval("(set-designator-parameter! 'max-samples 7) (set-trace-output! #f)")
+        .unwrap();
+    a.eval("(top-level (perform (an action ((type park-arms)))))")
+        .unwrap();
+    assert!(last(&mut a, "(designator-parameters)").contains("(max-samples . 7)"));
+    assert_eq!(last(&mut a, "(length (plan-trace))"), "2");
+    // A box shared with `a` would show its 7 and its trace here.
+    assert!(last(&mut b, "(designator-parameters)").contains("(max-samples . 500)"));
+    assert_eq!(last(&mut b, "(plan-trace)"), "()");
+    let mut c = t.session(0).unwrap();
+    assert!(last(&mut c, "(designator-parameters)").contains("(max-samples . 500)"));
+}
+
+#[test]
+fn a_session_from_the_template_answers_as_a_session_of_its_own() {
+    let t = SessionTemplate::new().unwrap();
+    let query = "(car (car (reference (a location ((on counter) (for cup-1))) (kitchen-world))))";
+    for seed in [0, 3] {
+        let mut own = Session::with_seed(seed).unwrap();
+        let mut made = t.session(seed).unwrap();
+        assert_eq!(last(&mut made, query), last(&mut own, query), "seed {seed}");
+    }
+    // An error in one leaves the template whole for the next.
+    let mut bad = t.session(0).unwrap();
+    assert!(bad.eval("(car '())").is_err());
+    let mut next = t.session(0).unwrap();
+    assert_eq!(last(&mut next, "(stable? (kitchen-world) 'cup-1)"), "#t");
+}
