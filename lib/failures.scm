@@ -9,11 +9,14 @@
 (require-builtin spatula/designator-core)
 
 (provide make-failure failure? failure-kind failure-designator failure-message failure-step
-         failure->string fail-with signal %current-step %need-failure %attempt
+         failure->string fail-with signal %set-current-step! %need-failure %attempt
          %fresh-failure-state!)
 
 ;; The plan step being performed (set by the plan language), kept with each failure.
+;; Other modules set it through %set-current-step!: an imported box would stay the one of
+;; the template a session was cloned from (see %fresh-failure-state!).
 (define %current-step (box #f))
+(define (%set-current-step! s) (set-box! %current-step s))
 
 (struct %failure (kind designator message step))
 

@@ -21,6 +21,7 @@
 (require "spatula/failures")
 (require "spatula/designators")
 (require-builtin spatula/base)
+(require-builtin spatula/projection)
 (require-builtin spatula/world)
 (require-builtin spatula/physics)
 (require-builtin spatula/robot)
@@ -165,10 +166,13 @@
              (lambda () (let ((o (%attempt thunk))) (set-box! final (current-world)) o))
              (lambda ()
                (set-current-world! start)
-               (set-box! %current-step #f)))))
+               (%set-current-step! #f)))))
       (if (car outcome)
           (list (unbox final) (plan-trace) (cdr outcome))
-          (raise-error (string-append "unhandled failure: " (failure->string (cdr outcome))))))))
+          (let ((f (cdr outcome)))
+            ;; Kept for `spatula project`, which reports the failure a world's plan ended with.
+            (%note-unhandled! (failure-kind f) (failure-message f) (failure-designator f) (failure-step f))
+            (raise-error (string-append "unhandled failure: " (failure->string f))))))))
 
 (define-syntax top-level
   (syntax-rules () ((_ body ...) (%top-level (lambda () body ...)))))
@@ -279,7 +283,7 @@
   (%check-action action)
   (check-time)
   (set-box! %step (+ (unbox %step) 1))
-  (set-box! %current-step
+  (%set-current-step!
     (string-append "step " (number->string (unbox %step)) ": " (designator-description action)))
   (trace! "step " (unbox %step) ": " (designator-get action 'type))
   (let ((v (perform-action action)))

@@ -4,6 +4,12 @@
 ;; flip the pancake with the spatula, serve it on the plate.
 ;;
 ;; Run: spatula run plans/pancake.scm
+;; Over 100 worlds: spatula project plans/pancake.scm --worlds 100
+
+;; The belief state: the default kitchen, every object where perception put it give or take
+;; 2 cm and 0.1 rad (as written in a plain run; world K's under `spatula project`).
+(define belief (vary (kitchen-world) '((pose-noise 0.02 0.1))))
+(set-current-world! belief)
 
 (define mix (an object ((type bottle) (on counter))))
 (define maker (an object ((type pancake-maker))))
@@ -29,6 +35,21 @@
                        (location (a location ((to reach) (object ,obj)
                                               (arm ,(holding-arm (current-world) held)))))))))
 
+;; Pours m onto target from a place where the hand holding m reaches the target; where the
+;; hand cannot hold m over it from there, from the place's next solution.
+(define (pour-onto m target)
+  (let ((here (box (a location ((to reach) (object ,target) (arm ,(holding-arm (current-world) m)))))))
+    (with-retry-counters ((tries 4))
+      (with-failure-handling
+          ((manipulation-failure (f)
+             (displayln "    " (failure-message f) "; from the next place")
+             (do-retry tries
+               (set-box! here (next-solution (unbox here)))
+               (when (unbox here) (retry)))))
+        (perform (an action ((type park-arms))))
+        (perform (an action ((type navigating) (location ,(unbox here)))))
+        (perform (an action ((type pouring) (object ,m) (target ,target))))))))
+
 (define (fetch obj)
   (go-to-reach obj)
   (perform (an action ((type looking-at) (target ,obj))))
@@ -48,16 +69,29 @@
                (when (unbox here) (retry)))))
         (perform (an action ((type putting-down) (object ,obj) (location ,(unbox here)))))))))
 
+;; Puts the mix back on the counter from a place where the robot reaches the spatula; when
+;; no place there keeps the spatula visible, reachable and unblocked, from the next place.
+(define (put-back m)
+  (let ((stand (box (a location ((to reach) (object ,(reference spatula)))))))
+    (with-retry-counters ((places 3))
+      (with-failure-handling
+          ((location-not-found (f)
+             (displayln "    " (failure-message f) "; from the next place")
+             (do-retry places
+               (set-box! stand (next-solution (unbox stand)))
+               (when (unbox stand) (retry)))))
+        (perform (an action ((type park-arms))))
+        (perform (an action ((type navigating) (location ,(unbox stand)))))
+        (put-down m (put-back-location m))))))
+
 ;; The whole plan, projected: (final-world trace pancake). `cargo bench --bench plans`
 ;; times it.
 (define (serve-pancake)
   (top-level
     (let ((m (reference mix)))
       (fetch m)
-      (go-to-reach-with m (reference maker))
-      (define pancake (perform (an action ((type pouring) (object ,m) (target ,(reference maker))))))
-      (go-to-reach (reference spatula))
-      (put-down m (put-back-location m))
+      (define pancake (pour-onto m (reference maker)))
+      (put-back m)
       (perform (an action ((type looking-at) (target ,(reference spatula)))))
       (perform (an action ((type picking-up) (object ,(reference spatula)))))
       (go-to-reach-with (reference spatula) pancake)
@@ -75,4 +109,4 @@
 (displayln "served: " (contacts final 'pancake-1))
 (displayln "the mix stands on " (contacts final 'mondamin) ", stable? " (stable? final 'mondamin))
 (displayln (length (cadr result)) " trace lines; the belief state is unchanged: "
-           (similar-world? (current-world) (kitchen-world)))
+           (similar-world? (current-world) belief))

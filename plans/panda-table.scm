@@ -46,7 +46,10 @@
                  (cdr (robot-description scene 'panda)))
        (camera (pose ,tripod) (fov 1.2) (width 320) (height 240)))))
 
-(set-current-world! world)
+;; Where perception put the three things, give or take a centimetre and 0.1 rad (in
+;; `spatula project plans/panda-table.scm --worlds N`; as written in a plain run).
+(set-current-world!
+  (vary world '((pose-noise mug 0.01 0.1) (pose-noise lego 0.01 0.1) (pose-noise duck 0.01 0.1))))
 
 (displayln "the Panda's arm: " (arm-info world 'panda 'arm))
 (displayln "on the table: " (filter (lambda (o) (stands-on? world o 'table)) '(mug lego duck)))

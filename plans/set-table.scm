@@ -6,13 +6,14 @@
 ;; Run: spatula run plans/set-table.scm
 
 ;; The belief state: the kitchen's counter cleared of the bowl and the spatula, a tray and
-;; two mugs on it.
+;; two mugs on it; each thing where perception put it give or take 2 cm and 0.1 rad (in
+;; `spatula project plans/set-table.scm --worlds N`; as written in a plain run).
 (set-current-world!
   (let* ((w (retract-object (retract-object (current-world) 'bowl-1) 'spatula-1))
          (w (assert-object w 'tray 'tray-1 (make-pose 1.40 0.95 0.90)))
          (w (assert-object w 'mug 'mug-1 (make-pose 1.25 0.45 0.90)))
          (w (assert-object w 'mug 'mug-2 (make-pose 1.30 0.70 0.90))))
-    w))
+    (vary w '((pose-noise 0.02 0.1)))))
 
 ;; As a CRAM plan does: the arms parked before the robot drives.
 ;; Where the hand holding `held` reaches obj, to put it down there.

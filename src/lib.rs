@@ -27,6 +27,8 @@
 //! - [`designators`]: location, object and action designators; locations compile into
 //!   costmaps and validators (one definition each), resolved in `lib/designators.scm`;
 //!   failures in `lib/failures.scm`, plans in `lib/plans.scm`.
+//! - [`projection`]: a plan over many worlds: how the belief state varies (pose noise,
+//!   presence, start regions), each world's outcome and their summary (`spatula project`).
 //! - `bench`: what `spatula bench` measures, and numpy's generator for its candidates;
 //!   `bench_scene`: the benchmark scene of `../shared/bench/SCENE.md` (real data, read in
 //!   place). Both behind the default cargo feature `bench`: outside the library proper.
@@ -55,6 +57,7 @@ pub mod panics;
 pub mod physics;
 pub mod pictures;
 pub mod predicates;
+pub mod projection;
 pub mod render;
 pub mod robot;
 pub mod testing;

@@ -1,5 +1,5 @@
-//! The `spatula` command: `repl`, `run FILE`, `render FILE`, `test [PATH]`, `bench`,
-//! `check-urdf PATH...`. A thin layer over
+//! The `spatula` command: `repl`, `run FILE`, `project FILE`, `render FILE`, `test [PATH]`,
+//! `bench`, `check-urdf PATH...`. A thin layer over
 //! [`spatula::Session`].
 
 use std::path::PathBuf;
@@ -42,6 +42,39 @@ enum Command {
         /// takes more than 0.3 s and standard error is a terminal).
         #[arg(long)]
         no_progress: bool,
+        /// Replay world K of `spatula project`: `(vary ...)` varies the belief state as
+        /// that world has it, and every sampler is seeded by K (instead of --seed).
+        #[arg(long, value_name = "K")]
+        world_seed: Option<u64>,
+    },
+    /// Project a plan file over many worlds, its belief state varied as its `(vary ...)`
+    /// says: one JSON line per world (success, or the failure: kind, message, plan step,
+    /// designator, the check that turned its last candidate down), and a summary with the
+    /// success rate, failures by kind, step and check, and how to replay one.
+    Project {
+        /// The plan file, e.g. plans/pancake.scm (not with --merge).
+        #[arg(required_unless_present = "merge")]
+        file: Option<PathBuf>,
+        /// How many worlds the run has (every shard together).
+        #[arg(long, value_name = "N", default_value_t = 100)]
+        worlds: usize,
+        /// Threads projecting worlds (0: one per core).
+        #[arg(long, value_name = "T", default_value_t = 0)]
+        threads: usize,
+        /// Project only slice K of N (every N-th world from the K-th; K from 0), for a
+        /// job array: --shard $SLURM_ARRAY_TASK_ID/64.
+        #[arg(long, value_name = "K/N")]
+        shard: Option<String>,
+        /// Where the JSON lines go (default: projection.jsonl, or projection-K-of-N.jsonl
+        /// for a shard).
+        #[arg(long, value_name = "FILE")]
+        out: Option<PathBuf>,
+        /// Stop a world after this many seconds: its outcome is a timeout (0: no limit).
+        #[arg(long, value_name = "SECONDS", default_value_t = 600.0)]
+        time_limit: f64,
+        /// Instead: the summary of these results files (the shards of one run) together.
+        #[arg(long, value_name = "FILES", num_args = 1.., conflicts_with_all = ["file", "shard", "out"])]
+        merge: Vec<PathBuf>,
     },
     /// Measure the paper's query on the benchmark scene (../shared/bench/SCENE.md) and the
     /// default kitchen; prints a table and JSON.
@@ -109,6 +142,7 @@ fn main() -> ExitCode {
             time_limit,
             trace,
             no_progress,
+            world_seed,
         } => cli::run::main(
             &file,
             args.seed,
@@ -117,8 +151,36 @@ fn main() -> ExitCode {
                 time_limit,
                 trace,
                 progress: cli::progress::wanted(no_progress),
+                world_seed,
             },
         ),
+        Command::Project { merge, .. } if !merge.is_empty() => cli::project::merge(&merge),
+        Command::Project {
+            file,
+            worlds,
+            threads,
+            shard,
+            out,
+            time_limit,
+            ..
+        } => (|| {
+            let shard = match shard {
+                Some(s) => cli::project::parse_shard(&s)?,
+                None => (0, 1),
+            };
+            let file = file.expect("clap requires the plan without --merge");
+            cli::project::main(
+                &file,
+                args.seed,
+                cli::project::Options {
+                    worlds,
+                    threads,
+                    shard,
+                    out,
+                    time_limit,
+                },
+            )
+        })(),
         Command::Render { file, out } => cli::render::main(&file, &out, args.seed),
         Command::Test { path } => cli::test::main(&path, args.seed),
         Command::CheckUrdf { paths, warnings } => cli::check_urdf::main(&paths, warnings),

@@ -5,6 +5,7 @@ pub mod check_urdf;
 pub mod commands;
 pub mod complete;
 pub mod progress;
+pub mod project;
 pub mod render;
 pub mod repl;
 pub mod run;

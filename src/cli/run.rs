@@ -16,6 +16,8 @@ pub struct Options<'a> {
     pub trace: bool,
     /// Show a progress bar while designators search.
     pub progress: bool,
+    /// Replay this world of a projection: its variation and its samplers' seed.
+    pub world_seed: Option<u64>,
 }
 
 /// Evaluates `file`; on error prints the located report and exits with status 1.
@@ -25,13 +27,21 @@ pub fn main(file: &Path, seed: u64, options: Options) -> Result<ExitCode> {
         time_limit,
         trace,
         progress,
+        world_seed,
     } = options;
+    if world_seed.is_some() && seed != 0 {
+        anyhow::bail!(
+            "--world-seed K replays world K of a projection, whose samplers K seeds too: leave out --seed"
+        );
+    }
+    let seed = world_seed.unwrap_or(seed);
     anyhow::ensure!(
         time_limit.is_finite() && time_limit >= 0.0,
         "--time-limit must be a number of seconds >= 0 (0: none), got {time_limit}"
     );
     let mut session = Session::with_seed(seed).map_err(|e| anyhow::anyhow!("{e}"))?;
     session.print_notices(true);
+    session.set_world_seed(world_seed);
     if time_limit > 0.0 {
         session.set_time_limit(Some(std::time::Duration::from_secs_f64(time_limit)));
     }

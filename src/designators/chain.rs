@@ -82,6 +82,8 @@ pub struct ChainState {
     pub rejected_examples: Vec<(String, Vec<Pose>)>,
     /// The candidate drawn last: the one a relational search is checking.
     pub last_drawn: Option<Pose>,
+    /// Why the last candidate turned down was (the check it failed), in this search.
+    pub last_rejection: Option<String>,
     /// Print each decision of the search to standard output (`spatula run --trace`).
     pub trace: bool,
     /// Where the search reports how far it got (a progress bar reads it).
@@ -135,6 +137,7 @@ impl ChainState {
             Some((_, n)) => *n += 1,
             None => self.rejected.push((reason.to_string(), 1)),
         }
+        self.last_rejection = Some(reason.to_string());
         let rejected = &self.rejected;
         with_progress(&self.progress, |pr| pr.rejected.clone_from(rejected));
         let Some(pose) = pose else { return };
@@ -227,6 +230,7 @@ impl ChainState {
         self.rejected.clear();
         self.rejected_examples.clear();
         self.last_drawn = None;
+        self.last_rejection = None;
         self.failure = None;
     }
 

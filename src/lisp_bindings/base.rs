@@ -127,6 +127,9 @@ fn displayln(_fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
 }
 
 pub(super) fn print_text(text: &str) -> super::convert::SResult<SteelVal> {
+    if super::state::current_state().lock().discard_output {
+        return Ok(SteelVal::Void);
+    }
     let mut out = std::io::stdout().lock();
     let _ = out.write_all(text.as_bytes());
     let _ = out.flush();

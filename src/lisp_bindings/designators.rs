@@ -59,6 +59,11 @@ fn designator_arg(fname: &str, v: &SteelVal) -> SResult<Arc<Designator>> {
     })
 }
 
+/// The designator `v` holds, if it holds one.
+pub(super) fn designator_of(v: &SteelVal) -> Option<Arc<Designator>> {
+    custom::<DesignatorValue>(v).map(|d| d.0)
+}
+
 fn designator_value(d: Designator) -> SResult<SteelVal> {
     DesignatorValue(Arc::new(d)).into_steelval()
 }
@@ -461,6 +466,9 @@ fn designator_draw(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
         return Err(error(format!("reference: {}: {why}", d.description())));
     }
     let next = d.chain().lock().draw();
+    if next.is_some() {
+        super::state::current_state().lock().candidates_tried += 1;
+    }
     match next {
         Some(p) => Ok(pose_value(&p)),
         None => Ok(SteelVal::BoolV(false)),
@@ -493,7 +501,10 @@ fn designator_search(_fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
         threads,
         stop: Some(&stop),
     };
-    match search.next(&mut state) {
+    let before = state.tried;
+    let found = search.next(&mut state);
+    super::state::current_state().lock().candidates_tried += state.tried.saturating_sub(before);
+    match found {
         Ok(Some(p)) => Ok(pose_value(&p)),
         Ok(None) => Ok(SteelVal::BoolV(false)),
         Err(e) => Err(error(format!("{F}: {}: {e}", d.description()))),

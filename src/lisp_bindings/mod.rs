@@ -13,6 +13,8 @@
 //! | `spatula/costmap` | `costmap.rs` | constraints, costmaps, their samples and pictures |
 //! | `spatula/designator-core` | `designators.rs` | designator values, location plans, solution chains |
 //! | `spatula/help` | `help.rs` | `help`, `apropos`: the text of [`vocabulary`] |
+//! | `spatula/projection` | `projection.rs` | the world seed, variations applied, unhandled failures noted |
+//! | `spatula/variation` | `lib/variation.scm` | `vary`: how the belief state varies from world to world |
 //! | `spatula/mk` | `lib/mk.scm` | miniKanren |
 //! | `spatula/relations` | `lib/relations.scm` | goals over worlds (`stableo`, `pose-ono`, ...) |
 //! | `spatula/failures` | `lib/failures.scm` | CRAM's failures: `make-failure`, `fail-with`, their handlers |
@@ -58,6 +60,7 @@ mod logic;
 mod motion;
 mod physics;
 mod print;
+mod projection;
 mod render;
 mod robot;
 mod sampling;
@@ -93,11 +96,16 @@ pub mod vocabulary {
 pub use crate::designators::RecordedCostmap;
 pub use forms::top_level_forms;
 pub use session::{EvalError, EvalErrorKind, Interrupter, Session, SessionTemplate, Value};
-pub use state::SessionState;
+pub use state::{SessionState, UnhandledFailure};
 
 /// Embedded Scheme libraries, in load order: (module name, file name, source).
 pub const SCHEME_LIBRARIES: &[(&str, &str, &str)] = &[
     ("spatula/mk", "lib/mk.scm", include_str!("../../lib/mk.scm")),
+    (
+        "spatula/variation",
+        "lib/variation.scm",
+        include_str!("../../lib/variation.scm"),
+    ),
     (
         "spatula/relations",
         "lib/relations.scm",
@@ -168,6 +176,7 @@ const PRELUDE: &str = "
 (require-builtin spatula/costmap)
 (require-builtin spatula/designator-core)
 (require-builtin spatula/help)
+(require-builtin spatula/projection)
 (require \"spatula/failures\")
 (require \"spatula/designators\")
 (require \"spatula/plans\")
@@ -175,6 +184,7 @@ const PRELUDE: &str = "
 (require \"spatula/relations\")
 (require \"spatula/explain\")
 (require \"spatula/test\")
+(require \"spatula/variation\")
 (define-syntax and
   (syntax-rules ()
     ((_) #t)
@@ -195,5 +205,6 @@ fn builtin_modules() -> Vec<steel::steel_vm::builtin::BuiltInModule> {
         costmap::module(),
         designators::module(),
         help::module(),
+        projection::module(),
     ]
 }

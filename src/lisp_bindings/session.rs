@@ -33,7 +33,7 @@ use steel::steel_vm::ThreadStateController;
 
 use super::convert::{custom, pose};
 use super::print::write_value;
-use super::state::{enter, Deadline, DeadlineKind, SessionState, Shared};
+use super::state::{enter, Deadline, DeadlineKind, SessionState, Shared, UnhandledFailure};
 use super::{builtin_modules, PRELUDE, SCHEME_LIBRARIES};
 use crate::designators::RecordedCostmap;
 use crate::world::{Pose, World};
@@ -510,6 +510,29 @@ impl Session {
     /// The session seed.
     pub fn seed(&self) -> u64 {
         self.state.lock().seed
+    }
+
+    /// Sets the seed of the world `(vary ...)` makes: `Some(k)` varies the belief state as
+    /// world `k` of a projection has it; `None` (the default) leaves it as written.
+    pub fn set_world_seed(&mut self, seed: Option<u64>) {
+        self.state.lock().world_seed = seed;
+    }
+
+    /// The failure a `top-level` plan last ended with, unhandled (or the invalid world a
+    /// `vary` made), taken.
+    pub fn take_unhandled_failure(&mut self) -> Option<UnhandledFailure> {
+        self.state.lock().unhandled.take()
+    }
+
+    /// How many designator candidates this session's searches have drawn.
+    pub fn candidates_tried(&self) -> u64 {
+        self.state.lock().candidates_tried
+    }
+
+    /// Drops what programs print (`display`, plan traces) instead of writing it to standard
+    /// output.
+    pub fn discard_output(&mut self, on: bool) {
+        self.state.lock().discard_output = on;
     }
 
     fn scheme_error(&self, e: SteelErr) -> EvalError {

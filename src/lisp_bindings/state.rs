@@ -49,6 +49,31 @@ pub struct SessionState {
     /// Line and column of the top-level form of the file being evaluated that runs now
     /// (`eval_file`), to place errors raised inside the libraries.
     pub user_form: Option<(usize, usize)>,
+    /// The seed of the world `(vary ...)` makes (`spatula run --world-seed K`, or world K of
+    /// `spatula project`); `None`: the world as written.
+    pub world_seed: Option<u64>,
+    /// The failure a `top-level` plan ended with, unhandled, last.
+    pub unhandled: Option<UnhandledFailure>,
+    /// Designator candidates drawn in this session, over every search.
+    pub candidates_tried: u64,
+    /// Drop what the session's programs print instead of writing it to standard output
+    /// (`spatula project`: thousands of worlds).
+    pub discard_output: bool,
+}
+
+/// A failure no handler took: what `spatula project` reports of a world whose plan failed.
+#[derive(Clone, Debug, PartialEq)]
+pub struct UnhandledFailure {
+    /// Its kind: `location-not-found`, `manipulation-failure`, ...
+    pub kind: String,
+    /// Its message.
+    pub message: String,
+    /// The plan step it happened in (`step 18: (an action ...)`).
+    pub step: Option<String>,
+    /// The designator it is about, as written.
+    pub designator: Option<String>,
+    /// For a location designator whose search gave up: the check its last candidate failed.
+    pub check: Option<String>,
 }
 
 /// The message of the first of `deadlines` already past, if one is.
@@ -114,6 +139,10 @@ impl SessionState {
             notices: Vec::new(),
             notices_to_stderr: false,
             user_form: None,
+            world_seed: None,
+            unhandled: None,
+            candidates_tried: 0,
+            discard_output: false,
         }
     }
 

@@ -1,0 +1,324 @@
+//! `spatula project PLAN --worlds N`: the plan file run once per world, each world its own
+//! session (made from a template in milliseconds) with its own seed, on all cores; one JSON
+//! line per world, and a summary. `--shard K/N` runs every N-th world from the K-th (one
+//! slice of a job array); `--merge FILES...` summarises the slices' files together.
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::{Arc, Mutex};
+use std::time::{Duration, Instant};
+
+use anyhow::{bail, Context, Result};
+use spatula::projection::outcome::Run;
+use spatula::projection::{world_seed, Outcome, Summary, Verdict};
+use spatula::{EvalErrorKind, SessionTemplate};
+
+/// How to project.
+pub struct Options {
+    /// How many worlds the whole run has (every shard).
+    pub worlds: usize,
+    /// Threads; 0: one per core.
+    pub threads: usize,
+    /// The slice of the worlds this process projects: (K, N).
+    pub shard: (usize, usize),
+    /// Where the results go.
+    pub out: Option<PathBuf>,
+    /// The time limit of one world, seconds (0: none).
+    pub time_limit: f64,
+}
+
+/// `K/N` with K < N.
+pub fn parse_shard(s: &str) -> Result<(usize, usize)> {
+    let bad = || {
+        anyhow::anyhow!(
+            "--shard takes K/N, the K-th of N slices counted from 0 (0/4 ... 3/4), got {s:?}"
+        )
+    };
+    let (k, n) = s.split_once('/').ok_or_else(bad)?;
+    let (k, n): (usize, usize) = (
+        k.trim().parse().map_err(|_| bad())?,
+        n.trim().parse().map_err(|_| bad())?,
+    );
+    if n == 0 || k >= n {
+        return Err(bad());
+    }
+    Ok((k, n))
+}
+
+/// One world: its own session from the thread's template, the world seed set, the plan
+/// file evaluated, its output dropped.
+fn project_world(
+    template: &SessionTemplate,
+    file: &Path,
+    seed: u64,
+    world: usize,
+    time_limit: f64,
+    one_thread_searches: bool,
+) -> Outcome {
+    let start = Instant::now();
+    let mut outcome = Outcome {
+        world,
+        seed,
+        verdict: Verdict::Success,
+        kind: None,
+        message: None,
+        step: None,
+        designator: None,
+        check: None,
+        candidates: 0,
+        seconds: 0.0,
+    };
+    let mut session = match template.session(seed) {
+        Ok(s) => s,
+        Err(e) => {
+            outcome.verdict = Verdict::Error;
+            outcome.kind = Some("panic".into());
+            outcome.message = Some(e.message);
+            return outcome;
+        }
+    };
+    session.set_world_seed(Some(seed));
+    session.discard_output(true);
+    // The worlds use the cores already: a search checks its candidates one at a time (the
+    // same answers as on many threads, without threads waiting on each other).
+    if one_thread_searches {
+        let _ = session.eval("(set-designator-parameter! 'threads 1)");
+    }
+    if time_limit > 0.0 {
+        session.set_time_limit(Some(Duration::from_secs_f64(time_limit)));
+    }
+    let result = session.eval_file(file);
+    let noted = session.take_unhandled_failure();
+    if let Err(e) = result {
+        match noted {
+            Some(f) if f.kind == "invalid-world" && e.message.contains("invalid world") => {
+                outcome.verdict = Verdict::InvalidWorld;
+                outcome.kind = Some(f.kind);
+                outcome.message = Some(f.message);
+            }
+            Some(f)
+                if e.message
+                    .contains(&format!("unhandled failure: {}", f.kind)) =>
+            {
+                outcome.verdict = Verdict::Failure;
+                outcome.kind = Some(f.kind);
+                outcome.message = Some(f.message);
+                outcome.step = f.step;
+                outcome.designator = f.designator;
+                outcome.check = f.check;
+            }
+            _ => {
+                outcome.verdict = Verdict::Error;
+                outcome.kind = Some(
+                    match e.kind {
+                        EvalErrorKind::TimedOut => "timeout",
+                        EvalErrorKind::Interrupted => "interrupted",
+                        EvalErrorKind::Panic => "panic",
+                        EvalErrorKind::Io => "unreadable-plan",
+                        EvalErrorKind::Scheme => "scheme-error",
+                    }
+                    .into(),
+                );
+                outcome.message = Some(e.message);
+            }
+        }
+    }
+    outcome.candidates = session.candidates_tried();
+    outcome.seconds = start.elapsed().as_secs_f64();
+    outcome
+}
+
+/// Projects the worlds of this shard on `threads` threads; each thread makes its own
+/// template (an engine serves one thread) and takes the next world not yet taken, so the
+/// outcomes are the same for any number of threads. Stops taking worlds once `stop` is set.
+fn project_all(
+    file: &Path,
+    run_seed: u64,
+    worlds: &[usize],
+    threads: usize,
+    time_limit: f64,
+    stop: &AtomicBool,
+) -> Result<Vec<Outcome>> {
+    let next = AtomicUsize::new(0);
+    let done: Mutex<Vec<Outcome>> = Mutex::new(Vec::with_capacity(worlds.len()));
+    let failed: Mutex<Option<String>> = Mutex::new(None);
+    std::thread::scope(|scope| {
+        for _ in 0..threads {
+            scope.spawn(|| {
+                let template = match SessionTemplate::new() {
+                    Ok(t) => t,
+                    Err(e) => {
+                        *failed.lock().unwrap() = Some(e.message);
+                        return;
+                    }
+                };
+                loop {
+                    let j = next.fetch_add(1, Ordering::Relaxed);
+                    if j >= worlds.len() || stop.load(Ordering::Relaxed) {
+                        return;
+                    }
+                    let i = worlds[j];
+                    let seed = world_seed(run_seed, i);
+                    let o = project_world(&template, file, seed, i, time_limit, threads > 1);
+                    done.lock().unwrap().push(o);
+                }
+            });
+        }
+    });
+    if let Some(e) = failed.into_inner().unwrap() {
+        bail!("cannot start a session: {e}");
+    }
+    let mut out = done.into_inner().unwrap();
+    out.sort_by_key(|o| o.world);
+    Ok(out)
+}
+
+fn write_results(path: &Path, run: &Run, outcomes: &[Outcome]) -> Result<()> {
+    let mut f = std::io::BufWriter::new(
+        std::fs::File::create(path)
+            .with_context(|| format!("cannot write the results to {}", path.display()))?,
+    );
+    for o in outcomes {
+        writeln!(f, "{}", o.to_json(run))?;
+    }
+    f.flush()?;
+    Ok(())
+}
+
+/// `spatula project FILE --worlds N ...`.
+pub fn main(file: &Path, seed: u64, options: Options) -> Result<ExitCode> {
+    let Options {
+        worlds,
+        threads,
+        shard,
+        out,
+        time_limit,
+    } = options;
+    if worlds == 0 {
+        bail!("--worlds must be 1 or more (how many worlds to project), got 0");
+    }
+    if !(time_limit.is_finite() && time_limit >= 0.0) {
+        bail!("--time-limit must be a number of seconds >= 0 (0: none), got {time_limit}");
+    }
+    std::fs::metadata(file).with_context(|| format!("cannot read the plan {}", file.display()))?;
+    let (k, n) = shard;
+    let mine: Vec<usize> = (0..worlds).filter(|i| i % n == k).collect();
+    if mine.is_empty() {
+        bail!(
+            "shard {k}/{n} of {worlds} worlds has none: give --worlds at least {}",
+            k + 1
+        );
+    }
+    let threads = match threads {
+        0 => std::thread::available_parallelism().map_or(1, |n| n.get()),
+        t => t,
+    }
+    .min(mine.len());
+    let out = out.unwrap_or_else(|| {
+        PathBuf::from(if n == 1 {
+            "projection.jsonl".to_string()
+        } else {
+            format!("projection-{k}-of-{n}.jsonl")
+        })
+    });
+    let run = Run {
+        plan: file.display().to_string(),
+        seed,
+        worlds,
+    };
+    let stop = Arc::new(AtomicBool::new(false));
+    {
+        let stop = stop.clone();
+        let _ = ctrlc::set_handler(move || stop.store(true, Ordering::Relaxed));
+    }
+    eprintln!(
+        "projecting {} of {worlds} worlds of {} on {threads} thread(s) ...",
+        mine.len(),
+        run.plan
+    );
+    let start = Instant::now();
+    let outcomes = project_all(file, seed, &mine, threads, time_limit, &stop)?;
+    let elapsed = start.elapsed().as_secs_f64();
+    write_results(&out, &run, &outcomes)?;
+    if stop.load(Ordering::Relaxed) {
+        println!(
+            "interrupted: {} of {} worlds projected",
+            outcomes.len(),
+            mine.len()
+        );
+    }
+    let summary = Summary { run, outcomes };
+    print!("{}", summary.text());
+    println!(
+        "{:.1} s wall for {} worlds; results in {}",
+        elapsed,
+        summary.outcomes.len(),
+        out.display()
+    );
+    Ok(ExitCode::SUCCESS)
+}
+
+/// `spatula project --merge FILES...`: the summary of slices' results together.
+pub fn merge(files: &[PathBuf]) -> Result<ExitCode> {
+    let mut run: Option<(Run, PathBuf)> = None;
+    let mut outcomes: Vec<(Outcome, PathBuf)> = Vec::new();
+    for f in files {
+        let text = std::fs::read_to_string(f)
+            .with_context(|| format!("cannot read the results file {}", f.display()))?;
+        for (n, line) in text
+            .lines()
+            .enumerate()
+            .filter(|(_, l)| !l.trim().is_empty())
+        {
+            let (r, o) = Outcome::from_json(line)
+                .map_err(|e| anyhow::anyhow!("{}:{}: {e}", f.display(), n + 1))?;
+            match &run {
+                None => run = Some((r, f.clone())),
+                Some((first, from)) if *first != r => bail!(
+                    "{} is of another run than {}: {} seed {} ({} worlds) against {} seed {} ({} worlds)",
+                    f.display(),
+                    from.display(),
+                    r.plan,
+                    r.seed,
+                    r.worlds,
+                    first.plan,
+                    first.seed,
+                    first.worlds
+                ),
+                Some(_) => {}
+            }
+            if let Some((_, other)) = outcomes.iter().find(|(x, _)| x.world == o.world) {
+                bail!(
+                    "world {} is in {} and in {}: a slice given twice?",
+                    o.world,
+                    other.display(),
+                    f.display()
+                );
+            }
+            outcomes.push((o, f.clone()));
+        }
+    }
+    let Some((run, _)) = run else {
+        bail!(
+            "no results in {}",
+            files
+                .iter()
+                .map(|f| f.display().to_string())
+                .collect::<Vec<_>>()
+                .join(", ")
+        );
+    };
+    let mut outcomes: Vec<Outcome> = outcomes.into_iter().map(|(o, _)| o).collect();
+    outcomes.sort_by_key(|o| o.world);
+    if outcomes.len() < run.worlds {
+        println!(
+            "{} of the run's {} worlds are in these files (a slice missing?)",
+            outcomes.len(),
+            run.worlds
+        );
+    }
+    print!("{}", Summary { run, outcomes }.text());
+    Ok(ExitCode::SUCCESS)
+}

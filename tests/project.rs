@@ -1,0 +1,203 @@
+//! Contract: `spatula project` gives every world one outcome that depends on the world
+//! alone: the same for any number of threads, the same when the worlds are projected in
+//! four shards by four processes and merged, and the same again when `spatula run
+//! --world-seed K` replays one. Bad arguments are clear errors.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+const PLAN: &str = "tests/data/projection.scm";
+
+fn spatula(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_spatula"))
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+fn dir() -> PathBuf {
+    let d = std::env::temp_dir().join(format!("spatula-project-{}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn text(o: &Output) -> String {
+    format!(
+        "{}{}",
+        String::from_utf8_lossy(&o.stdout),
+        String::from_utf8_lossy(&o.stderr)
+    )
+}
+
+/// The results file's lines without their times, in world order.
+fn outcomes(path: &Path) -> Vec<serde_json::Value> {
+    let mut v: Vec<serde_json::Value> = std::fs::read_to_string(path)
+        .unwrap()
+        .lines()
+        .map(|l| {
+            let mut x: serde_json::Value = serde_json::from_str(l).unwrap();
+            x.as_object_mut().unwrap().remove("seconds");
+            x
+        })
+        .collect();
+    v.sort_by_key(|x| x["world"].as_u64());
+    v
+}
+
+/// The summary without the lines that depend on time.
+fn summary(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout)
+        .lines()
+        .filter(|l| !l.starts_with("slowest") && !l.contains(" s wall "))
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+fn project(worlds: &str, extra: &[&str], out: &Path) -> Output {
+    let out = out.to_str().unwrap();
+    let mut args = vec!["project", PLAN, "--worlds", worlds, "--out", out];
+    args.extend_from_slice(extra);
+    let o = spatula(&args);
+    assert!(o.status.success(), "{}", text(&o));
+    o
+}
+
+#[test]
+fn every_world_has_one_outcome_whatever_the_threads_and_shards() {
+    let d = dir();
+    let one = d.join("one.jsonl");
+    let whole = project("12", &["--threads", "1"], &one);
+    let two = d.join("two.jsonl");
+    project("12", &["--threads", "2"], &two);
+    let a = outcomes(&one);
+    assert_eq!(a.len(), 12);
+    assert_eq!(a, outcomes(&two));
+    // The plan's worlds are of every kind.
+    let kinds: std::collections::BTreeSet<&str> =
+        a.iter().map(|x| x["outcome"].as_str().unwrap()).collect();
+    assert_eq!(
+        kinds.into_iter().collect::<Vec<_>>(),
+        ["error", "failure", "invalid-world", "success"]
+    );
+    // Four processes, a slice each, then merged.
+    let mut files = Vec::new();
+    for k in 0..4 {
+        let f = d.join(format!("shard-{k}.jsonl"));
+        project("12", &["--shard", &format!("{k}/4"), "--threads", "1"], &f);
+        files.push(f);
+    }
+    let mut args = vec!["project", "--merge"];
+    let names: Vec<String> = files.iter().map(|f| f.display().to_string()).collect();
+    args.extend(names.iter().map(String::as_str));
+    let merged = spatula(&args);
+    assert!(merged.status.success(), "{}", text(&merged));
+    // The summary of one process (its first line names the plan the same way).
+    assert_eq!(summary(&merged), summary(&whole));
+    let mut sharded: Vec<serde_json::Value> = files.iter().flat_map(|f| outcomes(f)).collect();
+    sharded.sort_by_key(|x| x["world"].as_u64());
+    assert_eq!(sharded, a);
+    assert!(
+        summary(&whole).contains("worlds succeeded")
+            && summary(&whole).contains("replay one object-not-found"),
+        "{}",
+        summary(&whole)
+    );
+}
+
+#[test]
+fn run_with_a_world_seed_replays_that_world() {
+    let d = dir();
+    let f = d.join("replay.jsonl");
+    project("8", &[], &f);
+    for o in outcomes(&f) {
+        let seed = o["seed"].as_u64().unwrap().to_string();
+        let run = spatula(&["run", PLAN, "--world-seed", &seed]);
+        let said = text(&run);
+        match o["outcome"].as_str().unwrap() {
+            "success" => assert!(run.status.success(), "{said}"),
+            _ => {
+                assert!(!run.status.success(), "{said}");
+                let message = o["message"].as_str().unwrap();
+                assert!(said.contains(message), "{message} not in {said}");
+            }
+        }
+    }
+    // A plain run is the world as written: the bottle is there.
+    let plain = spatula(&["run", PLAN]);
+    assert!(text(&plain).contains("found mondamin"), "{}", text(&plain));
+}
+
+#[test]
+fn bad_arguments_are_clear_errors() {
+    let d = dir();
+    let out = d.join("bad.jsonl");
+    let o = out.to_str().unwrap();
+    let said = |args: &[&str]| {
+        let r = spatula(args);
+        assert!(!r.status.success(), "{args:?} succeeded");
+        text(&r)
+    };
+    assert!(said(&["project", PLAN, "--worlds", "0", "--out", o])
+        .contains("--worlds must be 1 or more"));
+    assert!(said(&["project", PLAN, "--shard", "4/4", "--out", o]).contains("--shard takes K/N"));
+    assert!(said(&["project", PLAN, "--shard", "x", "--out", o]).contains("got \"x\""));
+    assert!(said(&["project", "no/such/plan.scm", "--out", o]).contains("cannot read the plan"));
+    assert!(said(&["project", "--merge", "no/such.jsonl"])
+        .contains("cannot read the results file no/such.jsonl"));
+    let garbled = d.join("garbled.jsonl");
+    std::fs::write(&garbled, "{not json\n").unwrap();
+    assert!(said(&["project", "--merge", garbled.to_str().unwrap()])
+        .contains("garbled.jsonl:1: not JSON"));
+    // Two runs with different seeds do not merge.
+    let a = d.join("a.jsonl");
+    let b = d.join("b.jsonl");
+    project("2", &[], &a);
+    project("2", &["--seed", "1"], &b);
+    assert!(said(&[
+        "project",
+        "--merge",
+        a.to_str().unwrap(),
+        b.to_str().unwrap()
+    ])
+    .contains("of another run"));
+    assert!(said(&[
+        "project",
+        "--merge",
+        a.to_str().unwrap(),
+        a.to_str().unwrap()
+    ])
+    .contains("world 0 is in"));
+    assert!(said(&["run", PLAN, "--world-seed", "3", "--seed", "2"]).contains("leave out --seed"));
+}
+
+#[test]
+fn vary_varies_only_with_a_world_seed_and_custom_variations_get_theirs() {
+    let mut s = spatula::Session::new().unwrap();
+    let cup_x = "(lambda (w) (car (car (pose w 'cup-1))))";
+    s.eval(&format!("(define cup-x {cup_x}) (define (lift w seed) (assert-pose w 'mondamin (make-pose 1.0 0.2 (+ 1.0 (/ (modulo seed 100) 1000.0)))))"))
+        .unwrap();
+    let src =
+        "(define v (vary (kitchen-world) (list '(pose-noise cup-1 0.05 0) (list 'custom lift))))
+               (list (- (cup-x v) (cup-x (kitchen-world))) (caddr (car (pose v 'mondamin))))";
+    let as_written = s.eval(src).unwrap().last().unwrap().to_string();
+    assert!(
+        as_written.starts_with("(0 ") || as_written.starts_with("(0.0 "),
+        "{as_written}"
+    );
+    s.set_world_seed(Some(12));
+    let a = s.eval(src).unwrap().last().unwrap().to_string();
+    let b = s.eval(src).unwrap().last().unwrap().to_string();
+    assert_eq!(a, b, "the same world seed, the same world");
+    assert_ne!(a, as_written);
+    s.set_world_seed(Some(13));
+    assert_ne!(s.eval(src).unwrap().last().unwrap().to_string(), a);
+    let e = s
+        .eval("(vary (kitchen-world) (list (list 'custom (lambda (w seed) 42))))")
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("the custom variation must return a world, got 42"),
+        "{e}"
+    );
+}
