@@ -72,6 +72,11 @@ enum Command {
         /// Stop a world after this many seconds: its outcome is a timeout (0: no limit).
         #[arg(long, value_name = "SECONDS", default_value_t = 600.0)]
         time_limit: f64,
+        /// Also draw the success rate against each varied quantity (binned, with 95 %
+        /// intervals) and the scene from above with the varied objects' starts coloured by
+        /// outcome, into this PNG.
+        #[arg(long, value_name = "FILE.png")]
+        plot: Option<PathBuf>,
         /// Instead: the summary of these results files (the shards of one run) together.
         #[arg(long, value_name = "FILES", num_args = 1.., conflicts_with_all = ["file", "shard", "out"])]
         merge: Vec<PathBuf>,
@@ -162,6 +167,7 @@ fn main() -> ExitCode {
             shard,
             out,
             time_limit,
+            plot,
             ..
         } => (|| {
             let shard = match shard {
@@ -178,6 +184,7 @@ fn main() -> ExitCode {
                     shard,
                     out,
                     time_limit,
+                    plot,
                 },
             )
         })(),

@@ -106,6 +106,33 @@ fn every_world_has_one_outcome_whatever_the_threads_and_shards() {
 }
 
 #[test]
+fn the_plot_is_a_picture_and_the_results_say_what_was_drawn() {
+    let d = dir();
+    let f = d.join("plot.jsonl");
+    let png = d.join("plot.png");
+    project("6", &["--plot", png.to_str().unwrap()], &f);
+    let bytes = std::fs::read(&png).unwrap();
+    assert_eq!(&bytes[1..4], b"PNG");
+    // Every valid world says whether the bottle was there and where the cup started.
+    for o in outcomes(&f) {
+        if o["outcome"] == "invalid-world" {
+            continue;
+        }
+        let names: Vec<&str> = o["varied"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|q| q[0].as_str().unwrap())
+            .collect();
+        assert!(
+            names.contains(&"mondamin present") && names.contains(&"cup-1 dx"),
+            "{o}"
+        );
+        assert_eq!(o["placed"][0][0], "cup-1", "{o}");
+    }
+}
+
+#[test]
 fn run_with_a_world_seed_replays_that_world() {
     let d = dir();
     let f = d.join("replay.jsonl");

@@ -13,6 +13,7 @@ use std::time::{Duration, Instant};
 use anyhow::{bail, Context, Result};
 use spatula::projection::outcome::Run;
 use spatula::projection::{world_seed, Outcome, Summary, Verdict};
+use spatula::world::World;
 use spatula::{EvalErrorKind, SessionTemplate};
 
 /// How to project.
@@ -27,6 +28,8 @@ pub struct Options {
     pub out: Option<PathBuf>,
     /// The time limit of one world, seconds (0: none).
     pub time_limit: f64,
+    /// Where the plot goes, if one is asked.
+    pub plot: Option<PathBuf>,
 }
 
 /// `K/N` with K < N.
@@ -56,7 +59,7 @@ fn project_world(
     world: usize,
     time_limit: f64,
     one_thread_searches: bool,
-) -> Outcome {
+) -> (Outcome, Option<World>) {
     let start = Instant::now();
     let mut outcome = Outcome {
         world,
@@ -69,6 +72,7 @@ fn project_world(
         check: None,
         candidates: 0,
         seconds: 0.0,
+        varied: Default::default(),
     };
     let mut session = match template.session(seed) {
         Ok(s) => s,
@@ -76,7 +80,7 @@ fn project_world(
             outcome.verdict = Verdict::Error;
             outcome.kind = Some("panic".into());
             outcome.message = Some(e.message);
-            return outcome;
+            return (outcome, None);
         }
     };
     session.set_world_seed(Some(seed));
@@ -126,8 +130,10 @@ fn project_world(
         }
     }
     outcome.candidates = session.candidates_tried();
+    let (varied, written) = session.take_varied();
+    outcome.varied = varied;
     outcome.seconds = start.elapsed().as_secs_f64();
-    outcome
+    (outcome, written)
 }
 
 /// Projects the worlds of this shard on `threads` threads; each thread makes its own
@@ -140,9 +146,11 @@ fn project_all(
     threads: usize,
     time_limit: f64,
     stop: &AtomicBool,
-) -> Result<Vec<Outcome>> {
+) -> Result<(Vec<Outcome>, Option<World>)> {
     let next = AtomicUsize::new(0);
     let done: Mutex<Vec<Outcome>> = Mutex::new(Vec::with_capacity(worlds.len()));
+    // The belief state as written, from the lowest world that says it (for the plot).
+    let written: Mutex<Option<(usize, World)>> = Mutex::new(None);
     let failed: Mutex<Option<String>> = Mutex::new(None);
     std::thread::scope(|scope| {
         for _ in 0..threads {
@@ -161,7 +169,13 @@ fn project_all(
                     }
                     let i = worlds[j];
                     let seed = world_seed(run_seed, i);
-                    let o = project_world(&template, file, seed, i, time_limit, threads > 1);
+                    let (o, w) = project_world(&template, file, seed, i, time_limit, threads > 1);
+                    if let Some(w) = w {
+                        let mut first = written.lock().unwrap();
+                        if first.as_ref().is_none_or(|(k, _)| i < *k) {
+                            *first = Some((i, w));
+                        }
+                    }
                     done.lock().unwrap().push(o);
                 }
             });
@@ -172,7 +186,7 @@ fn project_all(
     }
     let mut out = done.into_inner().unwrap();
     out.sort_by_key(|o| o.world);
-    Ok(out)
+    Ok((out, written.into_inner().unwrap().map(|(_, w)| w)))
 }
 
 fn write_results(path: &Path, run: &Run, outcomes: &[Outcome]) -> Result<()> {
@@ -195,6 +209,7 @@ pub fn main(file: &Path, seed: u64, options: Options) -> Result<ExitCode> {
         shard,
         out,
         time_limit,
+        plot,
     } = options;
     if worlds == 0 {
         bail!("--worlds must be 1 or more (how many worlds to project), got 0");
@@ -239,7 +254,7 @@ pub fn main(file: &Path, seed: u64, options: Options) -> Result<ExitCode> {
         run.plan
     );
     let start = Instant::now();
-    let outcomes = project_all(file, seed, &mine, threads, time_limit, &stop)?;
+    let (outcomes, written) = project_all(file, seed, &mine, threads, time_limit, &stop)?;
     let elapsed = start.elapsed().as_secs_f64();
     write_results(&out, &run, &outcomes)?;
     if stop.load(Ordering::Relaxed) {
@@ -257,6 +272,11 @@ pub fn main(file: &Path, seed: u64, options: Options) -> Result<ExitCode> {
         summary.outcomes.len(),
         out.display()
     );
+    if let Some(p) = plot {
+        spatula::projection::plot::write(&summary, written.as_ref(), &p)
+            .with_context(|| format!("cannot write the plot {}", p.display()))?;
+        println!("plot in {}", p.display());
+    }
     Ok(ExitCode::SUCCESS)
 }
 

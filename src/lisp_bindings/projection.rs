@@ -102,7 +102,16 @@ fn vary_step(_fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
         .lock()
         .world_seed
         .ok_or_else(|| error(format!("{F}: no world seed (spatula run --world-seed K)")))?;
-    super::world::world_value(v.apply(&w, seed, index).map_err(|e| raise(F, e))?)
+    let mut varied = Default::default();
+    let out = v
+        .apply_noting(&w, seed, index, &mut varied)
+        .map_err(|e| raise(F, e))?;
+    let state = current_state();
+    let mut s = state.lock();
+    s.varied.quantities.extend(varied.quantities);
+    s.varied.placed.extend(varied.placed);
+    drop(s);
+    super::world::world_value(out)
 }
 
 /// `(%custom-seed index)`: the seed a `(custom procedure)` at `index` gets.
@@ -119,6 +128,7 @@ fn check_varied(_fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
     const F: &str = "vary";
     let before = world(F, &a[0])?;
     let after = world(F, &a[1])?;
+    current_state().lock().varied_from = Some(before.clone());
     variation::check_varied(&before, &after).map_err(|e| raise(F, e))?;
     Ok(a[1].clone())
 }

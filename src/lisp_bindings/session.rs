@@ -524,6 +524,13 @@ impl Session {
         self.state.lock().unhandled.take()
     }
 
+    /// What `(vary ...)` drew in this session, and the world it was given (the belief
+    /// state as written), taken.
+    pub fn take_varied(&mut self) -> (crate::projection::variation::Varied, Option<World>) {
+        let mut s = self.state.lock();
+        (std::mem::take(&mut s.varied), s.varied_from.take())
+    }
+
     /// How many designator candidates this session's searches have drawn.
     pub fn candidates_tried(&self) -> u64 {
         self.state.lock().candidates_tried

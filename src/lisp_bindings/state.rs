@@ -56,6 +56,10 @@ pub struct SessionState {
     pub unhandled: Option<UnhandledFailure>,
     /// Designator candidates drawn in this session, over every search.
     pub candidates_tried: u64,
+    /// What `vary` drew in this session, and the world it varied.
+    pub varied: crate::projection::variation::Varied,
+    /// The world `vary` was given last (the belief state as written).
+    pub varied_from: Option<World>,
     /// Drop what the session's programs print instead of writing it to standard output
     /// (`spatula project`: thousands of worlds).
     pub discard_output: bool,
@@ -142,6 +146,8 @@ impl SessionState {
             world_seed: None,
             unhandled: None,
             candidates_tried: 0,
+            varied: Default::default(),
+            varied_from: None,
             discard_output: false,
         }
     }

@@ -4,6 +4,8 @@
 
 use serde_json::{json, Value};
 
+use super::variation::Varied;
+
 /// How a world's projection ended.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum Verdict {
@@ -75,6 +77,8 @@ pub struct Outcome {
     pub candidates: u64,
     /// Wall time of the world, seconds.
     pub seconds: f64,
+    /// What its variations drew.
+    pub varied: Varied,
 }
 
 impl Outcome {
@@ -94,6 +98,8 @@ impl Outcome {
             "check": self.check,
             "candidates": self.candidates,
             "seconds": self.seconds,
+            "varied": self.varied.quantities,
+            "placed": self.varied.placed,
         })
         .to_string()
     }
@@ -133,6 +139,14 @@ impl Outcome {
                     .get("seconds")
                     .and_then(Value::as_f64)
                     .ok_or("`seconds` is missing")?,
+                varied: Varied {
+                    quantities: serde_json::from_value(
+                        v.get("varied").cloned().unwrap_or_default(),
+                    )
+                    .map_err(|e| format!("`varied` must be [[name, number], ...]: {e}"))?,
+                    placed: serde_json::from_value(v.get("placed").cloned().unwrap_or_default())
+                        .map_err(|e| format!("`placed` must be [[name, [x, y]], ...]: {e}"))?,
+                },
             },
         ))
     }
@@ -160,6 +174,13 @@ mod test {
             check: Some("in collision".into()),
             candidates: 512,
             seconds: 0.25,
+            varied: Varied {
+                quantities: vec![
+                    ("cup-1 dx".into(), 0.0125),
+                    ("mondamin present".into(), 1.0),
+                ],
+                placed: vec![("cup-1".into(), [1.2, 0.5])],
+            },
         };
         assert_eq!(Outcome::from_json(&o.to_json(&run)).unwrap(), (run, o));
         let e = Outcome::from_json("{\"plan\": \"p\"}").unwrap_err();

@@ -218,6 +218,7 @@ mod test {
             check: kind.map(|_| "in collision".to_string()),
             candidates: 0,
             seconds: secs,
+            varied: Default::default(),
         };
         let nav = Some("step 18: (an action ((type navigating) (location x)))");
         let nav2 = Some("step 21: (an action ((type navigating) (location y)))");

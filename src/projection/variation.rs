@@ -42,6 +42,16 @@ pub enum Variation {
     },
 }
 
+/// What the variations of one world drew: each quantity (`cup-1 dx`, `mondamin present`,
+/// `pr2 x`) with its value, and where each object they moved starts (x, y).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Varied {
+    /// Name and value, in the order drawn.
+    pub quantities: Vec<(String, f64)>,
+    /// Object and its start (x, y), metres.
+    pub placed: Vec<(String, [f64; 2])>,
+}
+
 /// How many starts a [`Variation::StartRegion`] draws before the world is invalid.
 pub const START_TRIES: usize = 50;
 
@@ -157,6 +167,17 @@ impl Variation {
 
     /// `w` varied as world `world_seed` has it, this being variation `index` of the list.
     pub fn apply(&self, w: &World, world_seed: u64, index: usize) -> Result<World, VariationError> {
+        self.apply_noting(w, world_seed, index, &mut Varied::default())
+    }
+
+    /// [`Variation::apply`], noting what it drew in `varied`.
+    pub fn apply_noting(
+        &self,
+        w: &World,
+        world_seed: u64,
+        index: usize,
+        varied: &mut Varied,
+    ) -> Result<World, VariationError> {
         self.check(w)?;
         let mut rng = stream(world_seed, index);
         let bad = |e: crate::world::WorldError| VariationError::Bad(e.to_string());
@@ -182,6 +203,10 @@ impl Variation {
                         .compose(&p.with_xyz(0.0, 0.0, 0.0))
                         .with_xyz(x + dx, y + dy, z);
                     out = out.move_object(&o, moved).map_err(bad)?;
+                    varied.quantities.push((format!("{o} dx"), dx));
+                    varied.quantities.push((format!("{o} dy"), dy));
+                    varied.quantities.push((format!("{o} dyaw"), dyaw));
+                    varied.placed.push((o.clone(), [x + dx, y + dy]));
                 }
                 Ok(out)
             }
@@ -189,7 +214,11 @@ impl Variation {
                 object,
                 probability,
             } => {
-                if rng.random::<f64>() < *probability {
+                let here = rng.random::<f64>() < *probability;
+                varied
+                    .quantities
+                    .push((format!("{object} present"), if here { 1.0 } else { 0.0 }));
+                if here {
                     Ok(w.clone())
                 } else {
                     w.retract(object).map_err(bad)
@@ -207,6 +236,9 @@ impl Variation {
                     let hit = crate::predicates::collisions(&moved, robot, &params)
                         .map_err(|e| VariationError::Bad(e.to_string()))?;
                     if hit.is_empty() {
+                        varied.quantities.push((format!("{robot} x"), x));
+                        varied.quantities.push((format!("{robot} y"), y));
+                        varied.placed.push((robot.clone(), [x, y]));
                         return Ok(moved);
                     }
                 }

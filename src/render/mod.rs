@@ -22,7 +22,9 @@ pub use camera::{Camera, Intrinsics};
 pub use error::RenderError;
 pub use image::IdImage;
 pub(crate) use picture::legend_strip;
-pub use picture::{depth_png, ids_png, point_cloud_ply, scene_png, scene_with_line_png, write_png};
+pub use picture::{
+    depth_png, ids_png, point_cloud_ply, scene_png, scene_rgb, scene_with_line_png, write_png,
+};
 pub use raster::rasterize;
 pub use raycast::{
     cast_pixel, cast_pixel_until, leaves_in_view, render_pixels, render_pixels_among, render_rect,

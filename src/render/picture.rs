@@ -47,6 +47,17 @@ fn to_bytes(c: [f32; 3], shade: f32) -> [u8; 3] {
     c.map(|x| ((x * shade).clamp(0.0, 1.0) * 255.0).round() as u8)
 }
 
+/// The shaded scene as RGB bytes, with its width and height (what [`scene_png`] writes).
+pub fn scene_rgb(
+    world: &World,
+    camera: &Camera,
+    backend: Backend,
+) -> Result<(u32, u32, Vec<u8>), RenderError> {
+    let img = id_image(world, camera, None, backend)?;
+    let scene = RenderScene::of(world);
+    Ok((img.width, img.height, shaded(&img, &scene, None)))
+}
+
 /// The shaded scene: each part in its colour, lit by a light at the camera.
 pub fn scene_png(
     world: &World,
