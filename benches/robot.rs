@@ -4,7 +4,8 @@
 //! `$SPATULA_DATA_DIR/pycram`); prints why and skips the real-data groups without it.
 //! Results with date and machine are in BENCHMARKS.md.
 //!
-//! Run: `cargo bench --bench robot`.
+//! Run: `cargo bench --bench robot` (with `--features compare-k`, also the k crate's
+//! solver on the same IK targets).
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use rand::{Rng, SeedableRng};
@@ -94,40 +95,9 @@ fn robot(c: &mut Criterion) {
         })
         .count();
 
-    let kchain = k::Chain::<f64>::from_urdf_file(&urdf).unwrap();
-    let arm = k::SerialChain::from_end_to_root(
-        kchain.find("r_gripper_tool_joint").unwrap(),
-        kchain.find("r_shoulder_pan_joint").unwrap(),
-    );
-    let solver = k::JacobianIkSolver::new(
-        params.position_tolerance,
-        params.orientation_tolerance,
-        0.5,
-        100,
-    );
-    let k_start: Vec<f64> = start.clone();
-    // k works in the robot's root frame, from the world transforms of the whole tree.
-    kchain.update_transforms();
-    let torso = m.link_poses(&state)[m.link("torso_lift_link").unwrap()];
-    let theirs = |p: &Pose| {
-        arm.set_joint_positions_clamped(&k_start);
-        let world_target = torso.compose(p);
-        let iso = world_target.isometry();
-        let target = k::Isometry3::from_parts(
-            k::Translation3::new(iso.translation.x, iso.translation.y, iso.translation.z),
-            k::UnitQuaternion::from_quaternion(k::nalgebra::Quaternion::new(
-                iso.rotation.w,
-                iso.rotation.i,
-                iso.rotation.j,
-                iso.rotation.k,
-            )),
-        );
-        k::InverseKinematicsSolver::solve(&solver, &arm, &target).is_ok()
-    };
-    let k_ok = goals.iter().filter(|(_, p)| theirs(p)).count();
     println!(
         "IK success on 100 random reachable right-arm targets from park: spatula {ours_ok}% \
-         ({ours_single_ok}% without restarts), k {k_ok}%"
+         ({ours_single_ok}% without restarts)"
     );
     let mut i = 0;
     c.bench_function("ik: spatula DLS, random reachable targets", |b| {
@@ -136,13 +106,8 @@ fn robot(c: &mut Criterion) {
             ours(&goals[i].1)
         })
     });
-    let mut i = 0;
-    c.bench_function("ik: k JacobianIkSolver, same targets", |b| {
-        b.iter(|| {
-            i = (i + 1) % goals.len();
-            theirs(&goals[i].1)
-        })
-    });
+    #[cfg(feature = "compare-k")]
+    k_solver(c, &urdf, &m, &state, &start, &goals, &params);
     // A target in reach of the shoulder that no configuration attains: behind the robot.
     let behind = Pose::from_xyz(-0.45, -0.19, 0.0);
     c.bench_function("ik: spatula DLS, failure (behind the shoulder)", |b| {
@@ -173,6 +138,58 @@ fn robot(c: &mut Criterion) {
         "blocking cup at GOOD (4 solutions per arm and grasp)",
         |b| b.iter(|| blocking(&w, "pr2", "cup", &bp).unwrap()),
     );
+}
+
+/// The k crate's Jacobian solver on the same targets (`--features compare-k`).
+#[cfg(feature = "compare-k")]
+fn k_solver(
+    c: &mut Criterion,
+    urdf: &std::path::Path,
+    m: &Model,
+    state: &[f64],
+    start: &[f64],
+    goals: &[(Vec<f64>, Pose)],
+    params: &IkParams,
+) {
+    let kchain = k::Chain::<f64>::from_urdf_file(urdf).unwrap();
+    let arm = k::SerialChain::from_end_to_root(
+        kchain.find("r_gripper_tool_joint").unwrap(),
+        kchain.find("r_shoulder_pan_joint").unwrap(),
+    );
+    let solver = k::JacobianIkSolver::new(
+        params.position_tolerance,
+        params.orientation_tolerance,
+        0.5,
+        100,
+    );
+    let k_start: Vec<f64> = start.to_vec();
+    // k works in the robot's root frame, from the world transforms of the whole tree.
+    kchain.update_transforms();
+    let torso = m.link_poses(state)[m.link("torso_lift_link").unwrap()];
+    let theirs = |p: &Pose| {
+        arm.set_joint_positions_clamped(&k_start);
+        let world_target = torso.compose(p);
+        let iso = world_target.isometry();
+        let target = k::Isometry3::from_parts(
+            k::Translation3::new(iso.translation.x, iso.translation.y, iso.translation.z),
+            k::UnitQuaternion::from_quaternion(k::nalgebra::Quaternion::new(
+                iso.rotation.w,
+                iso.rotation.i,
+                iso.rotation.j,
+                iso.rotation.k,
+            )),
+        );
+        k::InverseKinematicsSolver::solve(&solver, &arm, &target).is_ok()
+    };
+    let k_ok = goals.iter().filter(|(_, p)| theirs(p)).count();
+    println!("IK success on the same targets: k {k_ok}%");
+    let mut i = 0;
+    c.bench_function("ik: k JacobianIkSolver, same targets", |b| {
+        b.iter(|| {
+            i = (i + 1) % goals.len();
+            theirs(&goals[i].1)
+        })
+    });
 }
 
 criterion_group!(benches, robot);
