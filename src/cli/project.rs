@@ -61,19 +61,7 @@ fn project_world(
     one_thread_searches: bool,
 ) -> (Outcome, Option<World>) {
     let start = Instant::now();
-    let mut outcome = Outcome {
-        world,
-        seed,
-        verdict: Verdict::Success,
-        kind: None,
-        message: None,
-        step: None,
-        designator: None,
-        check: None,
-        candidates: 0,
-        seconds: 0.0,
-        varied: Default::default(),
-    };
+    let mut outcome = Outcome::new(world, seed);
     let mut session = match template.session(seed) {
         Ok(s) => s,
         Err(e) => {

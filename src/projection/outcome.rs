@@ -82,6 +82,23 @@ pub struct Outcome {
 }
 
 impl Outcome {
+    /// World `world` with seed `seed`, a success so far, nothing drawn or timed yet.
+    pub fn new(world: usize, seed: u64) -> Outcome {
+        Outcome {
+            world,
+            seed,
+            verdict: Verdict::Success,
+            kind: None,
+            message: None,
+            step: None,
+            designator: None,
+            check: None,
+            candidates: 0,
+            seconds: 0.0,
+            varied: Varied::default(),
+        }
+    }
+
     /// Its JSON line (no newline).
     pub fn to_json(&self, run: &Run) -> String {
         json!({

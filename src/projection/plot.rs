@@ -258,24 +258,16 @@ mod test {
 
     fn world(k: usize, v: f64, ok: bool) -> Outcome {
         Outcome {
-            world: k,
-            seed: k as u64,
             verdict: if ok {
                 Verdict::Success
             } else {
                 Verdict::Failure
             },
-            kind: None,
-            message: None,
-            step: None,
-            designator: None,
-            check: None,
-            candidates: 0,
-            seconds: 0.0,
             varied: Varied {
                 quantities: vec![("cup-1 dx".into(), v), ("fixed".into(), 1.0)],
                 placed: vec![],
             },
+            ..Outcome::new(k, k as u64)
         }
     }
 

@@ -208,17 +208,12 @@ mod test {
     #[test]
     fn failures_are_counted_by_kind_step_and_check_with_a_replay_each() {
         let o = |world, verdict, kind: Option<&str>, step: Option<&str>, secs| Outcome {
-            world,
-            seed: 100 + world as u64,
             verdict,
             kind: kind.map(str::to_string),
-            message: None,
             step: step.map(str::to_string),
-            designator: None,
             check: kind.map(|_| "in collision".to_string()),
-            candidates: 0,
             seconds: secs,
-            varied: Default::default(),
+            ..Outcome::new(world, 100 + world as u64)
         };
         let nav = Some("step 18: (an action ((type navigating) (location x)))");
         let nav2 = Some("step 21: (an action ((type navigating) (location y)))");
