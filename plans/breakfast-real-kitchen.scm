@@ -15,8 +15,10 @@
 ;; The belief state: the kitchen, the robot between its counters, the things where they are.
 (define kitchen
   (assert-urdf (make-world) 'kitchen (string-append pycram "worlds/kitchen.urdf") (make-pose 0 0 0)))
+;; Under `spatula project` the robot starts anywhere in a 40 cm square around (0.2 0.3).
 (define with-robot
-  (park (assert-urdf kitchen 'pr2 (string-append pycram "robots/pr2.urdf") (make-pose 0.2 0.3 0)) 'pr2))
+  (vary (park (assert-urdf kitchen 'pr2 (string-append pycram "robots/pr2.urdf") (make-pose 0.2 0.3 0)) 'pr2)
+        '((start-region pr2 (0.0 0.1) (0.4 0.5)))))
 (define (put-in w type name place)
   (let ((w1 (assert-object w type name (make-pose 0 0 3))))
     (assert-pose w1 name (reference place w1))))

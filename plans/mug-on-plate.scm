@@ -6,8 +6,11 @@
 ;; relational layer for poses on the plate where the mug stands. The belief state `w` is
 ;; never changed: every candidate is tried in a copy.
 
+;; Where perception put the plate, give or take 2 cm and 0.1 rad (in `spatula project`; as
+;; written in a plain run).
 (define w
-  (assert-object (kitchen-world) 'mug 'mug-1 (make-pose -0.55 0.75 0.75)))
+  (vary (assert-object (kitchen-world) 'mug 'mug-1 (make-pose -0.55 0.75 0.75))
+        '((pose-noise plate-1 0.02 0.1))))
 
 (displayln "objects: " (object-names w))
 (displayln "the plate stands on: " (contacts w 'plate-1))
