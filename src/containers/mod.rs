@@ -64,16 +64,23 @@ impl Container {
         out
     }
 
+    /// The joint that opens it and its travel (closed, open); an error naming the
+    /// container when it does not open.
+    pub fn opening(&self) -> Result<(&str, (f64, f64)), PredicateError> {
+        match (&self.joint, self.travel) {
+            (Some(joint), Some(travel)) => Ok((joint, travel)),
+            _ => Err(PredicateError::NotContainer(format!(
+                "`{}` does not open: no joint of its model moves it or a door of it",
+                self.name
+            ))),
+        }
+    }
+
     /// The joint value that opens it `how` far from closed (metres for a drawer, radians
     /// for a door), all the way when `None`. Errors name the container for one that does
     /// not open, and the travel for a `how` that is not more than 0 or goes past it.
     pub fn target(&self, how: Option<f64>) -> Result<f64, PredicateError> {
-        let (Some(joint), Some((closed, open))) = (&self.joint, self.travel) else {
-            return Err(PredicateError::NotContainer(format!(
-                "`{}` does not open: no joint of its model moves it or a door of it",
-                self.name
-            )));
-        };
+        let (joint, (closed, open)) = self.opening()?;
         let Some(how) = how else { return Ok(open) };
         let most = (open - closed).abs();
         if !how.is_finite() || how <= 0.0 {

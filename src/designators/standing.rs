@@ -168,14 +168,11 @@ fn opening_goal(
     purpose: &str,
     how: Option<f64>,
 ) -> Result<f64, DesignatorError> {
+    let (joint, (closed, _)) = c.opening()?;
     let goal = match purpose {
-        "close" => c.target(None).map(|_| c.travel.expect("opens").0)?,
+        "close" => closed,
         _ => c.target(how)?,
     };
-    let joint = c
-        .joint
-        .as_deref()
-        .expect("a container that opens has a joint");
     let now = w
         .object(&c.object)?
         .articulation()

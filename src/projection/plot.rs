@@ -7,7 +7,7 @@ use std::path::Path;
 
 use super::outcome::{Outcome, Verdict};
 use super::summary::{wilson, Summary};
-use crate::render::{overhead_camera, scene_rgb, write_png, Backend, RenderError};
+use crate::render::{overhead_camera, put_dot, scene_rgb, write_png, Backend, RenderError};
 use crate::world::World;
 
 /// Bins per quantity.
@@ -199,16 +199,7 @@ pub fn write(summary: &Summary, written: Option<&World>, path: &Path) -> Result<
                         })
                         .unwrap_or(0.0);
                     if let Some((u, v, _)) = camera.project([*x, *y, z]) {
-                        let (cu, cv) = (u.round() as i64, v.round() as i64);
-                        for dv in -1..=1 {
-                            for du in -1..=1 {
-                                let (px, py) = (cu + du, cv + dv);
-                                if px >= 0 && py >= 0 && (px as usize) < mw && (py as usize) < mh {
-                                    let i = (py as usize * mw + px as usize) * 3;
-                                    rgb[i..i + 3].copy_from_slice(&colour(o.verdict));
-                                }
-                            }
-                        }
+                        put_dot(&mut rgb, mw as u32, mh as u32, (u, v), 1, colour(o.verdict));
                     }
                 }
             }

@@ -117,16 +117,11 @@ impl Summary {
             .filter(|o| o.verdict == Verdict::Failure)
             .collect();
         if !failed.is_empty() {
-            let steps = count_by(failed.iter().filter_map(|o| o.step.as_deref()));
-            let labels: Vec<String> = steps.iter().map(|(s, _)| step_label(s)).collect();
-            let mut by_label: Vec<(String, usize)> = Vec::new();
-            for (l, (_, k)) in labels.into_iter().zip(&steps) {
-                match by_label.iter_mut().find(|(x, _)| *x == l) {
-                    Some((_, n)) => *n += k,
-                    None => by_label.push((l, *k)),
-                }
-            }
-            by_label.sort_by(|a, b| b.1.cmp(&a.1).then(a.0.cmp(&b.0)));
+            let labels: Vec<String> = failed
+                .iter()
+                .filter_map(|o| o.step.as_deref().map(step_label))
+                .collect();
+            let by_label = count_by(labels.iter().map(String::as_str));
             out.push_str(&format!("failures by plan step: {}\n", listing(&by_label)));
             let checks = count_by(failed.iter().filter_map(|o| o.check.as_deref()));
             if !checks.is_empty() {

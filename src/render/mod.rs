@@ -23,7 +23,8 @@ pub use error::RenderError;
 pub use image::IdImage;
 pub(crate) use picture::legend_strip;
 pub use picture::{
-    depth_png, ids_png, point_cloud_ply, scene_png, scene_rgb, scene_with_line_png, write_png,
+    depth_png, ids_png, point_cloud_ply, put_dot, scene_png, scene_rgb, scene_with_line_png,
+    write_png,
 };
 pub use raster::rasterize;
 pub use raycast::{

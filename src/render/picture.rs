@@ -83,19 +83,8 @@ pub fn scene_with_line_png(
     let img = id_image(world, camera, None, backend)?;
     let scene = RenderScene::of(world);
     let mut rgb = shaded(&img, &scene, None);
-    let (w, h) = (img.width as i64, img.height as i64);
-    let mut dot = |u: f64, v: f64, r: i64| {
-        let (cu, cv) = (u.round() as i64, v.round() as i64);
-        for dv in -r..=r {
-            for du in -r..=r {
-                let (x, y) = (cu + du, cv + dv);
-                if x >= 0 && y >= 0 && x < w && y < h {
-                    let k = ((y * w + x) * 3) as usize;
-                    rgb[k..k + 3].copy_from_slice(&PATH_COLOR);
-                }
-            }
-        }
-    };
+    let (w, h) = (img.width, img.height);
+    let mut dot = |u: f64, v: f64, r: i64| put_dot(&mut rgb, w, h, (u, v), r, PATH_COLOR);
     let screen: Vec<Option<(f64, f64, f64)>> = points.iter().map(|&p| camera.project(p)).collect();
     for leg in screen.windows(2) {
         if let (Some(a), Some(b)) = (leg[0], leg[1]) {
@@ -113,6 +102,22 @@ pub fn scene_with_line_png(
 }
 
 const PATH_COLOR: [u8; 3] = [220, 30, 30];
+
+/// Paints a square of half-width `r` pixels centred on the image point `at` (u, v) of
+/// the `width` × `height` RGB bytes `rgb`, clipped to the image.
+pub fn put_dot(rgb: &mut [u8], width: u32, height: u32, at: (f64, f64), r: i64, colour: [u8; 3]) {
+    let (w, h) = (width as i64, height as i64);
+    let (cu, cv) = (at.0.round() as i64, at.1.round() as i64);
+    for dv in -r..=r {
+        for du in -r..=r {
+            let (x, y) = (cu + du, cv + dv);
+            if x >= 0 && y >= 0 && x < w && y < h {
+                let k = ((y * w + x) * 3) as usize;
+                rgb[k..k + 3].copy_from_slice(&colour);
+            }
+        }
+    }
+}
 
 /// RGB bytes of an ID image: parts in their colours (or `ids`' distinct colours), shaded.
 fn shaded(img: &IdImage, scene: &RenderScene, flat: Option<&[[u8; 3]]>) -> Vec<u8> {
