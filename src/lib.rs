@@ -63,4 +63,6 @@ pub mod robot;
 pub mod testing;
 pub mod world;
 
-pub use lisp_bindings::{EvalError, EvalErrorKind, Interrupter, Session, SessionTemplate, Value};
+pub use lisp_bindings::{
+    CompiledFile, EvalError, EvalErrorKind, Interrupter, Session, SessionTemplate, Value,
+};

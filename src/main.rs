@@ -50,7 +50,8 @@ enum Command {
     /// Project a plan file over many worlds, its belief state varied as its `(vary ...)`
     /// says: one JSON line per world (success, or the failure: kind, message, plan step,
     /// designator, the check that turned its last candidate down), and a summary with the
-    /// success rate, failures by kind, step and check, and how to replay one.
+    /// success rate, failures by kind, step and check, and how to replay one. Ctrl-C
+    /// interrupts the worlds under way and gives the summary of those done (exit 130).
     Project {
         /// The plan file, e.g. plans/pancake.scm (not with --merge).
         #[arg(required_unless_present = "merge")]

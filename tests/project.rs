@@ -3,8 +3,10 @@
 //! four shards by four processes and merged, and the same again when `spatula run
 //! --world-seed K` replays one. Bad arguments are clear errors.
 
+use std::io::BufRead;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::{Command, Output, Stdio};
+use std::time::{Duration, Instant};
 
 const PLAN: &str = "tests/data/projection.scm";
 
@@ -227,4 +229,102 @@ fn vary_varies_only_with_a_world_seed_and_custom_variations_get_theirs() {
         e.contains("the custom variation must return a world, got 42"),
         "{e}"
     );
+}
+
+/// Ctrl-C (SIGINT) while worlds are under way: the worlds under way are interrupted and
+/// left out, the results and the summary hold the worlds done, and the exit status says
+/// the run was interrupted. A third of this plan's worlds never end, so without the
+/// interruption the run would not end either.
+#[test]
+fn ctrl_c_ends_the_run_with_the_summary_of_the_worlds_done() {
+    let out = dir().join("interrupted.jsonl");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_spatula"))
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .args([
+            "project",
+            "tests/data/endless-projection.scm",
+            "--worlds",
+            "60",
+            "--threads",
+            "2",
+            "--out",
+            out.to_str().unwrap(),
+        ])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    // The handler is in place once the run says what it projects.
+    let mut first = String::new();
+    std::io::BufReader::new(child.stderr.take().unwrap())
+        .read_line(&mut first)
+        .unwrap();
+    assert!(first.starts_with("projecting 60 of 60 worlds"), "{first}");
+    std::thread::sleep(Duration::from_secs(3));
+    let sent = Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(sent.success());
+    let asked = Instant::now();
+    let status = loop {
+        if let Some(s) = child.try_wait().unwrap() {
+            break s;
+        }
+        if asked.elapsed() > Duration::from_secs(60) {
+            child.kill().unwrap();
+            panic!("spatula project still running a minute after Ctrl-C");
+        }
+        std::thread::sleep(Duration::from_millis(100));
+    };
+    let mut stdout = String::new();
+    std::io::Read::read_to_string(&mut child.stdout.take().unwrap(), &mut stdout).unwrap();
+    assert_eq!(status.code(), Some(130), "{stdout}");
+    let done = outcomes(&out);
+    assert!(
+        stdout.contains(&format!(
+            "interrupted: {} of 60 worlds projected",
+            done.len()
+        )),
+        "{stdout}"
+    );
+    assert!(done.len() < 60, "{stdout}");
+    assert!(
+        stdout.contains(&format!("{0} of {0} worlds succeeded", done.len())),
+        "the summary of the worlds done: {stdout}"
+    );
+    for o in &done {
+        assert_eq!(o["outcome"], "success", "{o}");
+        assert_ne!(
+            o["seed"].as_u64().unwrap() % 3,
+            0,
+            "a never-ending world in: {o}"
+        );
+    }
+}
+
+/// A plan that does not compile is each world's outcome (a Scheme error naming the file),
+/// not the end of the run.
+#[test]
+fn a_plan_that_does_not_compile_is_each_worlds_error() {
+    let d = dir();
+    let plan = d.join("unbalanced.scm");
+    std::fs::write(&plan, "(define x 1)\n(displayln (+ x 1)\n").unwrap();
+    let out = d.join("unbalanced.jsonl");
+    let r = spatula(&[
+        "project",
+        plan.to_str().unwrap(),
+        "--worlds",
+        "3",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(r.status.success(), "{}", text(&r));
+    let done = outcomes(&out);
+    assert_eq!(done.len(), 3);
+    for o in &done {
+        assert_eq!(o["outcome"], "error", "{o}");
+        assert_eq!(o["kind"], "scheme-error", "{o}");
+    }
+    assert!(text(&r).contains("0 of 3 worlds succeeded"), "{}", text(&r));
 }

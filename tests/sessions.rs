@@ -55,3 +55,69 @@ fn a_session_from_the_template_answers_as_a_session_of_its_own() {
     let mut next = t.session(0).unwrap();
     assert_eq!(last(&mut next, "(stable? (kitchen-world) 'cup-1)"), "#t");
 }
+
+/// A file compiled once runs in each of its sessions as `eval_file` runs it there: the same
+/// values, definitions each session's own, errors placed in the file's lines; a file that
+/// does not compile gives `eval_file`'s error.
+#[test]
+fn a_compiled_file_runs_as_the_file_evaluated() {
+    let dir = std::env::temp_dir().join(format!("spatula-compiled-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let plan = dir.join("plan.scm");
+    std::fs::write(
+        &plan,
+        "(define counter 0)\n\
+         (define (bump!) (set! counter (+ counter 1)) counter)\n\
+         (bump!)\n\
+         (define w (vary (kitchen-world) '((pose-noise cup-1 0.02 0))))\n\
+         (list (bump!) (pose w 'cup-1))\n",
+    )
+    .unwrap();
+    let t = SessionTemplate::new().unwrap();
+    let c = t.compile_file(&plan).unwrap();
+    for seed in [3, 4] {
+        let mut run = c.session(0).unwrap();
+        run.set_world_seed(Some(seed));
+        let compiled: Vec<String> = run
+            .run_compiled(&c)
+            .unwrap()
+            .iter()
+            .map(|v| v.to_string())
+            .collect();
+        let mut eval = t.session(0).unwrap();
+        eval.set_world_seed(Some(seed));
+        let evaluated: Vec<String> = eval
+            .eval_file(&plan)
+            .unwrap()
+            .iter()
+            .map(|v| v.to_string())
+            .collect();
+        assert_eq!(compiled, evaluated);
+        // Its own counter: 2 after the file, whichever session ran before.
+        assert!(compiled.last().unwrap().starts_with("(2 "), "{compiled:?}");
+    }
+    let (a, b) = (
+        c.session(0).unwrap().run_compiled(&c).unwrap(),
+        c.session(0).unwrap().run_compiled(&c).unwrap(),
+    );
+    assert_eq!(a.last().unwrap().to_string(), b.last().unwrap().to_string());
+
+    let failing = dir.join("failing.scm");
+    std::fs::write(&failing, "(define x 1)\n\n(stable? (kitchen-world) 'mgu)\n").unwrap();
+    let c = t.compile_file(&failing).unwrap();
+    let e = c.session(0).unwrap().run_compiled(&c).unwrap_err();
+    let expected = t.session(0).unwrap().eval_file(&failing).unwrap_err();
+    assert_eq!(e.to_string(), expected.to_string());
+    assert!(
+        e.location
+            .as_deref()
+            .is_some_and(|l| l.contains("failing.scm:3:")),
+        "{e:?}"
+    );
+
+    let broken = dir.join("broken.scm");
+    std::fs::write(&broken, "(define x 1)\n(displayln (+ x 1)\n").unwrap();
+    let e = t.compile_file(&broken).err().unwrap();
+    let expected = t.session(0).unwrap().eval_file(&broken).unwrap_err();
+    assert_eq!(e.to_string(), expected.to_string());
+}

@@ -8,6 +8,8 @@
 //! | [`progress`] | how far a run got, for a progress bar |
 //! | [`query`] | the query of § 8: candidates, the three conjuncts, short-circuit, runs |
 //! | [`report`] | timings as median [min, max]; the table and the JSON |
+//! | [`shortcut`] | whether deciding the clear cases without simulating keeps the simulation's verdicts |
+//! | [`startup`] | a cold process, a session from scratch, a session from a template |
 //! | [`suite`] | everything `spatula bench` measures, verdicts at § 10's poses checked |
 //! | [`verdicts`] | every predicate on every candidate, as JSON lines; agreement with the peer |
 
@@ -18,6 +20,7 @@ pub mod progress;
 pub mod query;
 pub mod report;
 pub mod shortcut;
+pub mod startup;
 pub mod suite;
 pub mod verdicts;
 

@@ -25,6 +25,9 @@ pub struct Options {
     /// Queries of the long-session measurement (resident memory at its start and end);
     /// 0 leaves it out.
     pub session_queries: usize,
+    /// The executable whose cold start is measured (the CLI gives its own); `None` leaves
+    /// that row out.
+    pub spatula: Option<PathBuf>,
 }
 
 impl Options {
@@ -46,6 +49,7 @@ pub fn run(options: &Options) -> Result<(Report, Vec<String>)> {
     if options.session_queries > 0 {
         long_session(&mut report, options.session_queries)?;
     }
+    super::startup::section(&mut report, options.spatula.as_deref(), options.runs())?;
     default_scene(&mut report, options)?;
     super::actions::action_checks(&mut report, options.runs())?;
     let mut mismatches = Vec::new();

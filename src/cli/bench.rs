@@ -13,6 +13,7 @@ pub fn main(quick: bool, json: Option<&Path>, session: usize) -> Result<ExitCode
         quick,
         data_dir: spatula::bench_scene::data_dir(),
         session_queries: session,
+        spatula: std::env::current_exe().ok(),
     };
     // A spinner with the section and, in the query, the seed with its tries and
     // rejections; only on a terminal.

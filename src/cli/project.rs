@@ -1,7 +1,8 @@
 //! `spatula project PLAN --worlds N`: the plan file run once per world, each world its own
-//! session (made from a template in milliseconds) with its own seed, on all cores; one JSON
-//! line per world, and a summary. `--shard K/N` runs every N-th world from the K-th (one
-//! slice of a job array); `--merge FILES...` summarises the slices' files together.
+//! session (made from a template in milliseconds, the plan compiled once per thread) with
+//! its own seed, on all cores; one JSON line per world, and a summary. `--shard K/N` runs
+//! every N-th world from the K-th (one slice of a job array); `--merge FILES...`
+//! summarises the slices' files together.
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -14,7 +15,7 @@ use anyhow::{bail, Context, Result};
 use spatula::projection::outcome::Run;
 use spatula::projection::{world_seed, Outcome, Summary, Verdict};
 use spatula::world::World;
-use spatula::{EvalErrorKind, SessionTemplate};
+use spatula::{CompiledFile, EvalErrorKind, Interrupter, SessionTemplate};
 
 /// How to project.
 pub struct Options {
@@ -50,78 +51,149 @@ pub fn parse_shard(s: &str) -> Result<(usize, usize)> {
     Ok((k, n))
 }
 
-/// One world: its own session from the thread's template, the world seed set, the plan
-/// file evaluated, its output dropped.
-fn project_world(
-    template: &SessionTemplate,
-    file: &Path,
-    seed: u64,
-    world: usize,
+/// What a thread projects its worlds with.
+struct Projector<'a> {
+    template: &'a SessionTemplate,
+    /// The plan compiled once in the template; `None` when it does not compile (each
+    /// world then evaluates the file and gets its error).
+    compiled: Option<CompiledFile>,
+    file: &'a Path,
     time_limit: f64,
+    /// Each world's searches on one thread (the worlds use the cores already).
     one_thread_searches: bool,
-) -> (Outcome, Option<World>) {
-    let start = Instant::now();
-    let mut outcome = Outcome::new(world, seed);
-    let mut session = match template.session(seed) {
-        Ok(s) => s,
-        Err(e) => {
-            outcome.verdict = Verdict::Error;
-            outcome.kind = Some("panic".into());
-            outcome.message = Some(e.message);
-            return (outcome, None);
-        }
-    };
-    session.set_world_seed(Some(seed));
-    session.discard_output(true);
-    // The worlds use the cores already: a search checks its candidates one at a time (the
-    // same answers as on many threads, without threads waiting on each other).
-    if one_thread_searches {
-        let _ = session.eval("(set-designator-parameter! 'threads 1)");
-    }
-    if time_limit > 0.0 {
-        session.set_time_limit(Some(Duration::from_secs_f64(time_limit)));
-    }
-    let result = session.eval_file(file);
-    let noted = session.take_unhandled_failure();
-    if let Err(e) = result {
-        match noted {
-            Some(f) if f.kind == "invalid-world" && e.message.contains("invalid world") => {
-                outcome.verdict = Verdict::InvalidWorld;
-                outcome.kind = Some(f.kind);
-                outcome.message = Some(f.message);
-            }
-            Some(f)
-                if e.message
-                    .contains(&format!("unhandled failure: {}", f.kind)) =>
-            {
-                outcome.verdict = Verdict::Failure;
-                outcome.kind = Some(f.kind);
-                outcome.message = Some(f.message);
-                outcome.step = f.step;
-                outcome.designator = f.designator;
-                outcome.check = f.check;
-            }
-            _ => {
+    stop: &'a Stop,
+}
+
+impl Projector<'_> {
+    /// One world: its own session from the thread's template (or from the plan compiled
+    /// in it), the world seed set, the plan run, its output dropped. None when Ctrl-C came
+    /// before it began.
+    fn world(&self, world: usize, seed: u64) -> Option<(Outcome, Option<World>)> {
+        let Projector {
+            template,
+            compiled,
+            file,
+            time_limit,
+            one_thread_searches,
+            stop,
+        } = self;
+        let (time_limit, one_thread_searches) = (*time_limit, *one_thread_searches);
+        let start = Instant::now();
+        let mut outcome = Outcome::new(world, seed);
+        let session = match compiled {
+            Some(c) => c.session(seed),
+            None => template.session(seed),
+        };
+        let mut session = match session {
+            Ok(s) => s,
+            Err(e) => {
                 outcome.verdict = Verdict::Error;
-                outcome.kind = Some(
-                    match e.kind {
-                        EvalErrorKind::TimedOut => "timeout",
-                        EvalErrorKind::Interrupted => "interrupted",
-                        EvalErrorKind::Panic => "panic",
-                        EvalErrorKind::Io => "unreadable-plan",
-                        EvalErrorKind::Scheme => "scheme-error",
-                    }
-                    .into(),
-                );
+                outcome.kind = Some("panic".into());
                 outcome.message = Some(e.message);
+                return Some((outcome, None));
+            }
+        };
+        session.set_world_seed(Some(seed));
+        session.discard_output(true);
+        // The worlds use the cores already: a search checks its candidates one at a time
+        // (the same answers as on many threads, without threads waiting on each other).
+        if one_thread_searches {
+            let _ = session.eval("(set-designator-parameter! 'threads 1)");
+        }
+        if time_limit > 0.0 {
+            session.set_time_limit(Some(Duration::from_secs_f64(time_limit)));
+        }
+        let interrupter = session.interrupter();
+        stop.running.lock().unwrap().push(interrupter.clone());
+        if stop.is_set() {
+            // Ctrl-C came while the session was being made.
+            stop.finished(&interrupter);
+            return None;
+        }
+        let result = match compiled {
+            Some(c) => session.run_compiled(c),
+            None => session.eval_file(file),
+        };
+        stop.finished(&interrupter);
+        let noted = session.take_unhandled_failure();
+        if let Err(e) = result {
+            match noted {
+                Some(f) if f.kind == "invalid-world" && e.message.contains("invalid world") => {
+                    outcome.verdict = Verdict::InvalidWorld;
+                    outcome.kind = Some(f.kind);
+                    outcome.message = Some(f.message);
+                }
+                Some(f)
+                    if e.message
+                        .contains(&format!("unhandled failure: {}", f.kind)) =>
+                {
+                    outcome.verdict = Verdict::Failure;
+                    outcome.kind = Some(f.kind);
+                    outcome.message = Some(f.message);
+                    outcome.step = f.step;
+                    outcome.designator = f.designator;
+                    outcome.check = f.check;
+                }
+                _ => {
+                    outcome.verdict = Verdict::Error;
+                    outcome.kind = Some(
+                        match e.kind {
+                            EvalErrorKind::TimedOut => "timeout",
+                            EvalErrorKind::Interrupted => "interrupted",
+                            EvalErrorKind::Panic => "panic",
+                            EvalErrorKind::Io => "unreadable-plan",
+                            EvalErrorKind::Scheme => "scheme-error",
+                        }
+                        .into(),
+                    );
+                    outcome.message = Some(e.message);
+                }
             }
         }
+        outcome.candidates = session.candidates_tried();
+        let (varied, written) = session.take_varied();
+        outcome.varied = varied;
+        outcome.seconds = start.elapsed().as_secs_f64();
+        Some((outcome, written))
     }
-    outcome.candidates = session.candidates_tried();
-    let (varied, written) = session.take_varied();
-    outcome.varied = varied;
-    outcome.seconds = start.elapsed().as_secs_f64();
-    (outcome, written)
+}
+
+/// What Ctrl-C reaches: the flag that stops the threads taking worlds, and the session
+/// each thread is projecting a world in.
+#[derive(Default)]
+struct Stop {
+    stopped: AtomicBool,
+    running: Mutex<Vec<Interrupter>>,
+}
+
+impl Stop {
+    fn is_set(&self) -> bool {
+        self.stopped.load(Ordering::Relaxed)
+    }
+
+    /// No more worlds are taken; the worlds under way stop at their next instruction and
+    /// are left out of the results (their outcome would be the interruption, not the
+    /// plan's). Runs on Ctrl-C's own thread: it interrupts again until every world under
+    /// way has ended, since an interruption that comes just before a world's evaluation
+    /// begins is cleared by that beginning.
+    fn stop(&self) {
+        self.stopped.store(true, Ordering::Relaxed);
+        loop {
+            let running = self.running.lock().unwrap();
+            if running.is_empty() {
+                return;
+            }
+            for i in running.iter() {
+                i.interrupt();
+            }
+            drop(running);
+            std::thread::sleep(Duration::from_millis(50));
+        }
+    }
+
+    fn finished(&self, session: &Interrupter) {
+        self.running.lock().unwrap().retain(|i| !i.is(session));
+    }
 }
 
 /// Projects the worlds of this shard on `threads` threads; each thread makes its own
@@ -133,7 +205,7 @@ fn project_all(
     worlds: &[usize],
     threads: usize,
     time_limit: f64,
-    stop: &AtomicBool,
+    stop: &Stop,
 ) -> Result<(Vec<Outcome>, Option<World>)> {
     let next = AtomicUsize::new(0);
     let done: Mutex<Vec<Outcome>> = Mutex::new(Vec::with_capacity(worlds.len()));
@@ -150,14 +222,28 @@ fn project_all(
                         return;
                     }
                 };
+                // The plan compiled once for all the thread's worlds.
+                let projector = Projector {
+                    template: &template,
+                    compiled: template.compile_file(file).ok(),
+                    file,
+                    time_limit,
+                    one_thread_searches: threads > 1,
+                    stop,
+                };
                 loop {
                     let j = next.fetch_add(1, Ordering::Relaxed);
-                    if j >= worlds.len() || stop.load(Ordering::Relaxed) {
+                    if j >= worlds.len() || stop.is_set() {
                         return;
                     }
                     let i = worlds[j];
                     let seed = world_seed(run_seed, i);
-                    let (o, w) = project_world(&template, file, seed, i, time_limit, threads > 1);
+                    let Some((o, w)) = projector.world(i, seed) else {
+                        return;
+                    };
+                    if stop.is_set() && o.kind.as_deref() == Some("interrupted") {
+                        return;
+                    }
                     if let Some(w) = w {
                         let mut first = written.lock().unwrap();
                         if first.as_ref().is_none_or(|(k, _)| i < *k) {
@@ -231,10 +317,10 @@ pub fn main(file: &Path, seed: u64, options: Options) -> Result<ExitCode> {
         seed,
         worlds,
     };
-    let stop = Arc::new(AtomicBool::new(false));
+    let stop = Arc::new(Stop::default());
     {
         let stop = stop.clone();
-        let _ = ctrlc::set_handler(move || stop.store(true, Ordering::Relaxed));
+        let _ = ctrlc::set_handler(move || stop.stop());
     }
     eprintln!(
         "projecting {} of {worlds} worlds of {} on {threads} thread(s) ...",
@@ -245,7 +331,8 @@ pub fn main(file: &Path, seed: u64, options: Options) -> Result<ExitCode> {
     let (outcomes, written) = project_all(file, seed, &mine, threads, time_limit, &stop)?;
     let elapsed = start.elapsed().as_secs_f64();
     write_results(&out, &run, &outcomes)?;
-    if stop.load(Ordering::Relaxed) {
+    let interrupted = stop.is_set();
+    if interrupted {
         println!(
             "interrupted: {} of {} worlds projected",
             outcomes.len(),
@@ -265,7 +352,12 @@ pub fn main(file: &Path, seed: u64, options: Options) -> Result<ExitCode> {
             .with_context(|| format!("cannot write the plot {}", p.display()))?;
         println!("plot in {}", p.display());
     }
-    Ok(ExitCode::SUCCESS)
+    // As a shell expects of a program Ctrl-C ended (128 + SIGINT).
+    Ok(if interrupted {
+        ExitCode::from(130)
+    } else {
+        ExitCode::SUCCESS
+    })
 }
 
 /// `spatula project --merge FILES...`: the summary of slices' results together.

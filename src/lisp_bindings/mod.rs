@@ -48,6 +48,7 @@ macro_rules! native {
 
 mod base;
 mod classes;
+mod compiled;
 mod containers;
 mod convert;
 mod costmap;
@@ -94,6 +95,7 @@ pub mod vocabulary {
 }
 
 pub use crate::designators::RecordedCostmap;
+pub use compiled::CompiledFile;
 pub use forms::top_level_forms;
 pub use session::{EvalError, EvalErrorKind, Interrupter, Session, SessionTemplate, Value};
 pub use state::{SessionState, UnhandledFailure};

@@ -200,6 +200,11 @@ impl Interrupter {
         self.1.store(true, Ordering::Relaxed);
         self.0.interrupt();
     }
+
+    /// Whether `other` interrupts the same session.
+    pub fn is(&self, other: &Interrupter) -> bool {
+        Arc::ptr_eq(&self.1, &other.1)
+    }
 }
 
 /// How long past a deadline the watchdog waits for the evaluation to stop at one of its
@@ -240,6 +245,13 @@ fn spawn_watchdog(
 /// designator parameters), which a clone would otherwise share. An engine is not `Send`:
 /// a template serves the thread that made it.
 ///
+/// The clones share Steel's compiler, which decides where each global name lives: a name
+/// defined in one session and then again in another session alive beside it refers, in
+/// the first, to the second's binding (the first then reports it a free identifier).
+/// Sessions used one after another, as `spatula project` uses them on each thread, are
+/// unaffected; sessions alive together that define the same names are each made with
+/// [`Session::new`].
+///
 /// ```no_run
 /// let t = spatula::SessionTemplate::new().unwrap();
 /// for seed in 0..3 {
@@ -248,7 +260,7 @@ fn spawn_watchdog(
 /// }
 /// ```
 pub struct SessionTemplate {
-    engine: Engine,
+    pub(super) engine: Engine,
 }
 
 impl SessionTemplate {
@@ -272,21 +284,14 @@ impl SessionTemplate {
 
     /// A new session whose samplers draw from `seed`, as [`Session::with_seed`] makes one.
     pub fn session(&self, seed: u64) -> Result<Session, EvalError> {
-        let engine =
-            catch_unwind(AssertUnwindSafe(|| self.engine.clone())).map_err(|p| panic_error(&p))?;
-        let mut session = Session::around(engine, seed);
-        session.run_source(
-            "(%fresh-designator-state!) (%fresh-failure-state!) (%fresh-plan-state!)",
-            None,
-        )?;
-        Ok(session)
+        Session::cloned(&self.engine, seed)
     }
 }
 
 /// A Scheme session. See the module docs.
 pub struct Session {
-    engine: Engine,
-    state: Shared,
+    pub(super) engine: Engine,
+    pub(super) state: Shared,
     controller: ThreadStateController,
     time_limit: Option<Duration>,
 }
@@ -317,6 +322,19 @@ impl Session {
         Ok(Session::around(template.engine, seed))
     }
 
+    /// A session over a clone of `engine` (a template's), with its own state and its own
+    /// library boxes.
+    pub(super) fn cloned(engine: &Engine, seed: u64) -> Result<Session, EvalError> {
+        let engine =
+            catch_unwind(AssertUnwindSafe(|| engine.clone())).map_err(|p| panic_error(&p))?;
+        let mut session = Session::around(engine, seed);
+        session.run_source(
+            "(%fresh-designator-state!) (%fresh-failure-state!) (%fresh-plan-state!)",
+            None,
+        )?;
+        Ok(session)
+    }
+
     /// A session over `engine`, its state new, with its watchdog.
     fn around(engine: Engine, seed: u64) -> Session {
         let state = Shared::new(SessionState::new(seed));
@@ -336,14 +354,23 @@ impl Session {
     }
 
     fn run_source(&mut self, source: &str, path: Option<PathBuf>) -> Result<Vec<Value>, EvalError> {
+        // Steel reads the file's metadata when given a path, so only real files get one.
+        self.run_with(|engine| match path {
+            Some(p) => engine.compile_and_run_raw_program_with_path(source.to_string(), p),
+            None => engine.compile_and_run_raw_program(source.to_string()),
+        })
+    }
+
+    /// Runs `f` on the engine as an evaluation: this session's state current, its limits
+    /// and interruptions in force, panics caught, errors reported.
+    pub(super) fn run_with(
+        &mut self,
+        f: impl FnOnce(&mut Engine) -> Result<Vec<SteelVal>, SteelErr>,
+    ) -> Result<Vec<Value>, EvalError> {
         self.start_evaluation();
         let _current = enter(&self.state);
         let engine = &mut self.engine;
-        // Steel reads the file's metadata when given a path, so only real files get one.
-        let result = catch_unwind(AssertUnwindSafe(|| match path {
-            Some(p) => engine.compile_and_run_raw_program_with_path(source.to_string(), p),
-            None => engine.compile_and_run_raw_program(source.to_string()),
-        }));
+        let result = catch_unwind(AssertUnwindSafe(|| f(engine)));
         let stopped = self.end_evaluation();
         match result {
             Ok(Ok(values)) => Ok(values.into_iter().map(Value).collect()),
@@ -435,23 +462,25 @@ impl Session {
 
     /// Reads and evaluates a file; errors are located as `path:line:col`.
     pub fn eval_file(&mut self, path: &Path) -> Result<Vec<Value>, EvalError> {
-        let source = std::fs::read_to_string(path).map_err(|e| EvalError {
-            kind: EvalErrorKind::Io,
-            message: format!("cannot read {}: {e}", path.display()),
-            location: None,
-            report: format!("cannot read {}: {e}", path.display()),
-        })?;
-        // Steel reads the file's metadata: a pipe (`/dev/stdin`) is run without a path.
-        let real = std::fs::metadata(path).is_ok_and(|m| m.is_file());
-        let (marked, first) = super::forms::mark(&source);
-        self.state.lock().user_form = first;
-        let result = self.run_source(&marked, real.then(|| path.to_path_buf()));
+        let file = read_file(path)?;
+        self.state.lock().user_form = file.first;
+        let result = self.run_source(&file.marked, file.steel_path());
+        self.file_result(result, &file)
+    }
+
+    /// An evaluation of `file` as [`Session::eval_file`] gives it: the markers left out of
+    /// its values, its error placed in the file.
+    pub(super) fn file_result(
+        &mut self,
+        result: Result<Vec<Value>, EvalError>,
+        file: &SourceFile,
+    ) -> Result<Vec<Value>, EvalError> {
         let form = self.state.lock().user_form.take();
         let marked =
             |v: &Value| matches!(&v.0, SteelVal::SymbolV(s) if s.as_str() == super::forms::MARKED);
         result
             .map(|vs| vs.into_iter().filter(|v| !marked(v)).collect())
-            .map_err(|e| placed_in_file(e, path, &source, form))
+            .map_err(|e| placed_in_file(e, &file.path, &file.source, form))
     }
 
     /// A handle that interrupts this session's evaluations from another thread.
@@ -607,6 +636,41 @@ impl Session {
 
 /// An error Steel places inside spatula's libraries (or nowhere) is placed at the user's
 /// form that was running, `path:line:col`, that line shown under the library's report.
+/// A plan file as read, its top-level forms marked.
+pub(super) struct SourceFile {
+    pub(super) path: PathBuf,
+    pub(super) source: String,
+    pub(super) marked: String,
+    pub(super) first: Option<(usize, usize)>,
+    /// A regular file (Steel reads the metadata of a path it is given).
+    real: bool,
+}
+
+impl SourceFile {
+    /// The path Steel is given: none for a pipe (`/dev/stdin`).
+    pub(super) fn steel_path(&self) -> Option<PathBuf> {
+        self.real.then(|| self.path.clone())
+    }
+}
+
+pub(super) fn read_file(path: &Path) -> Result<SourceFile, EvalError> {
+    let source = std::fs::read_to_string(path).map_err(|e| EvalError {
+        kind: EvalErrorKind::Io,
+        message: format!("cannot read {}: {e}", path.display()),
+        location: None,
+        report: format!("cannot read {}: {e}", path.display()),
+    })?;
+    let real = std::fs::metadata(path).is_ok_and(|m| m.is_file());
+    let (marked, first) = super::forms::mark(&source);
+    Ok(SourceFile {
+        path: path.to_path_buf(),
+        source,
+        marked,
+        first,
+        real,
+    })
+}
+
 fn placed_in_file(
     mut e: EvalError,
     path: &Path,
