@@ -26,7 +26,8 @@
 //!   strokes with what it holds.
 //! - [`designators`]: location, object and action designators; locations compile into
 //!   costmaps and validators (one definition each), resolved in `lib/designators.scm`;
-//!   failures in `lib/failures.scm`, plans in `lib/plans.scm`.
+//!   failures in `lib/failures.scm`, plans in `lib/plans.scm`, what each action does in
+//!   `lib/actions.scm`.
 //! - [`projection`]: a plan over many worlds: how the belief state varies (pose noise,
 //!   presence, start regions), each world's outcome and their summary (`spatula project`).
 //! - `bench`: what `spatula bench` measures, and numpy's generator for its candidates;

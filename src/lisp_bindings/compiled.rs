@@ -7,7 +7,7 @@ use std::path::Path;
 
 use steel::compiler::program::RawProgramWithSymbols;
 
-use super::session::{read_file, SourceFile};
+use super::forms::{read_file, SourceFile};
 use super::{EvalError, Session, SessionTemplate, Value};
 
 /// A plan file compiled in a session of a template, its definitions not yet made.

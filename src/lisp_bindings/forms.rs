@@ -3,7 +3,12 @@
 //! of its top-level forms is preceded by `(%at-form! LINE COLUMN)`, written at the end of the
 //! line before it so that no line of the file moves, and the session keeps the last one
 //! evaluated: the form that was running when the error came. The forms are read by
-//! [`top_level_forms`], which `spatula test` splits a file with too.
+//! [`top_level_forms`], which `spatula test` splits a file with too. A file is read into a
+//! [`SourceFile`] (its text, marked), and an error is placed in it by [`placed_in_file`].
+
+use std::path::{Path, PathBuf};
+
+use super::{EvalError, EvalErrorKind};
 
 /// The value of a marker, which `eval_file` leaves out of the file's values.
 pub const MARKED: &str = "%at-form";
@@ -166,6 +171,68 @@ pub fn top_level_forms(text: &str) -> Result<Vec<(usize, &str)>, String> {
         return Err(format!("the form that starts on line {l} is never closed"));
     }
     Ok(out)
+}
+
+/// A plan file as read, its top-level forms marked.
+pub(super) struct SourceFile {
+    pub(super) path: PathBuf,
+    pub(super) source: String,
+    pub(super) marked: String,
+    pub(super) first: Option<(usize, usize)>,
+    /// A regular file (Steel reads the metadata of a path it is given).
+    real: bool,
+}
+
+impl SourceFile {
+    /// The path Steel is given: none for a pipe (`/dev/stdin`).
+    pub(super) fn steel_path(&self) -> Option<PathBuf> {
+        self.real.then(|| self.path.clone())
+    }
+}
+
+pub(super) fn read_file(path: &Path) -> Result<SourceFile, EvalError> {
+    let source = std::fs::read_to_string(path).map_err(|e| EvalError {
+        kind: EvalErrorKind::Io,
+        message: format!("cannot read {}: {e}", path.display()),
+        location: None,
+        report: format!("cannot read {}: {e}", path.display()),
+    })?;
+    let real = std::fs::metadata(path).is_ok_and(|m| m.is_file());
+    let (marked, first) = mark(&source);
+    Ok(SourceFile {
+        path: path.to_path_buf(),
+        source,
+        marked,
+        first,
+        real,
+    })
+}
+
+/// An error Steel places inside spatula's libraries (or nowhere) is placed at the user's
+/// form that was running, `path:line:col`, that line shown under the library's report.
+pub(super) fn placed_in_file(
+    mut e: EvalError,
+    path: &Path,
+    source: &str,
+    form: Option<(usize, usize)>,
+) -> EvalError {
+    let in_library = e
+        .location
+        .as_deref()
+        .is_none_or(|l| l.starts_with("spatula/") || l.starts_with("#%private"));
+    let Some((line, column)) = form.filter(|_| in_library) else {
+        return e;
+    };
+    let place = format!("{}:{line}:{column}", path.display());
+    let text = source.lines().nth(line - 1).unwrap_or("");
+    let gutter = " ".repeat(line.to_string().len());
+    e.report = format!(
+        "{}\nnote: the form that was running\n{gutter} ┌─ {place}\n{gutter} │\n{line} │ {text}\n{gutter} │ {}^",
+        e.report.trim_end(),
+        " ".repeat(column - 1)
+    );
+    e.location = Some(place);
+    e
 }
 
 #[cfg(test)]

@@ -19,7 +19,9 @@
 //! | `spatula/relations` | `lib/relations.scm` | goals over worlds (`stableo`, `pose-ono`, ...) |
 //! | `spatula/failures` | `lib/failures.scm` | CRAM's failures: `make-failure`, `fail-with`, their handlers |
 //! | `spatula/designators` | `lib/designators.scm` | `a`/`an`, `reference`, `next-solution`, resolution as queries |
-//! | `spatula/plans` | `lib/plans.scm` | the plan language, failures, projection (`perform`) |
+//! | `spatula/trace` | `lib/trace.scm` | a plan's trace lines, its steps, the pictures of `--render` |
+//! | `spatula/actions` | `lib/actions.scm` | each action type's projection: the table of types, keys and checks, its handler |
+//! | `spatula/plans` | `lib/plans.scm` | the plan language (failure handling, retries, `seq`, `par`), `top-level`, `perform` |
 //! | `spatula/explain` | `lib/explain.scm` | `(explain expr)`: why a predicate or designator answered so |
 //! | `spatula/test` | `lib/test.scm` | the `(test name expr expected)` form |
 
@@ -124,6 +126,16 @@ pub const SCHEME_LIBRARIES: &[(&str, &str, &str)] = &[
         include_str!("../../lib/designators.scm"),
     ),
     (
+        "spatula/trace",
+        "lib/trace.scm",
+        include_str!("../../lib/trace.scm"),
+    ),
+    (
+        "spatula/actions",
+        "lib/actions.scm",
+        include_str!("../../lib/actions.scm"),
+    ),
+    (
         "spatula/plans",
         "lib/plans.scm",
         include_str!("../../lib/plans.scm"),
@@ -181,6 +193,8 @@ const PRELUDE: &str = "
 (require-builtin spatula/projection)
 (require \"spatula/failures\")
 (require \"spatula/designators\")
+(require \"spatula/trace\")
+(require \"spatula/actions\")
 (require \"spatula/plans\")
 (require \"spatula/mk\")
 (require \"spatula/relations\")

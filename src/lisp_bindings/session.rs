@@ -32,6 +32,7 @@ use steel::steel_vm::engine::Engine;
 use steel::steel_vm::ThreadStateController;
 
 use super::convert::{custom, pose};
+use super::forms::{placed_in_file, SourceFile};
 use super::print::write_value;
 use super::state::{enter, Deadline, DeadlineKind, SessionState, Shared, UnhandledFailure};
 use super::{builtin_modules, PRELUDE, SCHEME_LIBRARIES};
@@ -462,7 +463,7 @@ impl Session {
 
     /// Reads and evaluates a file; errors are located as `path:line:col`.
     pub fn eval_file(&mut self, path: &Path) -> Result<Vec<Value>, EvalError> {
-        let file = read_file(path)?;
+        let file = super::forms::read_file(path)?;
         self.state.lock().user_form = file.first;
         let result = self.run_source(&file.marked, file.steel_path());
         self.file_result(result, &file)
@@ -632,68 +633,6 @@ impl Session {
             report,
         }
     }
-}
-
-/// An error Steel places inside spatula's libraries (or nowhere) is placed at the user's
-/// form that was running, `path:line:col`, that line shown under the library's report.
-/// A plan file as read, its top-level forms marked.
-pub(super) struct SourceFile {
-    pub(super) path: PathBuf,
-    pub(super) source: String,
-    pub(super) marked: String,
-    pub(super) first: Option<(usize, usize)>,
-    /// A regular file (Steel reads the metadata of a path it is given).
-    real: bool,
-}
-
-impl SourceFile {
-    /// The path Steel is given: none for a pipe (`/dev/stdin`).
-    pub(super) fn steel_path(&self) -> Option<PathBuf> {
-        self.real.then(|| self.path.clone())
-    }
-}
-
-pub(super) fn read_file(path: &Path) -> Result<SourceFile, EvalError> {
-    let source = std::fs::read_to_string(path).map_err(|e| EvalError {
-        kind: EvalErrorKind::Io,
-        message: format!("cannot read {}: {e}", path.display()),
-        location: None,
-        report: format!("cannot read {}: {e}", path.display()),
-    })?;
-    let real = std::fs::metadata(path).is_ok_and(|m| m.is_file());
-    let (marked, first) = super::forms::mark(&source);
-    Ok(SourceFile {
-        path: path.to_path_buf(),
-        source,
-        marked,
-        first,
-        real,
-    })
-}
-
-fn placed_in_file(
-    mut e: EvalError,
-    path: &Path,
-    source: &str,
-    form: Option<(usize, usize)>,
-) -> EvalError {
-    let in_library = e
-        .location
-        .as_deref()
-        .is_none_or(|l| l.starts_with("spatula/") || l.starts_with("#%private"));
-    let Some((line, column)) = form.filter(|_| in_library) else {
-        return e;
-    };
-    let place = format!("{}:{line}:{column}", path.display());
-    let text = source.lines().nth(line - 1).unwrap_or("");
-    let gutter = " ".repeat(line.to_string().len());
-    e.report = format!(
-        "{}\nnote: the form that was running\n{gutter} ┌─ {place}\n{gutter} │\n{line} │ {text}\n{gutter} │ {}^",
-        e.report.trim_end(),
-        " ".repeat(column - 1)
-    );
-    e.location = Some(place);
-    e
 }
 
 /// Steel 0.8.3's `STACK_LIMIT` (vm.rs): the nested calls after which it stops a program.
