@@ -5,13 +5,8 @@
 ;; only through these functions (a module importing a box keeps the old one).
 
 (require-builtin spatula/base)
-(require-builtin spatula/projection)
-(require-builtin spatula/world)
-(require-builtin spatula/physics)
 (require-builtin spatula/robot)
 (require-builtin spatula/render)
-(require-builtin spatula/costmap)
-(require-builtin spatula/designator-core)
 
 (provide set-trace-output! %trace! plan-trace set-render-dir! %picture! %path-picture!
          %render-dir-now %next-step! %reset-trace! %fresh-trace-state!)
