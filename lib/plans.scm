@@ -32,8 +32,8 @@
 (require-builtin spatula/designator-core)
 
 (provide top-level seq par try-in-order with-failure-handling retry return
-         with-retry-counters do-retry perform %top-level %with-failure-handling %try-in-order
-         %fresh-plan-state!)
+         with-retry-counters do-retry with-next-solutions perform %top-level
+         %with-failure-handling %try-in-order %with-next-solutions %fresh-plan-state!)
 
 ;; ---------------------------------------------------------------------------
 ;; Failure handling.
@@ -114,6 +114,39 @@
      (when (> (unbox name) 0)
        (set-box! name (- (unbox name) 1))
        body ...))))
+
+;; The CRAM idiom "on this failure, try the designator's next solution, up to n times" in
+;; one form: (with-next-solutions ((var designator n)) (kind ...) body ...) runs body with
+;; var bound to the designator; when body fails with one of the kinds (`failure`: any),
+;; it runs again with var bound to the next solution, at most n more times. When the tries
+;; or the solutions run out, the failure passes on. Each new try is a line of the trace.
+(define-syntax with-next-solutions
+  (syntax-rules ()
+    ((_ ((var designator n)) (kind ...) body ...)
+     (%with-next-solutions designator n '(kind ...) (lambda (var) body ...)))))
+
+(define (%with-next-solutions d n kinds body)
+  (when (not (designator? d))
+    (raise-error (string-append "with-next-solutions: expected a designator whose solutions to try, e.g. (a location ((on counter) (for cup-1))), got "
+                                (value->string d))))
+  (when (not (and (integer? n) (>= n 0)))
+    (raise-error (string-append "with-next-solutions: the number of next solutions to try must be a whole number >= 0, got "
+                                (value->string n))))
+  (%next-solutions-from d n kinds body))
+
+(define (%next-solutions-from d n kinds body)
+  (let ((outcome (%attempt (lambda () (body d)))))
+    (if (car outcome)
+        (cdr outcome)
+        (let* ((f (cdr outcome))
+               (next (and (> n 0)
+                          (or (member 'failure kinds) (member (failure-kind f) kinds))
+                          (next-solution d))))
+          (if next
+              (begin
+                (%trace! "    " (failure-message f) "; trying the next solution")
+                (%next-solutions-from next (- n 1) kinds body))
+              (signal f))))))
 
 (define-syntax seq
   (syntax-rules () ((_ body ...) (begin body ...))))

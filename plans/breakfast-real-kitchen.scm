@@ -70,56 +70,35 @@
 (define (take obj)
   ;; From a place where it is in reach; where the robot does not see it or cannot take it
   ;; from there, from the place's next solution.
-  (let ((here (box (a location ((to reach) (object ,obj))))))
-    (with-retry-counters ((tries 6))
-      (with-failure-handling
-          ((object-not-visible (f)
-             (displayln "    " (failure-message f) "; from the next place")
-             (do-retry tries (set-box! here (next-solution (unbox here))) (when (unbox here) (retry))))
-           (manipulation-failure (f)
-             (displayln "    " (failure-message f) "; from the next place")
-             (do-retry tries (set-box! here (next-solution (unbox here))) (when (unbox here) (retry)))))
-        (go-to (unbox here))
-        (perform (an action ((type looking-at) (target ,obj))))
-        (perform (an action ((type picking-up) (object ,obj))))))))
+  (with-next-solutions ((here (a location ((to reach) (object ,obj))) 6))
+      (object-not-visible manipulation-failure)
+    (go-to here)
+    (perform (an action ((type looking-at) (target ,obj))))
+    (perform (an action ((type picking-up) (object ,obj))))))
 
 ;; Puts obj on the island near the others (breakfast is laid together), where it stands and
 ;; the others stay visible and reachable: from a place where the robot reaches the island,
 ;; looking at the middle of the others; if the hand cannot lower it there, the location's
 ;; next solution; if no place there keeps the others in view and reach, from the next place.
 (define (put-on-island obj others)
-  (let ((stand (box (a location ((to reach) (object ,island) (arm ,(holding-arm (current-world) obj)))))))
-    (with-retry-counters ((places 4))
-      (with-failure-handling
-          ((location-not-found (f)
-             (displayln "    " (failure-message f) "; from the next place")
-             (do-retry places
-               (set-box! stand (next-solution (unbox stand)))
-               (when (unbox stand) (retry))))
-           (manipulation-failure (f)
-             (displayln "    no place tried there lets the hand lower " obj "; from the next place")
-             (do-retry places
-               (set-box! stand (next-solution (unbox stand)))
-               (when (unbox stand) (retry)))))
-        (go-to (unbox stand))
-        (when (pair? others)
-          (perform (an action ((type looking-at) (target ,(middle-of others))))))
-        (put-down-near obj others)))))
+  (with-next-solutions
+      ((stand (a location ((to reach) (object ,island) (arm ,(holding-arm (current-world) obj)))) 4))
+      (location-not-found manipulation-failure)
+    (go-to stand)
+    (when (pair? others)
+      (perform (an action ((type looking-at) (target ,(middle-of others))))))
+    (put-down-near obj others)))
 
 (define (put-down-near obj others)
-  (let ((here (box (make-designator 'location
-                     (append (list (list 'on island) (list 'for obj) (list 'in-reach obj))
-                             (map (lambda (o) (list 'near o)) others)
-                             (map (lambda (o) (list 'visible o)) others)
-                             (map (lambda (o) (list 'in-reach o)) others))))))
-    (with-retry-counters ((tries 8))
-      (with-failure-handling
-          ((manipulation-failure (f)
-             (displayln "    " (failure-message f) "; trying the next solution")
-             (do-retry tries
-               (set-box! here (next-solution (unbox here)))
-               (when (unbox here) (retry)))))
-        (perform (an action ((type putting-down) (object ,obj) (location ,(unbox here)))))))))
+  (with-next-solutions
+      ((here (make-designator 'location
+               (append (list (list 'on island) (list 'for obj) (list 'in-reach obj))
+                       (map (lambda (o) (list 'near o)) others)
+                       (map (lambda (o) (list 'visible o)) others)
+                       (map (lambda (o) (list 'in-reach o)) others)))
+             8))
+      (manipulation-failure)
+    (perform (an action ((type putting-down) (object ,obj) (location ,here))))))
 
 ;; In front of the open fridge the robot has a few hand-widths to stand in: give the
 ;; searches more samples than the default 500.

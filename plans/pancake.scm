@@ -38,17 +38,12 @@
 ;; Pours m onto target from a place where the hand holding m reaches the target; where the
 ;; hand cannot hold m over it from there, from the place's next solution.
 (define (pour-onto m target)
-  (let ((here (box (a location ((to reach) (object ,target) (arm ,(holding-arm (current-world) m)))))))
-    (with-retry-counters ((tries 4))
-      (with-failure-handling
-          ((manipulation-failure (f)
-             (displayln "    " (failure-message f) "; from the next place")
-             (do-retry tries
-               (set-box! here (next-solution (unbox here)))
-               (when (unbox here) (retry)))))
-        (perform (an action ((type park-arms))))
-        (perform (an action ((type navigating) (location ,(unbox here)))))
-        (perform (an action ((type pouring) (object ,m) (target ,target))))))))
+  (with-next-solutions
+      ((here (a location ((to reach) (object ,target) (arm ,(holding-arm (current-world) m)))) 4))
+      (manipulation-failure)
+    (perform (an action ((type park-arms))))
+    (perform (an action ((type navigating) (location ,here))))
+    (perform (an action ((type pouring) (object ,m) (target ,target))))))
 
 (define (fetch obj)
   (go-to-reach obj)
@@ -59,30 +54,17 @@
 ;; there (the location's `in-reach` asks that arm to reach it, not that the way down be
 ;; free), tries the location's next solution.
 (define (put-down obj loc)
-  (let ((here (box loc)))
-    (with-retry-counters ((tries 3))
-      (with-failure-handling
-          ((manipulation-failure (f)
-             (displayln "    " (failure-message f) "; trying the next solution")
-             (do-retry tries
-               (set-box! here (next-solution (unbox here)))
-               (when (unbox here) (retry)))))
-        (perform (an action ((type putting-down) (object ,obj) (location ,(unbox here)))))))))
+  (with-next-solutions ((here loc 3)) (manipulation-failure)
+    (perform (an action ((type putting-down) (object ,obj) (location ,here))))))
 
 ;; Puts the mix back on the counter from a place where the robot reaches the spatula; when
 ;; no place there keeps the spatula visible, reachable and unblocked, from the next place.
 (define (put-back m)
-  (let ((stand (box (a location ((to reach) (object ,(reference spatula)))))))
-    (with-retry-counters ((places 3))
-      (with-failure-handling
-          ((location-not-found (f)
-             (displayln "    " (failure-message f) "; from the next place")
-             (do-retry places
-               (set-box! stand (next-solution (unbox stand)))
-               (when (unbox stand) (retry)))))
-        (perform (an action ((type park-arms))))
-        (perform (an action ((type navigating) (location ,(unbox stand)))))
-        (put-down m (put-back-location m))))))
+  (with-next-solutions ((stand (a location ((to reach) (object ,(reference spatula)))) 3))
+      (location-not-found)
+    (perform (an action ((type park-arms))))
+    (perform (an action ((type navigating) (location ,stand))))
+    (put-down m (put-back-location m))))
 
 ;; The whole plan, projected: (final-world trace pancake). `cargo bench --bench plans`
 ;; times it.

@@ -27,32 +27,18 @@
 ;; (its way in or out would hit something), the next place to stand, as a CRAM plan
 ;; retries: twice.
 (define (fetch obj)
-  (let ((stand (box (a location ((to reach) (object ,obj))))))
-    (with-retry-counters ((tries 2))
-      (with-failure-handling
-          ((manipulation-failure (f)
-             (displayln "    " (failure-message f) "; trying the next place to stand")
-             (do-retry tries
-               (set-box! stand (next-solution (unbox stand)))
-               (when (unbox stand) (retry)))))
-        (perform (an action ((type park-arms))))
-        (perform (an action ((type navigating) (location ,(unbox stand)))))
-        (perform (an action ((type looking-at) (target ,obj))))
-        (perform (an action ((type picking-up) (object ,obj))))))))
+  (with-next-solutions ((stand (a location ((to reach) (object ,obj))) 2)) (manipulation-failure)
+    (perform (an action ((type park-arms))))
+    (perform (an action ((type navigating) (location ,stand))))
+    (perform (an action ((type looking-at) (target ,obj))))
+    (perform (an action ((type picking-up) (object ,obj))))))
 
 ;; Puts obj down at the first of loc's solutions the hand holding it can lower it onto
 ;; (`in-reach` asks that arm to reach the place, not that the way down be free), trying
 ;; three.
 (define (place-at obj loc)
-  (let ((here (box loc)))
-    (with-retry-counters ((tries 3))
-      (with-failure-handling
-          ((manipulation-failure (f)
-             (displayln "    " (failure-message f) "; trying the next place")
-             (do-retry tries
-               (set-box! here (next-solution (unbox here)))
-               (when (unbox here) (retry)))))
-        (perform (an action ((type putting-down) (object ,obj) (location ,(unbox here)))))))))
+  (with-next-solutions ((here loc 3)) (manipulation-failure)
+    (perform (an action ((type putting-down) (object ,obj) (location ,here))))))
 
 ;; Picks obj up, goes where `support` can be reached and puts obj down at loc there.
 (define (move obj support loc)

@@ -102,6 +102,11 @@
 (test-error "fail-with of a bad kind" (fail-with 42 #f "m") "make-failure: the kind must be a symbol")
 (test-error "retry outside a handler" (retry) "retry: only inside a with-failure-handling handler")
 (test-error "return outside a handler" (return 1) "return: only inside a with-failure-handling handler")
+(test-error "next solutions of a name" (with-next-solutions ((here 'counter 3)) (manipulation-failure) here)
+  "with-next-solutions: expected a designator whose solutions to try, e.g. (a location ((on counter) (for cup-1))), got counter")
+(test-error "a negative number of next solutions"
+  (with-next-solutions ((here (a location ((on counter) (for cup-1))) -1)) (manipulation-failure) here)
+  "the number of next solutions to try must be a whole number >= 0, got -1")
 (test-error "perform of a number" (perform 42) "perform: expected an action designator, e.g. (an action ((type picking-up) (object cup-1))), got 42")
 (test-error "perform of an unknown action" (perform (an action ((type flying) (object cup-1)))) "perform: unknown action type flying; known: navigating")
 (test-error "perform on an unknown object" (perform (an action ((type picking-up) (object mgu)))) "object-not-found: no object `mgu`")

@@ -49,6 +49,31 @@
       (set-box! runs (+ 1 (unbox runs)))
       (if (< (unbox runs) 3) (fail-with 'manipulation-failure #f "slipped") (unbox runs))))
   3)
+;; with-next-solutions: each try gets the next solution; the failure passes on when the
+;; tries run out, and at once for a kind not named.
+(define spot (a location ((on counter) (for cup-1))))
+(define (failing-until k kind)
+  (let ((runs (box 0)) (seen (box '())))
+    (let ((v (with-failure-handling ((failure (f) (return (list 'passed-on (failure-kind f)))))
+               (with-next-solutions ((here spot 3)) (manipulation-failure location-not-found)
+                 (set-box! runs (+ 1 (unbox runs)))
+                 (set-box! seen (cons (designator-index here) (unbox seen)))
+                 (if (< (unbox runs) k) (fail-with kind here "not here") (reference here))))))
+      (list v (reverse (unbox seen))))))
+(test "with-next-solutions runs the body on solution after solution"
+  (cadr (failing-until 3 'manipulation-failure)) '(0 1 2))
+(test "and returns the value of the try that succeeded: the third solution"
+  (equal? (car (failing-until 3 'location-not-found))
+          (reference (next-solution (next-solution spot))))
+  #t)
+(test "with-next-solutions passes the failure on when the tries run out (1 + 3)"
+  (failing-until 10 'manipulation-failure) '((passed-on manipulation-failure) (0 1 2 3)))
+(test "with-next-solutions passes a kind it does not name on at once"
+  (failing-until 10 'object-not-found) '((passed-on object-not-found) (0)))
+(test "with-next-solutions with 0 tries runs the body once"
+  (with-failure-handling ((failure (f) (return 'passed-on)))
+    (with-next-solutions ((here spot 0)) (failure) (fail-with 'manipulation-failure here "no")))
+  'passed-on)
 (test "try-in-order takes the first branch that does not fail"
   (try-in-order (fail-with 'object-not-found #f "a") 'second 'third)
   'second)
