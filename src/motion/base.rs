@@ -19,11 +19,13 @@
 //! allows, and every leg is then swept. A leg that hits something marks the cell (or the
 //! turn) where it did as occupied and the search runs again, at most `repairs` times. The
 //! result is a path whose every checked pose is collision free.
+//!
+//! The search on the grid is `grid_search.rs`'s; this file sweeps what it finds.
 
-use std::cmp::Ordering;
-use std::collections::{BinaryHeap, VecDeque};
+use std::collections::VecDeque;
 use std::sync::{Mutex, OnceLock};
 
+use super::grid_search::{a_star, driven, Leg};
 use super::sweep::{moved, names, Placed, Sweep};
 use crate::costmap::{dilate, mark_covered, Footprint, Grid, Region};
 use crate::geometry::Pose;
@@ -173,16 +175,7 @@ pub fn search_base_path(
         .map(|x| w.resolve(x))
         .collect::<Result<Vec<_>, _>>()?;
     let floor = floor_region(w, &supports);
-    if let Some(f) = floor {
-        let [x, y, _] = goal.xyz();
-        if !f.contains(x, y) {
-            return Err(PredicateError::BadParameter(format!(
-                "the goal ({x:.3} {y:.3}) is off the floor {robot} stands on ({}), which spans {}; give a pose over it",
-                names(w, &supports).join(", "),
-                f.describe()
-            )));
-        }
-    }
+    goal_over_floor(w, robot, goal, &supports, floor)?;
     let mut skip = supports.clone();
     for name in predicates::collisions(w, robot, &params.contact)? {
         skip.push(w.resolve(&name)?);
@@ -260,42 +253,48 @@ pub fn search_base_path(
     }
     turn.set(from.0, from.1, 0.0);
     turn.set(to.0, to.1, 0.0);
-    for _ in 0..=params.repairs {
-        let Some(states) = a_star(&layers, &turn, from, to) else {
-            break;
-        };
-        let (waypoints, legs) = driven(&layers, &states, start, &goal);
-        match mover.first_hit(&waypoints, &mut checked) {
-            None => {
-                return Ok(Route::Found(BasePath {
-                    length: length(&waypoints),
-                    waypoints,
-                    straight: false,
-                    checked,
-                }))
-            }
-            Some((leg, at, by)) => {
-                for e in by {
-                    if !hit_by.contains(&e) {
-                        hit_by.push(e);
-                    }
-                }
-                let [x, y, _] = at.xyz();
-                let Some(c) = grid.cell_of(x, y) else { break };
-                let marked = match legs[leg] {
-                    Leg::Turn(t) => &mut turn.values_mut()[t.1 * grid.nx() + t.0],
-                    Leg::Drive(_) if c == from || c == to => break,
-                    Leg::Drive(l) => &mut layers[l].values_mut()[c.1 * grid.nx() + c.0],
-                };
-                if *marked > 0.0 {
-                    break;
-                }
-                *marked = 1.0;
-            }
-        }
+    let mut search = Search {
+        grid: &grid,
+        layers,
+        turn,
+        from,
+        to,
+    };
+    if let Some(path) = mover.repaired(&mut search, &goal, &mut hit_by, &mut checked) {
+        return Ok(Route::Found(path));
     }
     hit_by.sort();
     Ok(blocked(w, robot, start, &goal, hit_by, params))
+}
+
+/// An error unless the goal is over the floor the robot stands on (when it stands on one).
+fn goal_over_floor(
+    w: &World,
+    robot: &str,
+    goal: &Pose,
+    supports: &[Entity],
+    floor: Option<Region>,
+) -> Result<(), PredicateError> {
+    let Some(f) = floor else { return Ok(()) };
+    let [x, y, _] = goal.xyz();
+    if f.contains(x, y) {
+        return Ok(());
+    }
+    Err(PredicateError::BadParameter(format!(
+        "the goal ({x:.3} {y:.3}) is off the floor {robot} stands on ({}), which spans {}; give a pose over it",
+        names(w, supports).join(", "),
+        f.describe()
+    )))
+}
+
+/// The A* search around what is in the way: the grid, its two heading layers and its
+/// turning layer (1 where blocked), the start and goal cells.
+struct Search<'g> {
+    grid: &'g Grid,
+    layers: [Grid; 2],
+    turn: Grid,
+    from: (usize, usize),
+    to: (usize, usize),
 }
 
 fn blocked(
@@ -432,6 +431,48 @@ impl Mover<'_> {
     }
 
     /// The first checked pose along `poses` where the robot touches something, and what.
+    /// Paths found by A* on the grid and swept, each hit marking the cell (or the turn) it
+    /// happened in as blocked, at most `repairs` times after the first: the first path
+    /// that hits nothing, or none (what was hit added to `hit_by`).
+    fn repaired(
+        &self,
+        s: &mut Search,
+        goal: &Pose,
+        hit_by: &mut Vec<Entity>,
+        checked: &mut usize,
+    ) -> Option<BasePath> {
+        let nx = s.grid.nx();
+        for _ in 0..=self.params.repairs {
+            let states = a_star(&s.layers, &s.turn, s.from, s.to)?;
+            let (waypoints, legs) = driven(&s.layers, &states, &self.start, goal);
+            let Some((leg, at, by)) = self.first_hit(&waypoints, checked) else {
+                return Some(BasePath {
+                    length: length(&waypoints),
+                    waypoints,
+                    straight: false,
+                    checked: *checked,
+                });
+            };
+            for e in by {
+                if !hit_by.contains(&e) {
+                    hit_by.push(e);
+                }
+            }
+            let [x, y, _] = at.xyz();
+            let c = s.grid.cell_of(x, y)?;
+            let marked = match legs[leg] {
+                Leg::Turn(t) => &mut s.turn.values_mut()[t.1 * nx + t.0],
+                Leg::Drive(_) if c == s.from || c == s.to => return None,
+                Leg::Drive(l) => &mut s.layers[l].values_mut()[c.1 * nx + c.0],
+            };
+            if *marked > 0.0 {
+                return None;
+            }
+            *marked = 1.0;
+        }
+        None
+    }
+
     fn first_hit(&self, poses: &[Pose], checked: &mut usize) -> Option<(usize, Pose, Vec<Entity>)> {
         for (index, leg) in poses.windows(2).enumerate() {
             let (a, b) = (&leg[0], &leg[1]);
@@ -480,213 +521,9 @@ fn length(poses: &[Pose]) -> f64 {
         .sum()
 }
 
-/// What a leg of a path does: drive in a layer (at its heading), or turn in a cell.
-#[derive(Clone, Copy, Debug, PartialEq)]
-enum Leg {
-    Drive(usize),
-    Turn((usize, usize)),
-}
-
-/// The poses of a path of grid states (layer, cell): the start, the corners of each layer's
-/// run (shortened where that layer's line of sight allows) at its heading, the turn where
-/// the layer changes, the goal; and what each leg between two poses does.
-fn driven(
-    layers: &[Grid; 2],
-    states: &[(usize, (usize, usize))],
-    start: &Pose,
-    goal: &Pose,
-) -> (Vec<Pose>, Vec<Leg>) {
-    let headings = [start.yaw(), goal.yaw()];
-    let switch = states.iter().position(|s| s.0 == 1).unwrap_or(states.len());
-    let runs = [&states[..switch], &states[switch..]];
-    let (from, to) = (states[0].1, states[states.len() - 1].1);
-    let grid = &layers[0];
-    let z = start.xyz()[2];
-    let at = |c: (usize, usize), layer: usize| {
-        let (x, y) = if c == from {
-            (start.xyz()[0], start.xyz()[1])
-        } else if c == to {
-            (goal.xyz()[0], goal.xyz()[1])
-        } else {
-            grid.center(c.0, c.1)
-        };
-        Pose::from_xyz_yaw(x, y, z, headings[layer])
-    };
-    let mut poses = vec![*start];
-    let mut legs = Vec::new();
-    for (layer, run) in runs.iter().enumerate() {
-        if run.is_empty() {
-            continue;
-        }
-        let cells: Vec<(usize, usize)> = run.iter().map(|s| s.1).collect();
-        if layer == 1 {
-            // The turn, where the first run ended (or where the robot stands).
-            legs.push(Leg::Turn(cells[0]));
-            poses.push(at(cells[0], 1));
-        }
-        for &c in &shortened(&layers[layer], &cells)[1..] {
-            legs.push(Leg::Drive(layer));
-            poses.push(at(c, layer));
-        }
-    }
-    (poses, legs)
-}
-
-/// The path's cells where it turns, skipping those the grid's line of sight lets it cut.
-fn shortened(grid: &Grid, cells: &[(usize, usize)]) -> Vec<(usize, usize)> {
-    let mut out = vec![cells[0]];
-    let mut k = 0;
-    while k + 1 < cells.len() {
-        let mut far = k + 1;
-        for j in (k + 2..cells.len()).rev() {
-            if line_free(grid, cells[k], cells[j]) {
-                far = j;
-                break;
-            }
-        }
-        out.push(cells[far]);
-        k = far;
-    }
-    out
-}
-
-/// No occupied cell on the segment between two cell centres (sampled at a quarter cell).
-fn line_free(grid: &Grid, a: (usize, usize), b: (usize, usize)) -> bool {
-    let (ax, ay) = grid.center(a.0, a.1);
-    let (bx, by) = grid.center(b.0, b.1);
-    let n = (((bx - ax).hypot(by - ay) / (grid.resolution() / 4.0)).ceil() as usize).max(1);
-    (0..=n).all(|k| {
-        let t = k as f64 / n as f64;
-        grid.cell_of(ax + t * (bx - ax), ay + t * (by - ay))
-            .is_some_and(|(i, j)| grid.get(i, j) <= 0.0)
-    })
-}
-
-#[derive(PartialEq)]
-struct Open(f64, usize);
-impl Eq for Open {}
-impl Ord for Open {
-    fn cmp(&self, o: &Self) -> Ordering {
-        o.0.total_cmp(&self.0).then(o.1.cmp(&self.1))
-    }
-}
-impl PartialOrd for Open {
-    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
-        Some(self.cmp(o))
-    }
-}
-
-/// The shortest path of grid states (layer, cell) from (0, `from`) to (1, `to`): 8-connected
-/// moves between free (≤ 0) cells of a layer, and a change from layer 0 to 1 in a cell free
-/// in `turn`.
-#[allow(clippy::type_complexity)]
-fn a_star(
-    layers: &[Grid; 2],
-    turn: &Grid,
-    from: (usize, usize),
-    to: (usize, usize),
-) -> Option<Vec<(usize, (usize, usize))>> {
-    let (nx, ny) = (turn.nx(), turn.ny());
-    let cells = nx * ny;
-    let cell = |k: usize| ((k % cells) % nx, (k % cells) / nx);
-    let h = |(i, j): (usize, usize)| {
-        let (dx, dy) = (i.abs_diff(to.0) as f64, j.abs_diff(to.1) as f64);
-        dx.max(dy) + (std::f64::consts::SQRT_2 - 1.0) * dx.min(dy)
-    };
-    let goal = cells + to.1 * nx + to.0;
-    let mut cost = vec![f64::INFINITY; 2 * cells];
-    let mut came = vec![usize::MAX; 2 * cells];
-    let mut open = BinaryHeap::new();
-    let first = from.1 * nx + from.0;
-    cost[first] = 0.0;
-    open.push(Open(h(from), first));
-    while let Some(Open(_, k)) = open.pop() {
-        if k == goal {
-            let mut path = vec![(1, to)];
-            let mut x = k;
-            while came[x] != usize::MAX {
-                x = came[x];
-                path.push((x / cells, cell(x)));
-            }
-            path.reverse();
-            return Some(path);
-        }
-        let (layer, (i, j)) = (k / cells, cell(k));
-        let mut next: Vec<(usize, f64)> = Vec::with_capacity(9);
-        if layer == 0 && turn.get(i, j) <= 0.0 {
-            next.push((k + cells, 0.0));
-        }
-        for (di, dj) in [
-            (-1, -1),
-            (0, -1),
-            (1, -1),
-            (-1, 0),
-            (1, 0),
-            (-1, 1),
-            (0, 1),
-            (1, 1),
-        ] {
-            let (a, b) = (i as isize + di, j as isize + dj);
-            if a < 0 || b < 0 || a >= nx as isize || b >= ny as isize {
-                continue;
-            }
-            let (a, b) = (a as usize, b as usize);
-            if layers[layer].get(a, b) > 0.0 {
-                continue;
-            }
-            let step = if di != 0 && dj != 0 {
-                std::f64::consts::SQRT_2
-            } else {
-                1.0
-            };
-            next.push((layer * cells + b * nx + a, step));
-        }
-        for (n, step) in next {
-            let c2 = cost[k] + step;
-            if c2 < cost[n] {
-                cost[n] = c2;
-                came[n] = k;
-                open.push(Open(c2 + h(cell(n)), n));
-            }
-        }
-    }
-    None
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn a_star_goes_around_a_wall() {
-        let mut g = Grid::new(&Region::new(0.0, 0.0, 1.0, 1.0), 0.1).unwrap();
-        for j in 0..8 {
-            g.set(5, j, 1.0);
-        }
-        let turn = g.filled(0.0);
-        let states = a_star(&[g.clone(), g.clone()], &turn, (1, 1), (9, 1)).unwrap();
-        let path: Vec<(usize, usize)> = states.iter().map(|s| s.1).collect();
-        assert_eq!(states.first(), Some(&(0, (1, 1))));
-        assert_eq!(states.last(), Some(&(1, (9, 1))));
-        assert!(path.iter().all(|&(i, j)| g.get(i, j) <= 0.0));
-        // Over the wall's end at row 8.
-        assert!(path.iter().any(|&(i, j)| i == 5 && j >= 8));
-        let corners = shortened(&g, &path);
-        assert!(corners.len() < path.len() && corners.len() >= 3);
-        for l in corners.windows(2) {
-            assert!(line_free(&g, l[0], l[1]));
-        }
-    }
-
-    #[test]
-    fn a_star_says_when_there_is_no_way() {
-        let mut g = Grid::new(&Region::new(0.0, 0.0, 1.0, 1.0), 0.1).unwrap();
-        for j in 0..g.ny() {
-            g.set(5, j, 1.0);
-        }
-        let turn = g.filled(0.0);
-        assert_eq!(a_star(&[g.clone(), g.clone()], &turn, (1, 1), (9, 1)), None);
-    }
 
     #[test]
     fn headings_turn_the_short_way() {

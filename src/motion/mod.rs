@@ -7,6 +7,7 @@
 
 mod arm;
 mod base;
+mod grid_search;
 mod manipulation;
 mod opening;
 mod sweep;
