@@ -29,7 +29,6 @@
 ;; The lines traced by the running (or last) top-level plan.
 (define (plan-trace) (reverse (unbox %trace)))
 
-
 ;; A new plan: no lines, no steps.
 (define (%reset-trace!)
   (set-box! %trace '())
