@@ -25,10 +25,6 @@
 (require-builtin spatula/base)
 (require-builtin spatula/projection)
 (require-builtin spatula/world)
-(require-builtin spatula/physics)
-(require-builtin spatula/robot)
-(require-builtin spatula/render)
-(require-builtin spatula/costmap)
 (require-builtin spatula/designator-core)
 
 (provide top-level seq par try-in-order with-failure-handling retry return
@@ -71,10 +67,15 @@
             'passed-on)))
       (lambda () (set-box! %handler-exits saved)))))
 
+;; Whether a handler for `named` (a kind, or `failure` for every kind) takes a failure of
+;; `kind`; and whether one of a list of such names does.
+(define (%names-kind? named kind) (or (equal? named kind) (equal? named 'failure)))
+(define (%names-any? names kind)
+  (and (pair? names) (or (%names-kind? (car names) kind) (%names-any? (cdr names) kind))))
+
 (define (%find-clause clauses kind)
   (cond ((null? clauses) #f)
-        ((or (equal? (car (car clauses)) kind) (equal? (car (car clauses)) 'failure))
-         (cdr (car clauses)))
+        ((%names-kind? (car (car clauses)) kind) (cdr (car clauses)))
         (else (%find-clause (cdr clauses) kind))))
 
 ;; Loops in this library are top-level functions with their state as arguments: Steel
@@ -140,7 +141,7 @@
         (cdr outcome)
         (let* ((f (cdr outcome))
                (next (and (> n 0)
-                          (or (member 'failure kinds) (member (failure-kind f) kinds))
+                          (%names-any? kinds (failure-kind f))
                           (next-solution d))))
           (if next
               (begin

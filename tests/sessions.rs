@@ -3,7 +3,12 @@
 //! by another, alive at the same time or made later, and each gives the answers a session
 //! of its own with the same seed gives.
 
-use spatula::{Session, SessionTemplate};
+use spatula::{Session, SessionTemplate, Value};
+
+/// Values as printed.
+fn shown(values: &[Value]) -> Vec<String> {
+    values.iter().map(|v| v.to_string()).collect()
+}
 
 fn last(s: &mut Session, src: &str) -> String {
     s.eval(src).unwrap().last().unwrap().to_string()
@@ -78,20 +83,10 @@ fn a_compiled_file_runs_as_the_file_evaluated() {
     for seed in [3, 4] {
         let mut run = c.session(0).unwrap();
         run.set_world_seed(Some(seed));
-        let compiled: Vec<String> = run
-            .run_compiled(&c)
-            .unwrap()
-            .iter()
-            .map(|v| v.to_string())
-            .collect();
+        let compiled = shown(&run.run_compiled(&c).unwrap());
         let mut eval = t.session(0).unwrap();
         eval.set_world_seed(Some(seed));
-        let evaluated: Vec<String> = eval
-            .eval_file(&plan)
-            .unwrap()
-            .iter()
-            .map(|v| v.to_string())
-            .collect();
+        let evaluated = shown(&eval.eval_file(&plan).unwrap());
         assert_eq!(compiled, evaluated);
         // Its own counter: 2 after the file, whichever session ran before.
         assert!(compiled.last().unwrap().starts_with("(2 "), "{compiled:?}");

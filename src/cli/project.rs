@@ -67,22 +67,14 @@ struct Projector<'a> {
 impl Projector<'_> {
     /// One world: its own session from the thread's template (or from the plan compiled
     /// in it), the world seed set, the plan run, its output dropped. None when Ctrl-C came
-    /// before it began.
+    /// before it began or interrupted it.
     fn world(&self, world: usize, seed: u64) -> Option<(Outcome, Option<World>)> {
-        let Projector {
-            template,
-            compiled,
-            file,
-            time_limit,
-            one_thread_searches,
-            stop,
-        } = self;
-        let (time_limit, one_thread_searches) = (*time_limit, *one_thread_searches);
+        let stop = self.stop;
         let start = Instant::now();
         let mut outcome = Outcome::new(world, seed);
-        let session = match compiled {
+        let session = match &self.compiled {
             Some(c) => c.session(seed),
-            None => template.session(seed),
+            None => self.template.session(seed),
         };
         let mut session = match session {
             Ok(s) => s,
@@ -97,11 +89,11 @@ impl Projector<'_> {
         session.discard_output(true);
         // The worlds use the cores already: a search checks its candidates one at a time
         // (the same answers as on many threads, without threads waiting on each other).
-        if one_thread_searches {
+        if self.one_thread_searches {
             let _ = session.eval("(set-designator-parameter! 'threads 1)");
         }
-        if time_limit > 0.0 {
-            session.set_time_limit(Some(Duration::from_secs_f64(time_limit)));
+        if self.time_limit > 0.0 {
+            session.set_time_limit(Some(Duration::from_secs_f64(self.time_limit)));
         }
         let interrupter = session.interrupter();
         stop.running.lock().unwrap().push(interrupter.clone());
@@ -110,11 +102,15 @@ impl Projector<'_> {
             stop.finished(&interrupter);
             return None;
         }
-        let result = match compiled {
+        let result = match &self.compiled {
             Some(c) => session.run_compiled(c),
-            None => session.eval_file(file),
+            None => session.eval_file(self.file),
         };
         stop.finished(&interrupter);
+        if stop.is_set() && matches!(&result, Err(e) if e.kind == EvalErrorKind::Interrupted) {
+            // Ctrl-C ended it: its outcome would be the interruption, not the plan's.
+            return None;
+        }
         let noted = session.take_unhandled_failure();
         if let Err(e) = result {
             match noted {
@@ -241,9 +237,6 @@ fn project_all(
                     let Some((o, w)) = projector.world(i, seed) else {
                         return;
                     };
-                    if stop.is_set() && o.kind.as_deref() == Some("interrupted") {
-                        return;
-                    }
                     if let Some(w) = w {
                         let mut first = written.lock().unwrap();
                         if first.as_ref().is_none_or(|(k, _)| i < *k) {

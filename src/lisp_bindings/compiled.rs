@@ -1,6 +1,6 @@
 //! A plan file compiled once and run in many sessions. `spatula project` compiles the plan
-//! once per thread and runs it in a new session per world: compiling the pancake plan cost
-//! about a fifth of each world. Every session runs the program [`Session::eval_file`] would
+//! once per thread and runs it in a new session per world (compiling is about 5 % of a
+//! pancake world, a quarter or more of a short plan's). Every session runs the program [`Session::eval_file`] would
 //! have compiled, in a clone of the engine it was compiled in, so its outcome is the same.
 
 use std::path::Path;
@@ -26,14 +26,15 @@ impl SessionTemplate {
         let file = read_file(path)?;
         let mut session = self.session(0)?;
         let mut program = None;
-        let compiled = session.run_with(|engine| {
-            program = Some(match file.steel_path() {
-                Some(p) => engine.emit_raw_program(file.marked.clone(), p)?,
-                None => engine.emit_raw_program_no_path(file.marked.clone())?,
-            });
-            Ok(Vec::new())
-        });
-        session.file_result(compiled, &file)?;
+        session.run_file(&file, |s| {
+            s.run_with(|engine| {
+                program = Some(match file.steel_path() {
+                    Some(p) => engine.emit_raw_program(file.marked.clone(), p)?,
+                    None => engine.emit_raw_program_no_path(file.marked.clone())?,
+                });
+                Ok(Vec::new())
+            })
+        })?;
         let program = program.expect("a program once it compiled");
         Ok(CompiledFile {
             session,
@@ -55,9 +56,9 @@ impl Session {
     /// the file's own ([`CompiledFile::session`]): what [`Session::eval_file`] of the file
     /// gives, without compiling it.
     pub fn run_compiled(&mut self, file: &CompiledFile) -> Result<Vec<Value>, EvalError> {
-        self.state.lock().user_form = file.file.first;
         let program = file.program.clone();
-        let result = self.run_with(|engine| engine.run_raw_program(program));
-        self.file_result(result, &file.file)
+        self.run_file(&file.file, |s| {
+            s.run_with(|engine| engine.run_raw_program(program))
+        })
     }
 }

@@ -464,18 +464,19 @@ impl Session {
     /// Reads and evaluates a file; errors are located as `path:line:col`.
     pub fn eval_file(&mut self, path: &Path) -> Result<Vec<Value>, EvalError> {
         let file = super::forms::read_file(path)?;
-        self.state.lock().user_form = file.first;
-        let result = self.run_source(&file.marked, file.steel_path());
-        self.file_result(result, &file)
+        self.run_file(&file, |s| s.run_source(&file.marked, file.steel_path()))
     }
 
-    /// An evaluation of `file` as [`Session::eval_file`] gives it: the markers left out of
+    /// `run` (an evaluation of `file`, compiled here or before) as [`Session::eval_file`]
+    /// gives it: the running form followed from the file's first, the markers left out of
     /// its values, its error placed in the file.
-    pub(super) fn file_result(
+    pub(super) fn run_file(
         &mut self,
-        result: Result<Vec<Value>, EvalError>,
         file: &SourceFile,
+        run: impl FnOnce(&mut Session) -> Result<Vec<Value>, EvalError>,
     ) -> Result<Vec<Value>, EvalError> {
+        self.state.lock().user_form = file.first;
+        let result = run(self);
         let form = self.state.lock().user_form.take();
         let marked =
             |v: &Value| matches!(&v.0, SteelVal::SymbolV(s) if s.as_str() == super::forms::MARKED);
