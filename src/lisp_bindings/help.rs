@@ -24,11 +24,15 @@ use crate::predicates::explain::{explain_reachable, explain_stable, explain_visi
 /// The help files: (group, text), in the order `(help)` lists them.
 pub const HELP_FILES: &[(&str, &str)] = &[
     ("world", include_str!("help/world.md")),
+    ("types and classes", include_str!("help/knowledge.md")),
     ("physics and base", include_str!("help/base.md")),
     ("robot", include_str!("help/robot.md")),
+    ("arms and motions", include_str!("help/arms.md")),
+    ("containers", include_str!("help/containers.md")),
     ("render", include_str!("help/render.md")),
     ("costmap", include_str!("help/costmap.md")),
     ("designators", include_str!("help/designators.md")),
+    ("minikanren", include_str!("help/minikanren.md")),
     ("relations", include_str!("help/relations.md")),
     ("plans and tests", include_str!("help/plans.md")),
     ("help", include_str!("help/help.md")),
