@@ -28,6 +28,8 @@
 //!   costmaps and validators (one definition each), resolved in `lib/designators.scm`;
 //!   failures in `lib/failures.scm`, plans in `lib/plans.scm`, what each action does in
 //!   `lib/actions.scm`.
+//! - [`pictures`]: views of a world for people (the robot's camera, from above, costmaps),
+//!   over render, costmap and predicates.
 //! - [`projection`]: a plan over many worlds: how the belief state varies (pose noise,
 //!   presence, start regions), each world's outcome and their summary (`spatula project`).
 //! - `bench`: what `spatula bench` measures, and numpy's generator for its candidates;
@@ -37,9 +39,13 @@
 //!   plus the embedded Scheme libraries (`lib/mk.scm`, `lib/relations.scm`, ...).
 //! - [`Session`]: evaluate Scheme source with spatula's vocabulary (what the CLI and
 //!   embedders use).
+//! - [`testing`]: Scheme test files run (over `Session`); [`examples`]: the checked
+//!   examples of the help text and tutorial; [`panics`]: panics of readers and of Steel
+//!   turned into errors where they are caught (used from geometry up).
 //!
 //! Dependencies point only along those arrows (nothing below `lisp_bindings` imports
-//! `steel`). Units are metres, radians, seconds and
+//! `steel`), and no folder's modules import each other in a cycle: `tests/layout.rs`
+//! reads the sources and holds them to it, and to 700 lines a file. Units are metres, radians, seconds and
 //! kilograms; frames are right-handed with z up; a pose in Scheme is `((x y z) (qx qy qz qw))`.
 #![warn(missing_docs)]
 

@@ -68,7 +68,7 @@ pub struct Query {
     /// § 9.2: the three renders, visible at 0.9.
     pub visibility: VisibilityParams,
     /// § 9.3's tolerances: the tool within 1 cm of its target, its orientation not checked
-    /// ([`super::verdicts::scene_reach`]; the targets are [`Query::reachable`]'s).
+    /// ([`scene_reach`]; the targets are [`Query::reachable`]'s).
     pub reach: ReachParams,
 }
 
@@ -157,7 +157,7 @@ impl Query {
             camera,
             stability,
             visibility: VisibilityParams::default(),
-            reach: super::verdicts::scene_reach(),
+            reach: scene_reach(),
         })
     }
 
@@ -325,6 +325,15 @@ impl Query {
             total: t.elapsed(),
         })
     }
+}
+
+/// SCENE.md § 9.3's tolerances: the tool within 1 cm of its target, its orientation not
+/// checked (the IK still aims for it). [`Query::reachable`] gives the targets.
+pub fn scene_reach() -> ReachParams {
+    let mut p = ReachParams::default();
+    p.ik.position_tolerance = 0.01;
+    p.ik.orientation_tolerance = f64::INFINITY;
+    p
 }
 
 #[cfg(test)]

@@ -4,9 +4,9 @@
 //!
 //! Unlike the query, nothing short-circuits: `stable`, `visible` and `reachable` are each
 //! evaluated on the world with the cup at the candidate. `reachable` is SCENE.md § 9.3's
-//! ([`Query::reachable`]: its targets, the position within 1 cm, the orientation not checked,
-//! [`scene_reach`]); spatula's own `reachable?` (its grasp points and directions, 5 mm and
-//! 2.9°) is reported beside it as `reachable_spatula`.
+//! ([`Query::reachable`]: its targets, the position within 1 cm, the orientation not
+//! checked, [`super::query::scene_reach`]); spatula's own `reachable?` (its grasp points and
+//! directions, 5 mm and 2.9°) is reported beside it as `reachable_spatula`.
 
 use std::path::Path;
 
@@ -14,15 +14,6 @@ use anyhow::{bail, Context, Result};
 
 use super::query::{Candidates, Query};
 use crate::predicates::{self, ReachParams};
-
-/// SCENE.md § 9.3's tolerances: the tool within 1 cm of its target, its orientation not
-/// checked (the IK still aims for it). [`Query::reachable`] gives the targets.
-pub fn scene_reach() -> ReachParams {
-    let mut p = ReachParams::default();
-    p.ik.position_tolerance = 0.01;
-    p.ik.orientation_tolerance = f64::INFINITY;
-    p
-}
 
 /// One candidate's verdicts.
 #[derive(Clone, Debug, PartialEq)]

@@ -1,9 +1,35 @@
-//! What a costmap's constraints and options may be: their numbers checked before anything
-//! is built, each message naming the bad value and what it must be.
+//! A costmap's options, and what its constraints and options may be: their numbers
+//! checked before anything is built, each message naming the bad value and what it must be.
 
 use super::constraint::{Anchor, Constraint};
-use super::map::CostmapOptions;
+use super::grid::DEFAULT_RESOLUTION;
 use super::CostmapError;
+
+/// Options of a costmap. Defaults in parentheses.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CostmapOptions {
+    /// Side of a cell, metres (0.025, the paper's).
+    pub resolution: f64,
+    /// Clearance between the placed object's lowest point and the support's top, metres
+    /// (0.0001, the placement gap).
+    pub gap: f64,
+    /// How far below a support's top its top surface may lie, metres (0.01).
+    pub surface_tolerance: f64,
+    /// Height of the grasp point as a fraction of the placed object's height, for the
+    /// reach ring (0.5, as the grasps use).
+    pub grasp_height: f64,
+}
+
+impl Default for CostmapOptions {
+    fn default() -> Self {
+        CostmapOptions {
+            resolution: DEFAULT_RESOLUTION,
+            gap: 1e-4,
+            surface_tolerance: 0.01,
+            grasp_height: 0.5,
+        }
+    }
+}
 
 /// Checks the options' numbers; the message names the bad one.
 pub(super) fn check_options(o: &CostmapOptions) -> Result<(), CostmapError> {

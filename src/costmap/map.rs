@@ -7,41 +7,15 @@ use nalgebra::{Isometry3, Translation3, UnitQuaternion};
 use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64;
 
-use super::check::{check, check_options};
+use super::check::{check, check_options, CostmapOptions};
 use super::constraint::Constraint;
 use super::generators::{self, anchor, Context, Placed};
-use super::grid::{Grid, Region, DEFAULT_RESOLUTION};
+use super::grid::{Grid, Region};
 use super::levels;
 use super::raster::Footprint;
 use super::surface::{base_height, upright_part, YawMode};
 use super::CostmapError;
 use crate::world::{Entity, Pose, World};
-
-/// Options of a costmap. Defaults in parentheses.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct CostmapOptions {
-    /// Side of a cell, metres (0.025, the paper's).
-    pub resolution: f64,
-    /// Clearance between the placed object's lowest point and the support's top, metres
-    /// (0.0001, the placement gap).
-    pub gap: f64,
-    /// How far below a support's top its top surface may lie, metres (0.01).
-    pub surface_tolerance: f64,
-    /// Height of the grasp point as a fraction of the placed object's height, for the
-    /// reach ring (0.5, as the grasps use).
-    pub grasp_height: f64,
-}
-
-impl Default for CostmapOptions {
-    fn default() -> Self {
-        CostmapOptions {
-            resolution: DEFAULT_RESOLUTION,
-            gap: 1e-4,
-            surface_tolerance: 0.01,
-            grasp_height: 0.5,
-        }
-    }
-}
 
 /// See the module docs. Built by [`Costmap::build`]; immutable; sampled through
 /// [`Costmap::sample`] or a [`CostmapSampler`].

@@ -39,11 +39,12 @@ mod raster;
 mod surface;
 
 pub use check::check as check_constraint;
+pub use check::CostmapOptions;
 pub use constraint::{Anchor, Constraint, Frame, Relation, ANY_ARM};
 pub use error::CostmapError;
 pub use generators::default_robot;
 pub use grid::{Grid, Region, DEFAULT_RESOLUTION, MAX_CELLS};
-pub use map::{scene_outline, Costmap, CostmapOptions, CostmapSampler};
+pub use map::{scene_outline, Costmap, CostmapSampler};
 pub use picture::{costmap_png, PictureOptions};
 pub use raster::{dilate, mark_covered, part_triangles, top_heights, Footprint, Triangle};
 pub use surface::{is_pose_on, PoseOnOptions, PoseOnSampler, TopSurface, YawMode};

@@ -1,10 +1,12 @@
 //! The solutions a designator and its `next-solution` successors share: found so far, in
-//! order, with the generator they came from and why candidates were turned down.
+//! order, with the generator they came from and why candidates were turned down. The
+//! chain is generic in its solutions so that it need not know the designator that holds
+//! it (`description::Value` holds designators; a designator holds its chain).
 
 use std::collections::VecDeque;
+use std::fmt;
 use std::sync::{Arc, Mutex, MutexGuard};
 
-use super::description::Value;
 use super::plan::LocationPlan;
 use crate::costmap::{Costmap, CostmapSampler};
 use crate::world::{Pose, World};
@@ -50,15 +52,30 @@ fn with_progress(p: &Option<Arc<Mutex<SearchProgress>>>, f: impl FnOnce(&mut Sea
     }
 }
 
+/// What a chain's solutions are (a designator's values: `description::Value`), as far as
+/// the chain needs to know: how a trace line shows one.
+pub trait Solution: Clone + fmt::Debug {
+    /// One solution, short, for a trace line.
+    fn short(&self) -> String;
+}
+
 /// A designator's chain of solutions (shared by `Arc` between the designators of one chain).
-#[derive(Debug, Default)]
-pub struct Chain {
-    state: Mutex<ChainState>,
+#[derive(Debug)]
+pub struct Chain<S> {
+    state: Mutex<ChainState<S>>,
+}
+
+impl<S> Default for Chain<S> {
+    fn default() -> Self {
+        Chain {
+            state: Mutex::new(ChainState::default()),
+        }
+    }
 }
 
 /// What a chain knows.
-#[derive(Debug, Default)]
-pub struct ChainState {
+#[derive(Debug)]
+pub struct ChainState<S> {
     /// The world the candidates were made in: the last search's.
     pub world: Option<World>,
     /// The candidate stream of a location: the costmap's sampler, continued across
@@ -70,9 +87,9 @@ pub struct ChainState {
     /// solution): drawn again, first, by the next search.
     pub pending: VecDeque<Pose>,
     /// The candidates of an object designator, in world order, once listed.
-    pub candidates: Option<Vec<Value>>,
+    pub candidates: Option<Vec<S>>,
     /// Solutions found, in order: solution `i` is designator `i`'s reference.
-    pub solutions: Vec<Value>,
+    pub solutions: Vec<S>,
     /// Candidates drawn by the current (or last) search.
     pub tried: u64,
     /// Why candidates of that search were turned down: reason and count, in first-seen order.
@@ -92,9 +109,30 @@ pub struct ChainState {
     pub failure: Option<String>,
 }
 
-impl Chain {
+impl<S> Default for ChainState<S> {
+    fn default() -> Self {
+        ChainState {
+            world: None,
+            sampler: None,
+            plan: None,
+            pending: VecDeque::new(),
+            candidates: None,
+            solutions: Vec::new(),
+            tried: 0,
+            rejected: Vec::new(),
+            rejected_examples: Vec::new(),
+            last_drawn: None,
+            last_rejection: None,
+            trace: false,
+            progress: None,
+            failure: None,
+        }
+    }
+}
+
+impl<S> Chain<S> {
     /// Its state, locked (a panic elsewhere never poisons it for good).
-    pub fn lock(&self) -> MutexGuard<'_, ChainState> {
+    pub fn lock(&self) -> MutexGuard<'_, ChainState<S>> {
         self.state.lock().unwrap_or_else(|p| p.into_inner())
     }
 }
@@ -113,7 +151,7 @@ pub const SAME_WORLD: f64 = 1e-6;
 /// How many rejected candidates a search keeps per reason.
 pub const EXAMPLES_PER_REASON: usize = 3;
 
-impl ChainState {
+impl<S: Solution> ChainState<S> {
     /// Counts the candidate drawn last as turned down for `reason` (the relational search
     /// checks each candidate as soon as it is drawn).
     pub fn reject(&mut self, reason: &str) {
@@ -202,7 +240,7 @@ impl ChainState {
     }
 
     /// Records a solution (printed when tracing).
-    pub fn add_solution(&mut self, v: Value) {
+    pub fn add_solution(&mut self, v: S) {
         if self.trace {
             trace_line(&format!(
                 "  {}  solution {} (after {} candidate(s))",

@@ -4,7 +4,7 @@
 use std::fmt;
 use std::sync::Arc;
 
-use super::chain::Chain;
+use super::chain::{Chain, Solution};
 use super::DesignatorError;
 use crate::geometry::Pose;
 
@@ -191,6 +191,12 @@ impl fmt::Display for Value {
     }
 }
 
+impl Solution for Value {
+    fn short(&self) -> String {
+        Value::short(self)
+    }
+}
+
 impl Value {
     /// The value as a solution prints: a pose by [`Pose::short`], anything else as
     /// written.
@@ -255,7 +261,7 @@ pub struct Property {
 pub struct Designator {
     kind: Kind,
     properties: Vec<Property>,
-    chain: Arc<Chain>,
+    chain: Arc<Chain<Value>>,
     index: usize,
 }
 
@@ -355,7 +361,7 @@ impl Designator {
     }
 
     /// The chain of solutions it shares with the designators `next-solution` made from it.
-    pub fn chain(&self) -> &Arc<Chain> {
+    pub fn chain(&self) -> &Arc<Chain<Value>> {
         &self.chain
     }
 

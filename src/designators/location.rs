@@ -2,44 +2,16 @@
 //! its candidates and the validators (the paper's predicates) that check each candidate in
 //! a copy of the world with the object moved there.
 
-use super::description::{Designator, Kind, Value};
+use super::description::{Designator, Kind};
+use super::parts::{need_camera, Parts};
 use super::plan::LocationPlan;
 use super::validators::Validator;
 use super::DesignatorError;
 use std::sync::Arc;
 
-use crate::costmap::{
-    default_robot, Constraint, Costmap, CostmapOptions, Frame, Relation, YawMode, ANY_ARM,
-};
+use crate::costmap::{Constraint, Costmap, CostmapOptions, Frame, Relation, YawMode, ANY_ARM};
 use crate::predicates;
 use crate::world::World;
-
-/// Checks that `robot` has a camera to look through (its description names one).
-pub(super) fn need_camera(w: &World, robot: &str) -> Result<bool, DesignatorError> {
-    predicates::robot_camera(w, robot, Default::default())?;
-    Ok(true)
-}
-
-/// Takes the nested designators' names, in the order [`nested`] lists them.
-struct Names<'a> {
-    names: std::slice::Iter<'a, String>,
-}
-
-impl Names<'_> {
-    fn thing(&mut self, key: &str, v: &Value) -> Result<String, DesignatorError> {
-        match v {
-            Value::Symbol(s) => Ok(s.clone()),
-            Value::Designator(_) => self.names.next().cloned().ok_or_else(|| {
-                DesignatorError::Malformed(format!(
-                    "`{key}`: its object designator was not resolved"
-                ))
-            }),
-            other => Err(DesignatorError::Malformed(format!(
-                "`{key}` needs an object, got {other}"
-            ))),
-        }
-    }
-}
 
 /// The object designators nested in `d`'s properties, in order: these are resolved first
 /// and their names passed to [`plan`].
@@ -57,37 +29,6 @@ const PLACING_PADDING: f64 = 0.01;
 /// The reach ring of a placed object that must stay reachable, as fractions of the arm's
 /// reach: inner, and outer of the horizontal reach at the grasp height.
 const REACH_RING: (f64, f64) = (0.3, 0.95);
-/// What a location designator's properties name, checked against the world, and its robot.
-pub(super) struct Parts {
-    things: Vec<(String, String)>,
-    pub(super) robot: Option<String>,
-}
-
-impl Parts {
-    pub(super) fn get(&self, key: &str) -> Option<String> {
-        self.things
-            .iter()
-            .find(|(k, _)| k == key)
-            .map(|(_, n)| n.clone())
-    }
-
-    pub(super) fn every(&self, key: &str) -> Vec<String> {
-        self.things
-            .iter()
-            .filter(|(k, _)| k == key)
-            .map(|(_, n)| n.clone())
-            .collect()
-    }
-
-    pub(super) fn robot(&self, why: &str) -> Result<String, DesignatorError> {
-        self.robot.clone().ok_or_else(|| {
-            DesignatorError::Unresolvable(format!(
-                "{why} needs a robot, and the world has none with arms; add (robot name)"
-            ))
-        })
-    }
-}
-
 /// A location designator made ready to search a world.
 #[derive(Clone, Debug)]
 pub enum Prepared {
@@ -130,34 +71,7 @@ pub fn plan(d: &Designator, w: &World, names: &[String]) -> Result<LocationPlan,
             d.description()
         )));
     }
-    let mut names = Names {
-        names: names.iter(),
-    };
-    // Every object named must exist: one lookup here gives the clearest error.
-    let mut things: Vec<(String, String)> = Vec::new();
-    for p in d.properties() {
-        if matches!(
-            p.key.as_str(),
-            "to" | "robot" | "name" | "arm" | "angle" | "distance"
-        ) {
-            // Checked where they are used.
-            continue;
-        }
-        if p.key == "on" && p.value.symbol() == Some("plane") {
-            continue;
-        }
-        let n = names.thing(&p.key, &p.value)?;
-        w.resolve(&n)?;
-        things.push((p.key.clone(), n));
-    }
-    let robot = match d.get("robot").and_then(|v| v.symbol()) {
-        Some(r) => {
-            predicates::robot(w, r)?;
-            Some(r.to_string())
-        }
-        None => default_robot(w),
-    };
-    let parts = Parts { things, robot };
+    let parts = Parts::read(d, w, names)?;
     let mut plan = match d.get("to").and_then(|v| v.symbol()) {
         Some(purpose) => super::standing::standing(d, w, &parts, purpose)?,
         None => placing(d, w, &parts)?,
@@ -308,6 +222,7 @@ fn support(d: &Designator, w: &World, parts: &Parts) -> Result<String, Designato
 mod test {
     use super::*;
     use crate::costmap::Anchor;
+    use crate::designators::Value;
     use crate::world::{kitchen_world, Pose};
     use std::sync::Arc;
 

@@ -5,6 +5,7 @@
 //! |---|---|
 //! | [`description`] | `Designator`, `Kind`, `Value`: what a designator says, checked key by key |
 //! | [`location`] | a location designator compiled into a [`plan::LocationPlan`] |
+//! | `parts` | what a location's keys name, checked against the world, and its robot |
 //! | `standing` | where a robot stands: `(to reach)`, `(to see)`, `(to open)`, `(to close)` |
 //! | [`mod@plan`] | what a location compiles into: constraints and validators |
 //! | [`validators`] | each check of a candidate: its name, check, reason and sentence |
@@ -24,13 +25,14 @@ pub mod chain;
 pub mod description;
 pub mod explain;
 pub mod location;
+mod parts;
 pub mod plan;
 pub mod record;
 pub mod resolve;
 mod standing;
 pub mod validators;
 
-pub use chain::{Chain, ChainState, SearchProgress};
+pub use chain::{Chain, ChainState, SearchProgress, Solution};
 pub use description::{Designator, Expect, Kind, Property, Value};
 pub use location::{nested, plan, prepare, Prepared};
 pub use plan::LocationPlan;

@@ -20,7 +20,7 @@ pub struct RecordedCostmap {
     /// The solutions the designator's chain had when the record was read.
     pub solutions: Vec<Pose>,
     /// The chain, to read its solutions later.
-    chain: Arc<Chain>,
+    chain: Arc<Chain<Value>>,
 }
 
 /// The costmaps kept, in the order the searches began: one per designator chain and world

@@ -137,7 +137,7 @@ impl Search<'_> {
     /// serial search does; `None` when `max_samples` candidates (or the stream) ran out.
     /// An error of a validator (an unknown object) is the error of the first candidate,
     /// in order, that met it.
-    pub fn next(&self, state: &mut ChainState) -> Result<Option<Pose>, SearchError> {
+    pub fn next(&self, state: &mut ChainState<Value>) -> Result<Option<Pose>, SearchError> {
         let threads = self.threads.max(1);
         let mut round = 0;
         loop {

@@ -4,7 +4,7 @@
 //! container's opening motion made, the drive there).
 
 use super::description::Designator;
-use super::location::{need_camera, Parts};
+use super::parts::{need_camera, Parts};
 use super::plan::LocationPlan;
 use super::validators::Validator;
 use super::DesignatorError;

@@ -8,7 +8,7 @@
 
 use std::path::{Path, PathBuf};
 
-use super::{EvalError, EvalErrorKind};
+use super::error::{EvalError, EvalErrorKind};
 
 /// The value of a marker, which `eval_file` leaves out of the file's values.
 pub const MARKED: &str = "%at-form";

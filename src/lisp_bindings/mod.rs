@@ -56,6 +56,7 @@ mod convert;
 mod costmap;
 mod description;
 mod designators;
+mod error;
 mod forms;
 mod grasping;
 pub mod help;
@@ -78,16 +79,24 @@ mod world;
 pub mod vocabulary {
     #[doc = include_str!("help/world.md")]
     pub mod world {}
+    #[doc = include_str!("help/knowledge.md")]
+    pub mod types_and_classes {}
     #[doc = include_str!("help/base.md")]
     pub mod physics_and_base {}
     #[doc = include_str!("help/robot.md")]
     pub mod robot {}
+    #[doc = include_str!("help/arms.md")]
+    pub mod arms_and_motions {}
+    #[doc = include_str!("help/containers.md")]
+    pub mod containers {}
     #[doc = include_str!("help/render.md")]
     pub mod render {}
     #[doc = include_str!("help/costmap.md")]
     pub mod costmap {}
     #[doc = include_str!("help/designators.md")]
     pub mod designators {}
+    #[doc = include_str!("help/minikanren.md")]
+    pub mod minikanren {}
     #[doc = include_str!("help/relations.md")]
     pub mod relations {}
     #[doc = include_str!("help/plans.md")]
@@ -98,8 +107,9 @@ pub mod vocabulary {
 
 pub use crate::designators::RecordedCostmap;
 pub use compiled::CompiledFile;
+pub use error::{EvalError, EvalErrorKind};
 pub use forms::top_level_forms;
-pub use session::{EvalError, EvalErrorKind, Interrupter, Session, SessionTemplate, Value};
+pub use session::{Interrupter, Session, SessionTemplate, Value};
 pub use state::{SessionState, UnhandledFailure};
 
 /// Embedded Scheme libraries, in load order: (module name, file name, source).
@@ -210,13 +220,27 @@ const PRELUDE: &str = "
 
 /// Names of the Rust modules and how to build them for a session.
 fn builtin_modules() -> Vec<steel::steel_vm::builtin::BuiltInModule> {
+    // The object-knowledge functions (`classes.rs`) belong to `spatula/world` too, and
+    // grasps, motions, containers and descriptions to `spatula/robot`: their files use
+    // `world.rs`'s and `robot.rs`'s helpers, so the modules are put together here.
+    let mut world = world::module();
+    convert::add_functions(&mut world, classes::FUNCTIONS);
+    let mut robot = robot::module();
+    for functions in [
+        grasping::FUNCTIONS,
+        motion::FUNCTIONS,
+        containers::FUNCTIONS,
+        description::FUNCTIONS,
+    ] {
+        convert::add_functions(&mut robot, functions);
+    }
     vec![
         base::module(),
         logic::module(),
-        world::module(),
+        world,
         physics::module(),
         sampling::module(),
-        robot::module(),
+        robot,
         render::module(),
         costmap::module(),
         designators::module(),

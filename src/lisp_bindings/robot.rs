@@ -244,10 +244,6 @@ fn report_warnings(path: &Path, model: &crate::robot::Model) {
 /// The `spatula/robot` module.
 pub fn module() -> BuiltInModule {
     let mut m = BuiltInModule::new("spatula/robot");
-    add_functions(&mut m, super::description::FUNCTIONS);
-    add_functions(&mut m, super::grasping::FUNCTIONS);
-    add_functions(&mut m, super::motion::FUNCTIONS);
-    add_functions(&mut m, super::containers::FUNCTIONS);
     add_functions(&mut m, FUNCTIONS);
     m
 }

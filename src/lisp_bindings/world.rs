@@ -108,8 +108,6 @@ fn pair(key: &str, v: SteelVal) -> SteelVal {
 /// The `spatula/world` module.
 pub fn module() -> BuiltInModule {
     let mut m = BuiltInModule::new("spatula/world");
-
-    add_functions(&mut m, super::classes::FUNCTIONS);
     add_functions(&mut m, FUNCTIONS);
     m
 }

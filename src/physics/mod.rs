@@ -5,12 +5,12 @@
 
 mod collision;
 pub mod overlap;
+mod params;
 pub mod rest;
 mod stability;
 
 pub use collision::{CollisionScene, ContactParams, ContactPoint};
 pub use overlap::Overlap;
+pub use params::{Judge, StabilityParams};
 pub use rest::Rest;
-pub use stability::{
-    settled, simulate, Judge, ObjectMotion, SimulationReport, StabilityParams, StopWhen,
-};
+pub use stability::{settled, simulate, ObjectMotion, SimulationReport, StopWhen};

@@ -1,5 +1,5 @@
 //! Objects placed inside others. A pose where an object starts more than
-//! [`StabilityParams::max_overlap`] inside another cannot be reached by putting it there,
+//! [`crate::physics::StabilityParams::max_overlap`] inside another cannot be reached by putting it there,
 //! and simulating it measures only how the solver pushes the two apart: rapier does so
 //! chaotically (a 1 µm move of a cup placed into the bowl changes how far it is pushed by
 //! up to 0.5 mm), so such an object is not stable, decided without simulating.
@@ -9,7 +9,6 @@
 //! PyBullet's position correction does: then its verdict no longer hangs on a micrometre.
 
 use super::collision::{CollisionScene, ContactParams, ContactPoint};
-use super::stability::StabilityParams;
 use crate::world::{Object, Pose, World};
 
 /// An object starting inside another.
@@ -23,19 +22,21 @@ pub struct Overlap {
     pub depth: f64,
 }
 
-/// The deepest overlap of object `i` with any other object, if deeper than
-/// `params.max_overlap`; `touching` gives the parts touching each of its parts.
+/// The deepest overlap of object `i` with any other object, if deeper than `max_overlap`
+/// (metres; none when infinite); `touching` gives the parts touching each of its parts,
+/// `contact` what counts as touching.
 pub(crate) fn overlap(
     scene: &CollisionScene,
     i: usize,
     touching: &[Vec<usize>],
-    params: &StabilityParams,
+    max_overlap: f64,
+    contact: &ContactParams,
 ) -> Option<Overlap> {
-    if params.max_overlap.is_infinite() {
+    if max_overlap.is_infinite() {
         return None;
     }
-    deepest_contact(scene, i, |p| touching[p].clone(), &params.contact)
-        .filter(|(c, _)| -c.distance > params.max_overlap)
+    deepest_contact(scene, i, |p| touching[p].clone(), contact)
+        .filter(|(c, _)| -c.distance > max_overlap)
         .map(|(c, other)| Overlap {
             object: i,
             other,

@@ -26,7 +26,7 @@ use parry3d::query::Ray;
 use parry3d::shape::{Shape, SharedShape, Triangle};
 
 use super::collision::CollisionScene;
-use super::stability::{Judge, StabilityParams};
+use super::params::{Judge, StabilityParams};
 use crate::world::{Object, World};
 
 /// Base vertices lie within this of the lowest one; support heights within this of each

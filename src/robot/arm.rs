@@ -3,13 +3,10 @@
 //! and the grasps it offers.
 
 use super::error::RobotError;
-use super::grasp::GraspKind;
+use super::grasp::{Axis, GraspKind};
 use super::kinematics::Chain;
 use super::model::Model;
 use crate::geometry::Pose;
-
-/// A unit axis in a link's frame.
-pub type Axis = [f64; 3];
 
 /// One joint of a gripper and its open and closed values (radians or metres).
 #[derive(Clone, Copy, Debug, PartialEq)]

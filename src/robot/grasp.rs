@@ -25,8 +25,10 @@
 
 use nalgebra::{Matrix3, Rotation3, UnitQuaternion, Vector3};
 
-use super::arm::Axis;
 use crate::geometry::Pose;
+
+/// A unit axis in a link's frame (a hand's approach and up axes).
+pub type Axis = [f64; 3];
 
 /// Which grasp.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]

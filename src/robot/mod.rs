@@ -16,11 +16,11 @@ mod model;
 mod urdf;
 
 pub use aim::{aim, aiming_joints};
-pub use arm::{Arm, Axis, GripperJoint};
+pub use arm::{Arm, GripperJoint};
 pub use builtin::{spatula_pr2, SPATULA_PR2_URDF};
 pub use description::{Base, CameraMount, Convention, Datum, Description, Lens};
 pub use error::{close_names, RobotError};
-pub use grasp::{grasp_poses, hand_rotation, GraspKind, GraspParams, PR2_HAND};
+pub use grasp::{grasp_poses, hand_rotation, Axis, GraspKind, GraspParams, PR2_HAND};
 pub use ik::{random_configuration, solve as solve_ik, IkParams, IkResult};
 pub use kinematics::Chain;
 pub use model::{joint_motion, Inertial, Joint, JointKind, Limits, Link, Mimic, Model, Visual};

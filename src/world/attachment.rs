@@ -9,18 +9,8 @@
 
 use std::sync::Arc;
 
+use super::object::Attachment;
 use super::{World, WorldError};
-
-/// One object held by another, as a whole or (a robot) in one of its arms.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct Attachment {
-    /// What is held.
-    pub object: Arc<str>,
-    /// What holds it.
-    pub holder: Arc<str>,
-    /// The holder's arm that holds it, when the holder is a robot holding it in a hand.
-    pub arm: Option<Arc<str>>,
-}
 
 impl World {
     /// A new world where `holder` holds `object` (as a tray holds its load). Fails,

@@ -11,7 +11,7 @@ use std::collections::HashMap;
 use std::fmt::Write as _;
 use std::sync::{Arc, Mutex};
 
-use super::attachment::Attachment;
+use super::object::Attachment;
 use super::{Articulation, Body, Catalog, Object, ObjectType, Pose, Shape, WorldError};
 
 /// Standard gravity, pointing down world z (m/s²).
@@ -281,15 +281,7 @@ impl World {
         let mut objects = (*self.data.objects).clone();
         for (name, pose) in moves {
             let Some(i) = self.index_of(name) else {
-                if let Ok(super::Entity::Link(o, _)) = self.resolve(name) {
-                    let owner = self.objects().nth(o).expect("object index").name();
-                    return Err(WorldError::Robot(crate::robot::RobotError::BadRequest(
-                        format!(
-                            "`{name}` is a link of `{owner}`: links move with their joints; set the joint state, or move `{owner}`"
-                        ),
-                    )));
-                }
-                return Err(self.unknown(name));
+                return Err(self.not_an_object(name));
             };
             objects[i] = Arc::new(objects[i].at_pose(*pose));
         }

@@ -6,6 +6,7 @@
 
 use std::collections::HashMap;
 
+use super::object::ObjectBounds;
 use super::{Pose, World, WorldError};
 
 /// An object, or one link of an articulated object.
@@ -26,44 +27,6 @@ impl Entity {
     }
 }
 
-type Bounds = ([f64; 3], [f64; 3]);
-
-fn union(a: Option<Bounds>, b: Bounds) -> Bounds {
-    match a {
-        None => b,
-        Some((lo, hi)) => (
-            std::array::from_fn(|k| lo[k].min(b.0[k])),
-            std::array::from_fn(|k| hi[k].max(b.1[k])),
-        ),
-    }
-}
-
-/// An object's bounds, all of it and per link.
-pub(super) struct ObjectBounds {
-    pub(super) whole: Option<Bounds>,
-    links: Vec<Option<Bounds>>,
-}
-
-impl ObjectBounds {
-    pub(super) fn of(o: &super::Object) -> ObjectBounds {
-        let mut links: Vec<Option<Bounds>> = Vec::new();
-        let mut whole: Option<Bounds> = None;
-        for part in o.parts() {
-            for s in part.shapes {
-                let ab = s.aabb(&part.pose);
-                whole = Some(union(whole, ab));
-                if let Some(l) = part.link {
-                    if links.len() <= l {
-                        links.resize(l + 1, None);
-                    }
-                    links[l] = Some(union(links[l], ab));
-                }
-            }
-        }
-        ObjectBounds { whole, links }
-    }
-}
-
 /// Bare link name -> every (object, link) that has it.
 struct LinkIndex(HashMap<String, Vec<(usize, usize)>>);
 
@@ -80,6 +43,18 @@ impl World {
             }
             LinkIndex(m)
         })
+    }
+
+    /// The error for `name` where an object is needed and `name` names none: for a link,
+    /// that links move with their joints; for anything else, the unknown-name error.
+    pub(super) fn not_an_object(&self, name: &str) -> WorldError {
+        if let Ok(Entity::Link(o, _)) = self.resolve(name) {
+            let owner = self.objects().nth(o).expect("object index").name();
+            return WorldError::Robot(crate::robot::RobotError::BadRequest(format!(
+                "`{name}` is a link of `{owner}`: links move with their joints; set the joint state, or move `{owner}`"
+            )));
+        }
+        self.unknown(name)
     }
 
     /// What `name` refers to: an object, `object/link`, or a bare link name that is unique.

@@ -5,6 +5,7 @@
 mod articulation;
 mod attachment;
 mod catalog;
+mod class_of;
 mod classes;
 mod database;
 mod entity;

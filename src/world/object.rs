@@ -445,7 +445,7 @@ impl Object {
 
     /// World-frame axis-aligned bounds of all shapes at the object's pose, `(min, max)`.
     pub fn aabb(&self) -> ([f64; 3], [f64; 3]) {
-        let b = self.cached(super::entity::ObjectBounds::of);
+        let b = self.cached(ObjectBounds::of);
         b.whole.unwrap_or_else(|| {
             let p = self.pose.xyz();
             (p, p)
@@ -473,5 +473,55 @@ impl Object {
             return (p, p);
         }
         (lo, hi)
+    }
+}
+
+/// One object held by another, as a whole or (a robot) in one of its arms.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Attachment {
+    /// What is held.
+    pub object: Arc<str>,
+    /// What holds it.
+    pub holder: Arc<str>,
+    /// The holder's arm that holds it, when the holder is a robot holding it in a hand.
+    pub arm: Option<Arc<str>>,
+}
+
+/// An object's axis-aligned bounds in the world frame, all of it and per link: computed
+/// once per object value (a mesh's take a pass over its vertices) and cached with it.
+type Bounds = ([f64; 3], [f64; 3]);
+
+fn union(a: Option<Bounds>, b: Bounds) -> Bounds {
+    match a {
+        None => b,
+        Some((lo, hi)) => (
+            std::array::from_fn(|k| lo[k].min(b.0[k])),
+            std::array::from_fn(|k| hi[k].max(b.1[k])),
+        ),
+    }
+}
+
+pub(super) struct ObjectBounds {
+    pub(super) whole: Option<Bounds>,
+    pub(super) links: Vec<Option<Bounds>>,
+}
+
+impl ObjectBounds {
+    pub(super) fn of(o: &Object) -> ObjectBounds {
+        let mut links: Vec<Option<Bounds>> = Vec::new();
+        let mut whole: Option<Bounds> = None;
+        for part in o.parts() {
+            for s in part.shapes {
+                let ab = s.aabb(&part.pose);
+                whole = Some(union(whole, ab));
+                if let Some(l) = part.link {
+                    if links.len() <= l {
+                        links.resize(l + 1, None);
+                    }
+                    links[l] = Some(union(links[l], ab));
+                }
+            }
+        }
+        ObjectBounds { whole, links }
     }
 }

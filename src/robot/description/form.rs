@@ -21,10 +21,10 @@
 
 use super::{Base, CameraMount, Convention, Datum, Description, Lens};
 use crate::geometry::Pose;
-use crate::robot::arm::{Arm, Axis, GripperJoint};
 use crate::robot::error::RobotError;
 use crate::robot::grasp::GraspKind;
 use crate::robot::model::Model;
+use crate::robot::{Arm, Axis, GripperJoint};
 
 const CLAUSES: &str = "(base ...), (arm ...), (camera ...), (torso ...), (head ...), (park ...)";
 const ARM_CLAUSES: &str = "(base link), (tool link), (approach axis), (up axis), (gripper (joint open closed) ...), (grasps ...)";

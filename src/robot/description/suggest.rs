@@ -19,8 +19,8 @@
 
 use super::{Base, CameraMount, Convention, Description};
 use crate::robot::aim::aiming_joints;
-use crate::robot::arm::{Arm, Axis, GripperJoint};
 use crate::robot::model::{JointKind, Model};
+use crate::robot::{Arm, Axis, GripperJoint};
 
 /// A branch with this many free joints is an arm.
 pub const ARM_JOINTS: usize = 4;
