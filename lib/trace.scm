@@ -54,6 +54,8 @@
   (when (not (or (not dir) (string? dir)))
     (raise-error (string-append "set-render-dir!: expected a folder name (a string) or #f (no pictures), got "
                                 (value->string dir))))
+  (when (and dir (%sandboxed?))
+    (raise-error "set-render-dir!: a sandboxed session writes no files (pictures included); #f is accepted"))
   (set-box! %render-dir dir))
 
 ;; The folder pictures go to, or #f.

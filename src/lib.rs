@@ -71,5 +71,5 @@ pub mod testing;
 pub mod world;
 
 pub use lisp_bindings::{
-    CompiledFile, EvalError, EvalErrorKind, Interrupter, Session, SessionTemplate, Value,
+    CompiledFile, EvalError, EvalErrorKind, Interrupter, Sandbox, Session, SessionTemplate, Value,
 };

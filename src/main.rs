@@ -23,7 +23,10 @@ struct Args {
 #[derive(Subcommand)]
 enum Command {
     /// Interactive Scheme session (the default).
-    Repl,
+    Repl {
+        #[command(flatten)]
+        sandbox: cli::SandboxArgs,
+    },
     /// Evaluate a Scheme file; exits non-zero with a located message on error.
     Run {
         /// The file to run, e.g. plans/mug-on-plate.scm (`-`: standard input).
@@ -46,6 +49,8 @@ enum Command {
         /// that world has it, and every sampler is seeded by K (instead of --seed).
         #[arg(long, value_name = "K")]
         world_seed: Option<u64>,
+        #[command(flatten)]
+        sandbox: cli::SandboxArgs,
     },
     /// Project a plan file over many worlds, its belief state varied as its `(vary ...)`
     /// says: one JSON line per world (success, or the failure: kind, message, plan step,
@@ -140,8 +145,11 @@ fn main() -> ExitCode {
         }
     }));
     let args = Args::parse();
-    let result = match args.command.unwrap_or(Command::Repl) {
-        Command::Repl => cli::repl::main(args.seed),
+    let command = args.command.unwrap_or(Command::Repl {
+        sandbox: cli::SandboxArgs::default(),
+    });
+    let result = match command {
+        Command::Repl { sandbox } => cli::repl::main(args.seed, &sandbox),
         Command::Run {
             file,
             render,
@@ -149,6 +157,7 @@ fn main() -> ExitCode {
             trace,
             no_progress,
             world_seed,
+            sandbox,
         } => cli::run::main(
             &file,
             args.seed,
@@ -158,6 +167,7 @@ fn main() -> ExitCode {
                 trace,
                 progress: cli::progress::wanted(no_progress),
                 world_seed,
+                sandbox,
             },
         ),
         Command::Project { merge, .. } if !merge.is_empty() => cli::project::merge(&merge),

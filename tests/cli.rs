@@ -71,6 +71,55 @@ fn run_reports_errors_with_their_location_and_fails() {
 }
 
 #[test]
+fn a_sandboxed_run_runs_plans_and_refuses_the_machine() {
+    let out = spatula()
+        .args(["run", "--sandbox", "plans/mug-on-plate.scm"])
+        .output()
+        .unwrap();
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success(),
+        "{stdout}\n{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(stdout.contains("mug-1 stable there? #t"), "{stdout}");
+    let f = temp_file("env.scm", "(displayln 1)\n(env-var \"HOME\")\n");
+    let out = spatula()
+        .args(["run", "--sandbox"])
+        .arg(&f)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        stderr.contains("env.scm:2:2: env-var is not available in a sandboxed session"),
+        "{stderr}"
+    );
+    // The same file outside the sandbox runs.
+    let out = spatula().arg("run").arg(&f).output().unwrap();
+    assert!(out.status.success());
+    // Pictures are files: not with --sandbox; --allow-read only with it.
+    let out = spatula()
+        .args([
+            "run",
+            "--sandbox",
+            "--render",
+            "/tmp/x",
+            "plans/mug-on-plate.scm",
+        ])
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("writes no files"));
+    let out = spatula()
+        .args(["run", "--allow-read", "/tmp", "plans/mug-on-plate.scm"])
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--sandbox"));
+}
+
+#[test]
 fn run_of_a_missing_file_fails() {
     let out = spatula()
         .args(["run", "no/such/plan.scm"])

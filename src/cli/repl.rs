@@ -69,8 +69,8 @@ pub fn input_complete(text: &str) -> bool {
 }
 
 /// Runs the REPL until Ctrl-D.
-pub fn main(seed: u64) -> Result<ExitCode> {
-    let mut session = Session::with_seed(seed).map_err(|e| anyhow::anyhow!("{e}"))?;
+pub fn main(seed: u64, sandbox: &super::SandboxArgs) -> Result<ExitCode> {
+    let mut session = sandbox.session(seed)?;
     session.print_notices(true);
     let names = Rc::new(RefCell::new(Names::new()));
     names.borrow_mut().refresh_world(&mut session);

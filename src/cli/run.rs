@@ -4,7 +4,6 @@ use std::path::Path;
 use std::process::ExitCode;
 
 use anyhow::{Context, Result};
-use spatula::Session;
 
 /// How to run a file.
 pub struct Options<'a> {
@@ -18,6 +17,8 @@ pub struct Options<'a> {
     pub progress: bool,
     /// Replay this world of a projection: its variation and its samplers' seed.
     pub world_seed: Option<u64>,
+    /// Evaluate in a sandboxed session.
+    pub sandbox: super::SandboxArgs,
 }
 
 /// Evaluates `file`; on error prints the located report and exits with status 1.
@@ -28,6 +29,7 @@ pub fn main(file: &Path, seed: u64, options: Options) -> Result<ExitCode> {
         trace,
         progress,
         world_seed,
+        sandbox,
     } = options;
     if world_seed.is_some() && seed != 0 {
         anyhow::bail!(
@@ -39,7 +41,11 @@ pub fn main(file: &Path, seed: u64, options: Options) -> Result<ExitCode> {
         time_limit.is_finite() && time_limit >= 0.0,
         "--time-limit must be a number of seconds >= 0 (0: none), got {time_limit}"
     );
-    let mut session = Session::with_seed(seed).map_err(|e| anyhow::anyhow!("{e}"))?;
+    anyhow::ensure!(
+        !(sandbox.sandbox && render.is_some()),
+        "--render writes pictures and a sandboxed run writes no files: leave out one of them"
+    );
+    let mut session = sandbox.session(seed)?;
     session.print_notices(true);
     session.set_world_seed(world_seed);
     if time_limit > 0.0 {

@@ -20,6 +20,7 @@ pub fn module() -> BuiltInModule {
 const FUNCTIONS: &[Native] = &[
     native!("raise-error", "message", raise_error),
     native!("temp-directory", "", temp_directory),
+    native!("%sandboxed?", "", sandboxed),
     native!("%push-deadline!", "seconds", push_deadline),
     native!("%pop-deadline!", "", pop_deadline),
     native!("check-time", "", check_time),
@@ -36,6 +37,11 @@ const FUNCTIONS: &[Native] = &[
 /// way; spatula's libraries raise through this for clean messages.
 fn raise_error(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
     Err(error(string(fname, "the message", &a[0])?))
+}
+
+/// `(%sandboxed?)`: whether the session is sandboxed (the libraries refuse what writes).
+fn sandboxed(_fname: &str, _a: &[SteelVal]) -> SResult<SteelVal> {
+    Ok(SteelVal::BoolV(current_state().lock().sandbox.is_some()))
 }
 
 fn temp_directory(_fname: &str, _a: &[SteelVal]) -> SResult<SteelVal> {

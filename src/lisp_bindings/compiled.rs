@@ -25,6 +25,7 @@ impl SessionTemplate {
     pub fn compile_file(&self, path: &Path) -> Result<CompiledFile, EvalError> {
         let file = read_file(path)?;
         let mut session = self.session(0)?;
+        session.admit(&file.source)?;
         let mut program = None;
         session.run_file(&file, |s| {
             s.run_with(|engine| {
@@ -47,7 +48,7 @@ impl SessionTemplate {
 impl CompiledFile {
     /// A new session for running this file, as [`SessionTemplate::session`] makes one.
     pub fn session(&self, seed: u64) -> Result<Session, EvalError> {
-        Session::cloned(&self.session.engine, seed)
+        Session::cloned(&self.session.engine, seed, self.session.sandbox())
     }
 }
 

@@ -23,6 +23,24 @@ pub fn fail<E: std::fmt::Display>(fname: &str) -> impl Fn(E) -> SteelErr + '_ {
     move |e| error(format!("{fname}: {e}"))
 }
 
+/// Refuses, in a sandboxed session, a function that writes files.
+pub fn writable(fname: &str) -> SResult<()> {
+    match super::state::current_state().lock().sandbox {
+        Some(_) => Err(error(super::sandbox::no_writes(fname))),
+        None => Ok(()),
+    }
+}
+
+/// `path`, when the session may read it: any path in an ordinary session, one under the
+/// allowed directories in a sandboxed one.
+pub fn readable(fname: &str, path: &std::path::Path) -> SResult<std::path::PathBuf> {
+    let sandbox = super::state::current_state().lock().sandbox.clone();
+    match sandbox {
+        Some(s) => s.check_read(fname, path).map_err(error),
+        None => Ok(path.to_path_buf()),
+    }
+}
+
 /// [`fail`] for a robot model's own errors in a call about the world's robot `robot`: they
 /// name the robot object (`pr2`), not the model's URDF name (`spatula-pr2`).
 pub fn fail_robot<'a>(

@@ -519,6 +519,7 @@ fn make_costmap_sampler(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
 fn costmap_to_png(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
     let cm = costmap_arg(fname, &a[0])?;
     let file = string(fname, "the file name", &a[1])?;
+    super::convert::writable(fname)?;
     let path = PathBuf::from(&file);
     let mut o = PictureOptions::default();
     for (k, v) in options(fname, &a[2..], &["samples", "width", "seed"])? {

@@ -68,6 +68,7 @@ mod projection;
 mod render;
 mod robot;
 mod sampling;
+pub mod sandbox;
 mod session;
 pub mod signatures;
 mod state;
@@ -109,6 +110,7 @@ pub use crate::designators::RecordedCostmap;
 pub use compiled::CompiledFile;
 pub use error::{EvalError, EvalErrorKind};
 pub use forms::top_level_forms;
+pub use sandbox::Sandbox;
 pub use session::{Interrupter, Session, SessionTemplate, Value};
 pub use state::{SessionState, UnhandledFailure};
 

@@ -212,6 +212,7 @@ fn path_png(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
         .map(|p| pose(fname, "a pose of the path", p))
         .collect::<SResult<_>>()?;
     let file = string(fname, "the file name", &a[2])?;
+    super::convert::writable(fname)?;
     let backend = current_state().lock().checks.visibility.backend;
     crate::pictures::write_path(&w, &poses, std::path::Path::new(&file), backend)
         .map_err(fail(fname))?;

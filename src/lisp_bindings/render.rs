@@ -112,8 +112,11 @@ fn params() -> VisibilityParams {
     current_state().lock().checks.visibility
 }
 
+/// The file (or folder) a picture is written to: refused in a sandboxed session.
 fn path_arg(fname: &str, v: &SteelVal) -> SResult<PathBuf> {
-    Ok(PathBuf::from(string(fname, "the file name", v)?))
+    let p = PathBuf::from(string(fname, "the file name", v)?);
+    super::convert::writable(fname)?;
+    Ok(p)
 }
 
 fn entity_arg(fname: &str, w: &World, v: &SteelVal) -> SResult<Entity> {

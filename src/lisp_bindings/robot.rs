@@ -111,8 +111,14 @@ fn assert_urdf(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
     let w = world(fname, &a[0])?;
     let n = name(fname, "the name", &a[1])?;
     let p = pose(fname, "the base pose", &a[3])?;
+    let (package_path, sandbox) = {
+        let s = current_state();
+        let s = s.lock();
+        (s.package_path.clone(), s.sandbox.clone())
+    };
     let mut urdf = UrdfOptions {
-        package_path: current_state().lock().package_path.clone(),
+        package_path,
+        readable: sandbox.map(|s| s.readable().to_vec()),
         ..UrdfOptions::default()
     };
     let mut joints = Vec::new();
@@ -153,6 +159,7 @@ fn assert_urdf(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
         SteelVal::SymbolV(s) if s.as_str() == "spatula-pr2" => (spatula_pr2(), None),
         v => {
             let path = PathBuf::from(string(fname, "the path (or 'spatula-pr2)", v)?);
+            let path = super::convert::readable(fname, &path)?;
             (load_urdf(&path, &urdf).map_err(fail(fname))?, Some(path))
         }
     };
@@ -515,6 +522,9 @@ fn set_package_path(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
             "{fname}: {} is not a directory",
             d.display()
         )));
+    }
+    for d in &dirs {
+        super::convert::readable(fname, d)?;
     }
     current_state().lock().package_path = dirs;
     Ok(SteelVal::Void)

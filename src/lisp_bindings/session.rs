@@ -35,6 +35,7 @@ use super::convert::{custom, pose};
 use super::error::{EvalError, EvalErrorKind};
 use super::forms::{placed_in_file, SourceFile};
 use super::print::write_value;
+use super::sandbox::Sandbox;
 use super::state::{enter, Deadline, DeadlineKind, SessionState, Shared, UnhandledFailure};
 use super::{builtin_modules, PRELUDE, SCHEME_LIBRARIES};
 use crate::designators::RecordedCostmap;
@@ -184,30 +185,52 @@ fn spawn_watchdog(
 /// ```
 pub struct SessionTemplate {
     pub(super) engine: Engine,
+    pub(super) sandbox: Option<Arc<Sandbox>>,
 }
 
 impl SessionTemplate {
     /// Compiles the vocabulary and the libraries (what [`Session::with_seed`] does for one
     /// session).
     pub fn new() -> Result<SessionTemplate, EvalError> {
+        SessionTemplate::build(None)
+    }
+
+    /// A template of sandboxed sessions ([`Session::sandboxed`]): each reads only what
+    /// `sandbox` allows.
+    pub fn sandboxed(sandbox: Sandbox) -> Result<SessionTemplate, EvalError> {
+        SessionTemplate::build(Some(Arc::new(sandbox)))
+    }
+
+    fn build(sandbox: Option<Arc<Sandbox>>) -> Result<SessionTemplate, EvalError> {
         steel_home();
-        let mut engine = catch_unwind(Engine::new).map_err(|p| panic_error(&p))?;
+        let fresh = || match sandbox {
+            Some(_) => super::sandbox::engine(),
+            None => Engine::new(),
+        };
+        let mut engine = catch_unwind(AssertUnwindSafe(fresh)).map_err(|p| panic_error(&p))?;
         for m in builtin_modules() {
             engine.register_module(m);
         }
         for (module, _, source) in SCHEME_LIBRARIES {
             engine.register_steel_module(module.to_string(), source.to_string());
         }
-        let mut session = Session::around(engine, 0);
+        let mut session = Session::around(engine, 0, sandbox.clone());
         session.run_source(PRELUDE, None)?;
+        if sandbox.is_some() {
+            // Once the libraries are compiled against the real functions: `eval` checks
+            // its datum, and what reaches the machine refuses.
+            session.run_source(super::sandbox::PRELUDE, None)?;
+            super::sandbox::refuse_globals(&mut session.engine);
+        }
         Ok(SessionTemplate {
             engine: session.engine,
+            sandbox,
         })
     }
 
     /// A new session whose samplers draw from `seed`, as [`Session::with_seed`] makes one.
     pub fn session(&self, seed: u64) -> Result<Session, EvalError> {
-        Session::cloned(&self.engine, seed)
+        Session::cloned(&self.engine, seed, self.sandbox.clone())
     }
 }
 
@@ -242,15 +265,47 @@ impl Session {
     /// a program making many sessions makes them from a [`SessionTemplate`] instead.
     pub fn with_seed(seed: u64) -> Result<Session, EvalError> {
         let template = SessionTemplate::new()?;
-        Ok(Session::around(template.engine, seed))
+        Ok(Session::around(template.engine, seed, None))
+    }
+
+    /// A session for plan text you did not write: the whole vocabulary, none of the
+    /// machine. It reads no files (the built-in robots and kitchen need none) and writes
+    /// none; Steel's processes, environment variables, network, nested engines and
+    /// `require` of files are refused, and so is text that would run code while it is
+    /// compiled (see the `sandbox` module). Errors, `help` and the time limit work as in
+    /// any session.
+    ///
+    /// ```no_run
+    /// let mut s = spatula::Session::sandboxed().unwrap();
+    /// assert!(s.eval("(stable? (kitchen-world) 'cup-1)").is_ok());
+    /// let e = s.eval(r#"(open-input-file "/etc/passwd")"#).unwrap_err();
+    /// assert!(e.message.contains("sandbox"));
+    /// ```
+    pub fn sandboxed() -> Result<Session, EvalError> {
+        Session::sandboxed_with(Sandbox::new())
+    }
+
+    /// A sandboxed session that may read the URDFs and meshes `sandbox` allows.
+    pub fn sandboxed_with(sandbox: Sandbox) -> Result<Session, EvalError> {
+        let template = SessionTemplate::sandboxed(sandbox)?;
+        Ok(Session::around(template.engine, 0, template.sandbox))
+    }
+
+    /// Whether this session is sandboxed, and what it may read.
+    pub fn sandbox(&self) -> Option<Arc<Sandbox>> {
+        self.state.lock().sandbox.clone()
     }
 
     /// A session over a clone of `engine` (a template's), with its own state and its own
     /// library boxes.
-    pub(super) fn cloned(engine: &Engine, seed: u64) -> Result<Session, EvalError> {
+    pub(super) fn cloned(
+        engine: &Engine,
+        seed: u64,
+        sandbox: Option<Arc<Sandbox>>,
+    ) -> Result<Session, EvalError> {
         let engine =
             catch_unwind(AssertUnwindSafe(|| engine.clone())).map_err(|p| panic_error(&p))?;
-        let mut session = Session::around(engine, seed);
+        let mut session = Session::around(engine, seed, sandbox);
         session.run_source(
             "(%fresh-designator-state!) (%fresh-failure-state!) (%fresh-plan-state!)",
             None,
@@ -259,8 +314,10 @@ impl Session {
     }
 
     /// A session over `engine`, its state new, with its watchdog.
-    fn around(engine: Engine, seed: u64) -> Session {
-        let state = Shared::new(SessionState::new(seed));
+    fn around(engine: Engine, seed: u64, sandbox: Option<Arc<Sandbox>>) -> Session {
+        let mut fresh = SessionState::new(seed);
+        fresh.sandbox = sandbox;
+        let state = Shared::new(fresh);
         let controller = engine.get_thread_state_controller();
         spawn_watchdog(state.downgrade(), controller.clone());
         Session {
@@ -273,7 +330,22 @@ impl Session {
 
     /// Evaluates `source` (any number of expressions) and returns their values.
     pub fn eval(&mut self, source: &str) -> Result<Vec<Value>, EvalError> {
+        self.admit(source)?;
         self.run_source(source, None)
+    }
+
+    /// In a sandboxed session, refuses text that may not be compiled there
+    /// ([`super::sandbox::check_source`]), changing nothing.
+    pub(super) fn admit(&self, source: &str) -> Result<(), EvalError> {
+        if self.state.lock().sandbox.is_none() {
+            return Ok(());
+        }
+        super::sandbox::check_source(source).map_err(|message| EvalError {
+            kind: EvalErrorKind::Scheme,
+            report: message.clone(),
+            message,
+            location: None,
+        })
     }
 
     fn run_source(&mut self, source: &str, path: Option<PathBuf>) -> Result<Vec<Value>, EvalError> {
@@ -386,6 +458,7 @@ impl Session {
     /// Reads and evaluates a file; errors are located as `path:line:col`.
     pub fn eval_file(&mut self, path: &Path) -> Result<Vec<Value>, EvalError> {
         let file = super::forms::read_file(path)?;
+        self.admit(&file.source)?;
         self.run_file(&file, |s| s.run_source(&file.marked, file.steel_path()))
     }
 
@@ -513,6 +586,14 @@ impl Session {
             .raise_error_to_string(e.clone())
             .unwrap_or_else(|| message.clone())
             .replace("┌─ :", "┌─ <input>:");
+        // A sandboxed session's `require` of anything but a module it has.
+        if message.starts_with("Unable to find builtin module") && self.sandbox().is_some() {
+            let better = format!(
+                "{message}: a sandboxed session requires only Steel's and spatula's own modules, never a file"
+            );
+            report = report.replace(&message, &better);
+            message = better;
+        }
         // Steel's arity errors for Scheme functions say "function expected 2 arguments,
         // found 1"; the report underlines the call, so the message can name it.
         if let Some(rest) = message.strip_prefix("function expected ") {

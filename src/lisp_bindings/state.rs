@@ -63,6 +63,9 @@ pub struct SessionState {
     /// Drop what the session's programs print instead of writing it to standard output
     /// (`spatula project`: thousands of worlds).
     pub discard_output: bool,
+    /// What a sandboxed session may read ([`super::Session::sandboxed`]); `None` for an
+    /// ordinary session.
+    pub sandbox: Option<Arc<super::sandbox::Sandbox>>,
 }
 
 /// A failure no handler took: what `spatula project` reports of a world whose plan failed.
@@ -149,6 +152,7 @@ impl SessionState {
             varied: Default::default(),
             varied_from: None,
             discard_output: false,
+            sandbox: None,
         }
     }
 

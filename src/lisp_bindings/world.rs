@@ -492,7 +492,8 @@ fn mesh_shape_of_file(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
             [s; 3]
         }
     };
-    shape_value(mesh_shape(Path::new(&path), mode, scale).map_err(fail(fname))?)
+    let path = super::convert::readable(fname, Path::new(&path))?;
+    shape_value(mesh_shape(&path, mode, scale).map_err(fail(fname))?)
 }
 
 fn shape_at(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {

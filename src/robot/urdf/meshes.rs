@@ -16,17 +16,31 @@ pub fn resolve_mesh(
     options: &UrdfOptions,
 ) -> Result<PathBuf, RobotError> {
     let mut tried = Vec::new();
+    let allowed = |p: &Path| match &options.readable {
+        None => true,
+        Some(dirs) => p
+            .canonicalize()
+            .is_ok_and(|real| dirs.iter().any(|d| real.starts_with(d))),
+    };
     let found = |p: PathBuf, tried: &mut Vec<String>| {
-        if p.is_file() {
-            Some(p)
-        } else {
+        if !p.is_file() {
             tried.push(p.display().to_string());
             None
+        } else if !allowed(&p) {
+            tried.push(format!(
+                "{} (outside the directories it may read)",
+                p.display()
+            ));
+            None
+        } else {
+            Some(p)
         }
     };
     if let Some(rest) = filename.strip_prefix("package://") {
         let mut dirs: Vec<PathBuf> = options.package_path.clone();
-        dirs.extend(environment_package_path());
+        if options.readable.is_none() {
+            dirs.extend(environment_package_path());
+        }
         // The URDF's folder and every folder above it, as PyBullet does: a package path
         // that names no installed package is often a folder beside the file
         // (`package://meshes/...` next to `franka_panda/panda.urdf`).

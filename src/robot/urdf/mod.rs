@@ -65,6 +65,10 @@ pub struct UrdfOptions {
     /// Reuse models and meshes read before (default true); false reads everything again (for
     /// measuring load times).
     pub cache: bool,
+    /// When set, meshes are read only from under these directories (a sandboxed session's,
+    /// resolved), and the environment's package paths are not searched (default `None`:
+    /// anywhere).
+    pub readable: Option<Vec<PathBuf>>,
 }
 
 impl Default for UrdfOptions {
@@ -73,6 +77,7 @@ impl Default for UrdfOptions {
             package_path: Vec::new(),
             collision: CollisionMode::Auto,
             cache: true,
+            readable: None,
         }
     }
 }

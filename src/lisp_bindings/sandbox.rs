@@ -1,0 +1,564 @@
+//! A session for plan text you did not write ([`Session::sandboxed`](super::Session::sandboxed)):
+//! the whole spatula vocabulary, none of the machine.
+//!
+//! What it takes away, and where:
+//!
+//! - **Steel's machine-reaching functions.** The engine is Steel's sandboxed one (no file
+//!   system module, file ports that refuse, no TCP, HTTP or polling). What that engine still
+//!   binds (processes, environment variables, nested engines, `load`, code from bytes, any
+//!   module's values, blocking reads of standard input) is bound, once the libraries are
+//!   compiled, to a function that refuses with its name ([`REFUSED`] and the names of
+//!   Steel's process and git modules); those modules are replaced by empty ones.
+//! - **`require` of files.** Modules resolve to Steel's and spatula's own; any other name is
+//!   refused instead of read from disk.
+//! - **What runs at compile time.** Procedural macros (`defmacro`, `begin-for-syntax`,
+//!   `define-syntax` with anything but `syntax-rules`) would run in Steel's macro engine,
+//!   which keeps every module; reserved identifiers (`#%prim.x`, Steel's mangled module
+//!   names) would reach the real functions. [`check_source`] refuses both in the text
+//!   before it is compiled, and nests and sizes past [`MAX_DEPTH`] and
+//!   [`MAX_SOURCE_BYTES`], since compiling cannot be interrupted. `eval` checks its datum
+//!   by the same rules ([`check_datum`]).
+//! - **spatula's own files.** Natives that write files (pictures, `set-render-dir!`)
+//!   refuse; those that read (URDFs, meshes, `set-package-path!`) read only under the
+//!   directories the embedder allows ([`Sandbox::allow_reading`]), and URDFs find their
+//!   meshes only there (no environment variables).
+
+use std::path::{Path, PathBuf};
+use std::sync::{Arc, OnceLock};
+
+use steel::rerrs::{ErrorKind, SteelErr};
+use steel::rvals::SteelVal;
+use steel::steel_vm::builtin::BuiltInModule;
+use steel::steel_vm::engine::Engine;
+
+/// What a sandboxed session may read: the directories whose URDFs and meshes it may load.
+/// Nothing else is read, nothing is written. Made by the embedder, never by plan text.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Sandbox {
+    readable: Vec<PathBuf>,
+}
+
+impl Sandbox {
+    /// A sandbox that reads nothing from disk (the shipped robots and the kitchen are built
+    /// in).
+    pub fn new() -> Sandbox {
+        Sandbox::default()
+    }
+
+    /// Lets the session read URDFs and meshes under `dir` (and its subdirectories). Fails
+    /// when `dir` is not a directory.
+    pub fn allow_reading(mut self, dir: impl AsRef<Path>) -> Result<Sandbox, String> {
+        let dir = dir.as_ref();
+        let real = dir
+            .canonicalize()
+            .ok()
+            .filter(|d| d.is_dir())
+            .ok_or_else(|| {
+                format!(
+                    "{} is not a directory; a sandbox reads under existing directories",
+                    dir.display()
+                )
+            })?;
+        if !self.readable.contains(&real) {
+            self.readable.push(real);
+        }
+        Ok(self)
+    }
+
+    /// The directories it reads under, resolved.
+    pub fn readable(&self) -> &[PathBuf] {
+        &self.readable
+    }
+
+    /// `path`, resolved, if it lies under a readable directory; else the error `fname`
+    /// raises.
+    pub(crate) fn check_read(&self, fname: &str, path: &Path) -> Result<PathBuf, String> {
+        let real = path.canonicalize().ok();
+        match real {
+            Some(p) if self.readable.iter().any(|d| p.starts_with(d)) => Ok(p),
+            _ => Err(format!(
+                "{fname}: {} is outside what this sandboxed session may read ({})",
+                path.display(),
+                self.describe_readable()
+            )),
+        }
+    }
+
+    fn describe_readable(&self) -> String {
+        if self.readable.is_empty() {
+            "it may read no files".to_string()
+        } else {
+            format!(
+                "files under {}",
+                self.readable
+                    .iter()
+                    .map(|d| d.display().to_string())
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            )
+        }
+    }
+}
+
+/// The error of a native that would write a file in a sandboxed session.
+pub(crate) fn no_writes(fname: &str) -> String {
+    format!("{fname}: a sandboxed session writes no files")
+}
+
+/// Steel functions a sandboxed engine still binds that reach the machine or the engine's
+/// insides, refused by name (besides every function of `steel/process` and `steel/git`).
+pub const REFUSED: &[&str] = &[
+    // The environment and the command line.
+    "env-var",
+    "maybe-get-env-var",
+    "set-env-var!",
+    "command-line",
+    "current-os!",
+    "steel-home-location",
+    // Files (Steel's sandboxed ports refuse, some with a wrong arity).
+    "open-input-file",
+    "open-output-file",
+    "with-output-to-file",
+    "with-input-from-file",
+    "call-with-output-file",
+    "call-with-input-file",
+    "load",
+    "emit-expanded",
+    "load-expanded",
+    "read-to-string",
+    "stdin",
+    "current-directory",
+    "change-current-directory!",
+    // Engines inside the engine, code from strings and bytes, modules by value.
+    "Engine::new",
+    "Engine::clone",
+    "Engine::add-module",
+    "Engine::modules->list",
+    "Engine::raise_error",
+    "run!",
+    "eval!",
+    "eval-string",
+    "#%expand",
+    "expand!",
+    "serialize-value",
+    "deserialize-value",
+    "serialized->bytes",
+    "bytes->serialized",
+    "%list-modules!",
+    "%module-get%",
+    "#%build-dylib",
+    "#%get-dylib",
+    "debug-globals",
+    "breakpoint!",
+    "inspect",
+    "memory-address",
+    // Waits no time limit can end.
+    "time/sleep-ms",
+    "lock-acquire!",
+    "channel/recv",
+    "receivers-select",
+    "thread-join!",
+    "spawn-native-thread",
+];
+
+/// Steel modules a sandboxed session replaces by empty ones.
+const EMPTIED: &[&str] = &[
+    "steel/process",
+    "steel/git",
+    "steel/tcp",
+    "steel/http",
+    "steel/polling",
+];
+
+/// Words that run code at compile time, or name what a plan may not reach, refused in the
+/// text of a sandboxed session.
+const REFUSED_WORDS: &[&str] = &[
+    "defmacro",
+    "begin-for-syntax",
+    "for-syntax",
+    "syntax-case",
+    "let-syntax",
+    "letrec-syntax",
+    "require-builtin",
+    "quote-syntax",
+    "syntax",
+    "quasisyntax",
+];
+
+/// The deepest nesting of parentheses a sandboxed text may have (Steel's compiler recurses
+/// on the machine's stack).
+pub const MAX_DEPTH: usize = 256;
+
+/// The largest text a sandboxed session compiles at once, bytes.
+pub const MAX_SOURCE_BYTES: usize = 4 << 20;
+
+/// A sandboxed Steel engine with its machine-reaching modules emptied and `require` kept
+/// off the disk; [`refuse_globals`] finishes it once the libraries are compiled.
+pub(super) fn engine() -> Engine {
+    let mut engine = Engine::new_sandboxed();
+    REFUSED_NAMES.get_or_init(|| {
+        let mut names: Vec<String> = REFUSED.iter().map(|s| s.to_string()).collect();
+        for m in ["steel/process", "steel/git"] {
+            if let Some(module) = engine.builtin_modules().get(m) {
+                let mut more = module.names();
+                more.sort();
+                names.extend(more);
+            }
+        }
+        names.sort();
+        names.dedup();
+        names
+    });
+    for name in EMPTIED {
+        engine.register_module(BuiltInModule::new(*name));
+    }
+    engine.register_source_module_resolver(NoDisk);
+    engine.register_value("%sandbox-check-datum", SteelVal::FuncV(check_datum_native));
+    engine
+}
+
+static REFUSED_NAMES: OnceLock<Vec<String>> = OnceLock::new();
+
+/// Every name a sandboxed session refuses: [`REFUSED`] and the functions of Steel's process
+/// and git modules (empty until the first sandboxed engine is made).
+pub fn refused_names() -> &'static [String] {
+    REFUSED_NAMES.get().map_or(&[], |v| v.as_slice())
+}
+
+/// Run in a sandboxed template once the libraries are compiled: `eval` checks its datum
+/// first (the real one is captured, out of reach of plan text).
+pub(super) const PRELUDE: &str = "(define eval (let ((real #%prim.eval)) (lambda (form) (%sandbox-check-datum form) (real form))))";
+
+/// Resolves every module name Steel and spatula do not have to nothing: such a `require`
+/// fails instead of reading a file.
+struct NoDisk;
+
+impl steel::compiler::modules::SourceModuleResolver for NoDisk {
+    fn resolve(&self, _key: &str) -> Option<String> {
+        None
+    }
+    fn exists(&self, _key: &str) -> bool {
+        true
+    }
+}
+
+/// Binds each refused name the engine has (and its `#%prim.` twin) to a function that
+/// refuses, naming itself, and `#%prim.eval` to the checking `eval`. Code compiled before
+/// (Steel's prelude, spatula's libraries) keeps what it was compiled against.
+pub(super) fn refuse_globals(engine: &mut Engine) {
+    for n in refused_names() {
+        for name in [n.clone(), format!("#%prim.{n}")] {
+            if engine.global_exists(&name) {
+                engine.register_value(&name, refusal(n));
+            }
+        }
+    }
+    if let Ok(eval) = engine.extract_value("eval") {
+        engine.register_value("#%prim.eval", eval);
+    }
+}
+
+fn check_datum_native(args: &[SteelVal]) -> Result<SteelVal, SteelErr> {
+    match args {
+        [form] => check_datum(form, refused_names())
+            .map(|()| SteelVal::Void)
+            .map_err(|m| SteelErr::new(ErrorKind::Generic, format!("eval: {m}"))),
+        _ => Err(SteelErr::new(
+            ErrorKind::ArityMismatch,
+            format!("eval takes one form, got {} arguments", args.len()),
+        )),
+    }
+}
+
+fn refusal(name: &str) -> SteelVal {
+    let message = format!(
+        "{name} is not available in a sandboxed session: it reaches the machine (files, processes, the environment) or the engine itself"
+    );
+    let function = move |_: &[SteelVal]| -> Result<SteelVal, SteelErr> {
+        Err(SteelErr::new(ErrorKind::Generic, message.clone()))
+    };
+    SteelVal::anonymous_boxed_function(Arc::new(function))
+}
+
+/// Why `word` may not appear in a sandboxed text, if it may not.
+fn refused_word(word: &str) -> Option<String> {
+    let reserved = word.starts_with("#%")
+        || word.starts_with("##")
+        || word.contains("__%#__")
+        || word.starts_with("__module-")
+        || word.starts_with("%-builtin-module-");
+    if reserved {
+        return Some(format!(
+            "`{word}` is a name reserved to Steel and spatula; a sandboxed session does not let plan text use it"
+        ));
+    }
+    if REFUSED_WORDS.contains(&word) {
+        return Some(format!(
+            "`{word}` runs code while the text is compiled, or reaches modules directly; a sandboxed session allows macros by `define-syntax` with `syntax-rules` only"
+        ));
+    }
+    None
+}
+
+/// One token of Scheme text, as far as the gate needs to know.
+#[derive(Debug, PartialEq)]
+enum Token<'a> {
+    Open,
+    Close,
+    /// A symbol, number or other atom, as written.
+    Word(&'a str),
+    /// A `#` form other than `#t`/`#f`, a character, a vector or a keyword.
+    Hash(&'a str),
+    /// A string or a character: nothing in it is code.
+    Literal,
+}
+
+fn is_delimiter(c: char) -> bool {
+    c.is_whitespace() || "()[]{}\";'`,".contains(c)
+}
+
+/// The tokens of `text`, comments dropped; `Err` on an unterminated string or comment.
+fn tokens(text: &str) -> Result<Vec<Token<'_>>, String> {
+    let b = text.as_bytes();
+    let mut out = Vec::new();
+    let mut i = 0;
+    let word_end = |from: usize| {
+        text[from..]
+            .char_indices()
+            .find(|(_, c)| is_delimiter(*c))
+            .map_or(text.len(), |(k, _)| from + k)
+    };
+    while i < b.len() {
+        let c = text[i..].chars().next().expect("a char");
+        match c {
+            _ if c.is_whitespace() => i += c.len_utf8(),
+            '(' | '[' | '{' => {
+                out.push(Token::Open);
+                i += 1;
+            }
+            ')' | ']' | '}' => {
+                out.push(Token::Close);
+                i += 1;
+            }
+            '\'' | '`' | ',' => i += 1,
+            ';' => i = text[i..].find('\n').map_or(b.len(), |k| i + k),
+            '"' => {
+                let mut j = i + 1;
+                loop {
+                    match b.get(j) {
+                        None => return Err("a string is not closed".to_string()),
+                        Some(b'\\') => j += 2,
+                        Some(b'"') => break,
+                        Some(_) => j += 1,
+                    }
+                }
+                out.push(Token::Literal);
+                i = j + 1;
+            }
+            '#' => {
+                let rest = &text[i..];
+                if rest.starts_with("#|") {
+                    let end = rest
+                        .find("|#")
+                        .ok_or_else(|| "a #| comment is not closed".to_string())?;
+                    i += end + 2;
+                } else if let Some(ch) = rest.strip_prefix("#\\") {
+                    // A character: `#\a`, `#\(`, `#\space`.
+                    let start = i + 2 + ch.chars().next().map_or(0, char::len_utf8);
+                    out.push(Token::Literal);
+                    i = word_end(start).max(start);
+                } else if rest.starts_with("#(") || rest.starts_with("#;") {
+                    // A vector's parenthesis follows; a datum comment's datum is read on.
+                    i += 1;
+                } else {
+                    // `#'x`, `#`x`, `#,x`, `#,@x`: syntax quotes, named with what they quote.
+                    let quote = ["#,@", "#'", "#`", "#,"]
+                        .iter()
+                        .find(|q| rest.starts_with(**q));
+                    let end = match quote {
+                        Some(q) => word_end(i + q.len()).max(i + q.len()),
+                        None => word_end(i + 1).max(i + 1),
+                    };
+                    let word = &text[i..end];
+                    let plain = matches!(word, "#t" | "#f" | "#true" | "#false")
+                        || word.starts_with("#:")
+                        || word.starts_with("#u8");
+                    out.push(if plain {
+                        Token::Literal
+                    } else {
+                        Token::Hash(word)
+                    });
+                    i = end;
+                }
+            }
+            _ => {
+                let end = word_end(i);
+                out.push(Token::Word(&text[i..end]));
+                i = end;
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// Checks plan text for a sandboxed session before it is compiled: the message says what
+/// it may not contain and where it stops.
+pub fn check_source(text: &str) -> Result<(), String> {
+    if text.len() > MAX_SOURCE_BYTES {
+        return Err(format!(
+            "the text is {} bytes; a sandboxed session compiles at most {MAX_SOURCE_BYTES} at once",
+            text.len()
+        ));
+    }
+    let tokens = tokens(text)?;
+    let mut depth = 0usize;
+    for (k, t) in tokens.iter().enumerate() {
+        match t {
+            Token::Open => {
+                depth += 1;
+                if depth > MAX_DEPTH {
+                    return Err(format!(
+                        "the text nests deeper than {MAX_DEPTH} parentheses; a sandboxed session compiles no deeper"
+                    ));
+                }
+            }
+            Token::Close => depth = depth.saturating_sub(1),
+            Token::Hash(w) => {
+                return Err(format!(
+                    "`{w}` is not allowed in a sandboxed session (of `#` forms it reads #t, #f, characters, vectors, bytevectors and keywords)"
+                ))
+            }
+            Token::Word(w) => {
+                if let Some(why) = refused_word(w) {
+                    return Err(why);
+                }
+                if *w == "define-syntax" {
+                    let rules = matches!(
+                        tokens.get(k + 1..k + 4),
+                        Some([Token::Word(_), Token::Open, Token::Word("syntax-rules")])
+                    );
+                    if !rules {
+                        return Err(
+                            "define-syntax in a sandboxed session takes (define-syntax name (syntax-rules ...)) only".to_string(),
+                        );
+                    }
+                }
+            }
+            Token::Literal => {}
+        }
+    }
+    Ok(())
+}
+
+/// Checks a datum `eval` is given in a sandboxed session by the rules of [`check_source`]:
+/// its symbols, and how deep it nests.
+pub(super) fn check_datum(v: &SteelVal, refused: &[String]) -> Result<(), String> {
+    fn walk(v: &SteelVal, depth: usize, refused: &[String]) -> Result<(), String> {
+        if depth > MAX_DEPTH {
+            return Err(format!(
+                "the form nests deeper than {MAX_DEPTH}; a sandboxed session evaluates no deeper"
+            ));
+        }
+        match v {
+            SteelVal::SymbolV(s) => {
+                let s = s.as_str();
+                if let Some(why) = refused_word(s) {
+                    return Err(why);
+                }
+                if s == "define-syntax" {
+                    return Err("eval in a sandboxed session defines no macros".to_string());
+                }
+                if refused.iter().any(|r| r == s) {
+                    return Err(format!(
+                        "{s} is not available in a sandboxed session: it reaches the machine (files, processes, the environment) or the engine itself"
+                    ));
+                }
+                Ok(())
+            }
+            SteelVal::ListV(items) => items.iter().try_for_each(|x| walk(x, depth + 1, refused)),
+            SteelVal::VectorV(items) => items.iter().try_for_each(|x| walk(x, depth + 1, refused)),
+            SteelVal::Pair(p) => {
+                walk(p.car_ref(), depth + 1, refused)?;
+                walk(p.cdr_ref(), depth + 1, refused)
+            }
+            SteelVal::SyntaxObject(_) => {
+                Err("eval in a sandboxed session takes data, not syntax objects".to_string())
+            }
+            _ => Ok(()),
+        }
+    }
+    walk(v, 0, refused)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn plain_plan_text_passes() {
+        let text = r##"
+            ; a comment with defmacro in it
+            #| a block comment with #%prim.load |#
+            (define (f x) (if (> x 0) #t #f))
+            (define-syntax twice (syntax-rules () ((_ e) (begin e e))))
+            (displayln "#%prim.spawn-process in a string" #\( #\a '(a b) #(1 2) #:key)
+        "##;
+        assert_eq!(check_source(text), Ok(()));
+    }
+
+    #[test]
+    fn reserved_names_and_compile_time_code_are_refused() {
+        for (text, part) in [
+            ("(#%prim.spawn-process 1)", "#%prim.spawn-process"),
+            ("(defmacro (m x) x)", "defmacro"),
+            ("(begin-for-syntax (displayln 1))", "begin-for-syntax"),
+            ("(define-syntax (m stx) stx)", "syntax-rules"),
+            ("(require-builtin steel/process)", "require-builtin"),
+            ("(##mm123__%#__load 1)", "##mm123"),
+            ("#'x", "#'x"),
+            ("(display \"open", "not closed"),
+        ] {
+            let e = check_source(text).unwrap_err();
+            assert!(e.contains(part), "{text}: {e}");
+        }
+    }
+
+    #[test]
+    fn nesting_and_size_are_bounded() {
+        let deep = format!(
+            "{}1{}",
+            "(".repeat(MAX_DEPTH + 1),
+            ")".repeat(MAX_DEPTH + 1)
+        );
+        assert!(check_source(&deep).unwrap_err().contains("deeper"));
+        let ok = format!("{}1{}", "(".repeat(MAX_DEPTH), ")".repeat(MAX_DEPTH));
+        assert_eq!(check_source(&ok), Ok(()));
+        let big = " ".repeat(MAX_SOURCE_BYTES + 1);
+        assert!(check_source(&big).unwrap_err().contains("bytes"));
+    }
+
+    #[test]
+    fn reading_is_held_to_the_allowed_directories() {
+        let dir = std::env::temp_dir().join("spatula-sandbox-test");
+        std::fs::create_dir_all(dir.join("inside")).unwrap();
+        std::fs::write(dir.join("inside/a.urdf"), "x").unwrap();
+        std::fs::write(dir.join("b.urdf"), "x").unwrap();
+        let s = Sandbox::new().allow_reading(dir.join("inside")).unwrap();
+        assert!(s.check_read("f", &dir.join("inside/a.urdf")).is_ok());
+        let e = s.check_read("f", &dir.join("b.urdf")).unwrap_err();
+        assert!(
+            e.contains("outside what this sandboxed session may read"),
+            "{e}"
+        );
+        // `..` does not lead out.
+        assert!(s.check_read("f", &dir.join("inside/../b.urdf")).is_err());
+        assert!(Sandbox::new()
+            .allow_reading(dir.join("missing"))
+            .unwrap_err()
+            .contains("not a directory"));
+        assert!(Sandbox::new()
+            .check_read("f", &dir.join("inside/a.urdf"))
+            .unwrap_err()
+            .contains("it may read no files"));
+    }
+}
