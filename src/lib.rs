@@ -59,6 +59,7 @@ pub mod designators;
 pub mod examples;
 pub mod geometry;
 pub mod lisp_bindings;
+pub mod memory;
 pub mod motion;
 pub mod panics;
 pub mod physics;

@@ -9,6 +9,10 @@ use clap::{Parser, Subcommand};
 
 mod cli;
 
+/// Counting allocations makes memory limits possible (`--memory-limit`, the sandbox's).
+#[global_allocator]
+static ALLOCATOR: spatula::memory::CountingAllocator = spatula::memory::CountingAllocator;
+
 /// spatula: choose the parameters of robot actions so that they have the right effects.
 #[derive(Parser)]
 #[command(version, about)]

@@ -120,6 +120,16 @@ fn a_sandboxed_run_runs_plans_and_refuses_the_machine() {
 }
 
 #[test]
+fn run_quotes_the_failing_line_as_written() {
+    // The next form's position marker goes at the end of this line: not in the report.
+    let f = temp_file("inner.scm", "(define (f n) (car n))\n(f 0)\n");
+    let out = spatula().arg("run").arg(&f).output().unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(stderr.contains("1 │ (define (f n) (car n))\n"), "{stderr}");
+    assert!(!stderr.contains("%at-form"), "{stderr}");
+}
+
+#[test]
 fn run_of_a_missing_file_fails() {
     let out = spatula()
         .args(["run", "no/such/plan.scm"])

@@ -195,3 +195,15 @@ fn unbounded_recursion_is_one_error_naming_the_function_and_the_session_goes_on(
     assert!(e.report.contains("tail call"), "{}", e.report);
     assert_eq!(eval(&mut s, "(+ 1 2)"), "3");
 }
+
+#[test]
+fn memory_limits_need_the_counting_allocator() {
+    // This test program keeps the system allocator: nothing is counted, and the setter
+    // says what is missing instead of promising a limit it cannot hold.
+    assert!(!spatula::memory::installed());
+    let mut s = Session::new().unwrap();
+    let e = s.set_memory_limit(Some(256 << 20)).unwrap_err();
+    assert!(e.contains("CountingAllocator"), "{e}");
+    assert_eq!(s.memory_limit(), None);
+    assert_eq!(spatula::Session::sandboxed().unwrap().memory_limit(), None);
+}

@@ -3,13 +3,17 @@
 //! process, read the environment, load code from a path, run code while compiling, reach a
 //! reserved name, load a URDF outside the allowed directories), directly and through
 //! `eval`: each a clear error naming what was refused, the session alive afterwards,
-//! nothing written. The same texts in an ordinary session behave as before.
+//! nothing written. Runaway memory, searches and renders stop at the sandbox's bounds. The same texts in an ordinary session behave as before.
 
 mod common;
 
 use std::path::PathBuf;
 
-use spatula::{Sandbox, Session};
+use spatula::{EvalErrorKind, Sandbox, Session};
+
+/// Counting allocations, as the `spatula` command does: memory limits hold.
+#[global_allocator]
+static ALLOCATOR: spatula::memory::CountingAllocator = spatula::memory::CountingAllocator;
 
 fn scratch(name: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("spatula-sandbox-{}-{name}", std::process::id()));
@@ -289,4 +293,90 @@ fn the_same_texts_outside_the_sandbox_behave_as_before() {
     assert_eq!(v.last().unwrap().to_string(), "3");
     s.eval(&format!(r#"(set-render-dir! "{}")"#, out.display()))
         .unwrap();
+}
+
+#[test]
+fn runaway_memory_searches_and_renders_stop_at_the_sandboxs_bounds() {
+    assert!(spatula::memory::installed());
+    let sandbox = Sandbox::new().with_memory_limit(Some(128 << 20)).unwrap();
+    let mut s = Session::sandboxed_with(sandbox).unwrap();
+    assert_eq!(s.memory_limit(), Some(128 << 20));
+    for text in [
+        // A deep recursion (Steel's frames), a list grown without end, both through eval.
+        "(define (deep n) (+ 1 (deep (+ n 1)))) (deep 0)",
+        "(define (grow l n) (grow (cons n l) (+ n 1))) (grow '() 0)",
+        "(eval '(begin (define (deeper n) (+ 1 (deeper n))) (deeper 0)))",
+    ] {
+        let e = s.eval(text).unwrap_err();
+        assert_eq!(e.kind, EvalErrorKind::MemoryLimit, "{text}: {e}");
+        assert!(e.message.contains("limit of 128 MB"), "{}", e.message);
+        assert_eq!(s.eval("(+ 1 2)").unwrap()[0].to_string(), "3");
+    }
+    // A designator with a billion samples, a 100,000 x 100,000 render.
+    let m = refused(
+        &mut s,
+        "(set-designator-parameter! 'max-samples 1000000000) (define w (kitchen-world)) (reference (a location ((on counter) (for cup-1))))",
+    );
+    assert!(
+        m.contains("max-samples is 1000000000; a sandboxed session searches at most 100000"),
+        "{m}"
+    );
+    let m = refused(
+        &mut s,
+        "(robot-camera (kitchen-world) 'pr2 'width 100000 'height 100000)",
+    );
+    assert!(m.contains("renders at most 4194304"), "{m}");
+    let m = refused(&mut s, "(set-camera-default! 'width 100000)");
+    assert!(m.contains("renders at most"), "{m}");
+    // Under the bounds, the same calls work.
+    s.eval("(set-designator-parameter! 'max-samples 500)")
+        .unwrap();
+    s.eval("(reference (a location ((on counter) (for cup-1))))")
+        .unwrap();
+    s.eval("(robot-camera (kitchen-world) 'pr2 'width 640 'height 480)")
+        .unwrap();
+}
+
+#[test]
+fn bad_bounds_are_refused_with_the_accepted_range() {
+    let range = |e: String, part: &str| assert!(e.contains(part), "{e}");
+    range(
+        Sandbox::new().with_memory_limit(Some(0)).unwrap_err(),
+        "from 1048576 (1 MiB) to",
+    );
+    range(
+        Sandbox::new().with_memory_limit(Some(1 << 50)).unwrap_err(),
+        "1 TiB",
+    );
+    range(
+        Sandbox::new()
+            .with_time_limit(Some(std::time::Duration::ZERO))
+            .unwrap_err(),
+        "more than 0",
+    );
+    range(
+        Sandbox::new()
+            .with_time_limit(Some(std::time::Duration::from_secs(1 << 20)))
+            .unwrap_err(),
+        "at most 86400 s",
+    );
+    range(
+        Sandbox::new().with_max_samples(0).unwrap_err(),
+        "from 1 to 1000000000",
+    );
+    range(
+        Sandbox::new().with_max_pixels(1 << 40).unwrap_err(),
+        "8192 x 8192",
+    );
+    let mut s = Session::new().unwrap();
+    assert_eq!(s.memory_limit(), None);
+    range(s.set_memory_limit(Some(5)).unwrap_err(), "5 bytes");
+    assert_eq!(s.memory_limit(), None);
+    s.set_memory_limit(Some(64 << 20)).unwrap();
+    assert_eq!(s.memory_limit(), Some(64 << 20));
+    // The defaults.
+    let d = Sandbox::new();
+    assert_eq!(d.memory_limit(), Some(1 << 30));
+    assert_eq!(d.time_limit(), Some(std::time::Duration::from_secs(60)));
+    assert_eq!((d.max_samples(), d.max_pixels()), (100_000, 2048 * 2048));
 }

@@ -28,22 +28,40 @@ pub struct SandboxArgs {
     /// for more).
     #[arg(long, value_name = "DIR", requires = "sandbox")]
     pub allow_read: Vec<PathBuf>,
+    /// Stop an evaluation that holds more than this many megabytes (default: 1024 with
+    /// --sandbox, none without).
+    #[arg(long, value_name = "MB")]
+    pub memory_limit: Option<f64>,
 }
 
 impl SandboxArgs {
     /// The session to evaluate in, its samplers seeded by `seed`.
     pub fn session(&self, seed: u64) -> Result<Session> {
-        if !self.sandbox {
-            return Session::with_seed(seed).map_err(|e| anyhow::anyhow!("{e}"));
+        let memory = match self.memory_limit {
+            None => None,
+            Some(mb) if mb.is_finite() && mb > 0.0 => Some((mb * (1u64 << 20) as f64) as u64),
+            Some(mb) => {
+                anyhow::bail!("--memory-limit must be a positive number of megabytes, got {mb}")
+            }
+        };
+        let mut session = if self.sandbox {
+            let mut sandbox = Sandbox::new();
+            for dir in &self.allow_read {
+                sandbox = sandbox
+                    .allow_reading(dir)
+                    .map_err(|e| anyhow::anyhow!("--allow-read: {e}"))?;
+            }
+            spatula::SessionTemplate::sandboxed(sandbox)
+                .and_then(|t| t.session(seed))
+                .map_err(|e| anyhow::anyhow!("{e}"))?
+        } else {
+            Session::with_seed(seed).map_err(|e| anyhow::anyhow!("{e}"))?
+        };
+        if memory.is_some() {
+            session
+                .set_memory_limit(memory)
+                .map_err(|e| anyhow::anyhow!("--memory-limit: {e}"))?;
         }
-        let mut sandbox = Sandbox::new();
-        for dir in &self.allow_read {
-            sandbox = sandbox
-                .allow_reading(dir)
-                .map_err(|e| anyhow::anyhow!("--allow-read: {e}"))?;
-        }
-        spatula::SessionTemplate::sandboxed(sandbox)
-            .and_then(|t| t.session(seed))
-            .map_err(|e| anyhow::anyhow!("{e}"))
+        Ok(session)
     }
 }

@@ -135,6 +135,7 @@ impl Projector<'_> {
                     outcome.kind = Some(
                         match e.kind {
                             EvalErrorKind::TimedOut => "timeout",
+                            EvalErrorKind::MemoryLimit => "memory-limit",
                             EvalErrorKind::Interrupted => "interrupted",
                             EvalErrorKind::Panic => "panic",
                             EvalErrorKind::Io => "unreadable-plan",

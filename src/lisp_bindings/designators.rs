@@ -475,11 +475,21 @@ fn designator_draw(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
     }
 }
 
+/// In a sandboxed session, refuses a search of more candidates than the sandbox allows.
+fn check_samples(fname: &str, n: u64) -> SResult<()> {
+    let sandbox = super::state::current_state().lock().sandbox.clone();
+    match sandbox {
+        Some(s) => s.check_samples(fname, n).map_err(error),
+        None => Ok(()),
+    }
+}
+
 fn designator_search(_fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
     const F: &str = "reference";
     let d = designator_arg(F, &a[0])?;
     let w = world(F, &a[1])?;
     let max_samples = count(F, "max-samples", &a[2])?;
+    check_samples(F, max_samples)?;
     let min_distance = number(F, "min-distance", &a[3])?;
     let threads = count(F, "threads", &a[4])? as usize;
     let (checks, stop) = {
@@ -527,6 +537,7 @@ fn designator_reject(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
 fn designator_start_search(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
     let d = designator_arg(fname, &a[0])?;
     let max_samples = count(fname, "max-samples", &a[1])?;
+    check_samples("reference", max_samples)?;
     let (trace, progress) = {
         let s = super::state::current_state();
         let s = s.lock();

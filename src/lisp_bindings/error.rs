@@ -11,6 +11,9 @@ pub enum EvalErrorKind {
     Interrupted,
     /// Past the session's time limit ([`Session::set_time_limit`](super::Session::set_time_limit)) or a `with-timeout`.
     TimedOut,
+    /// Past the session's memory limit
+    /// ([`Session::set_memory_limit`](super::Session::set_memory_limit)).
+    MemoryLimit,
     /// The source file could not be read.
     Io,
 }

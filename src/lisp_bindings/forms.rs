@@ -216,6 +216,8 @@ pub(super) fn placed_in_file(
     source: &str,
     form: Option<(usize, usize)>,
 ) -> EvalError {
+    // The lines Steel quotes are the marked text's: show them as the user wrote them.
+    e.report = without_markers(&e.report);
     let in_library = e
         .location
         .as_deref()
@@ -235,9 +237,45 @@ pub(super) fn placed_in_file(
     e
 }
 
+/// `text` without the markers [`mark`] wrote into it.
+fn without_markers(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    let mut rest = text;
+    while let Some(i) = rest.find(" (%at-form! ") {
+        let after = &rest[i + " (%at-form! ".len()..];
+        let end = after.find(')');
+        let numbers = end.map(|e| &after[..e]);
+        let is_marker = numbers.is_some_and(|n| {
+            let parts: Vec<&str> = n.split(' ').collect();
+            parts.len() == 2
+                && parts
+                    .iter()
+                    .all(|p| !p.is_empty() && p.bytes().all(|b| b.is_ascii_digit()))
+        });
+        if is_marker {
+            out.push_str(&rest[..i]);
+            rest = &after[end.expect("a marker's end") + 1..];
+        } else {
+            out.push_str(&rest[..i + 1]);
+            rest = &rest[i + 1..];
+        }
+    }
+    out.push_str(rest);
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn reports_quote_the_lines_without_markers() {
+        let report = "1 │ (define (f n) (car n)) (%at-form! 2 1)\n  │ (%at-form! x) kept";
+        assert_eq!(
+            without_markers(report),
+            "1 │ (define (f n) (car n))\n  │ (%at-form! x) kept"
+        );
+    }
 
     #[test]
     fn forms_are_found_past_comments_strings_and_characters() {

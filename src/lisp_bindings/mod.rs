@@ -60,6 +60,7 @@ mod error;
 mod forms;
 mod grasping;
 pub mod help;
+mod limits;
 mod logic;
 mod motion;
 mod physics;
@@ -110,8 +111,9 @@ pub use crate::designators::RecordedCostmap;
 pub use compiled::CompiledFile;
 pub use error::{EvalError, EvalErrorKind};
 pub use forms::top_level_forms;
+pub use limits::Interrupter;
 pub use sandbox::Sandbox;
-pub use session::{Interrupter, Session, SessionTemplate, Value};
+pub use session::{Session, SessionTemplate, Value};
 pub use state::{SessionState, UnhandledFailure};
 
 /// Embedded Scheme libraries, in load order: (module name, file name, source).

@@ -81,6 +81,10 @@ pub(super) fn set_intrinsic(
         "near" => i.near = finite(fname, "'near (metres)", v)?,
         _ => i.far = finite(fname, "'far (metres)", v)?,
     }
+    let sandbox = current_state().lock().sandbox.clone();
+    if let Some(s) = sandbox {
+        s.check_pixels(fname, i.width, i.height).map_err(error)?;
+    }
     Ok(())
 }
 
@@ -257,12 +261,11 @@ fn set_camera_default(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
             "{fname}: unknown key '{key}; known: 'hfov 'width 'height 'near 'far"
         )));
     }
-    let shared = current_state();
-    let mut s = shared.lock();
-    let mut i = s.checks.camera;
+    // Not locked while the value is checked (the check reads the session's sandbox).
+    let mut i = current_state().lock().checks.camera;
     set_intrinsic(fname, &mut i, &key, &a[1])?;
     i.validate().map_err(fail(fname))?;
-    s.checks.camera = i;
+    current_state().lock().checks.camera = i;
     Ok(SteelVal::Void)
 }
 

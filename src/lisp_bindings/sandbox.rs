@@ -25,24 +25,152 @@
 
 use std::path::{Path, PathBuf};
 use std::sync::{Arc, OnceLock};
+use std::time::Duration;
 
 use steel::rerrs::{ErrorKind, SteelErr};
 use steel::rvals::SteelVal;
 use steel::steel_vm::builtin::BuiltInModule;
 use steel::steel_vm::engine::Engine;
 
-/// What a sandboxed session may read: the directories whose URDFs and meshes it may load.
-/// Nothing else is read, nothing is written. Made by the embedder, never by plan text.
-#[derive(Clone, Debug, Default, PartialEq)]
+/// What a sandboxed session may read (the directories whose URDFs and meshes it may load;
+/// nothing else is read, nothing is written) and its bounds. Made by the embedder, never by
+/// plan text.
+#[derive(Clone, Debug, PartialEq)]
 pub struct Sandbox {
     readable: Vec<PathBuf>,
+    time_limit: Option<Duration>,
+    memory_limit: Option<u64>,
+    max_samples: u64,
+    max_pixels: u64,
+}
+
+/// A sandboxed evaluation's time limit unless the embedder sets another.
+pub const DEFAULT_TIME_LIMIT: Duration = Duration::from_secs(60);
+/// A sandboxed evaluation's memory limit unless the embedder sets another, bytes (1 GiB).
+pub const DEFAULT_MEMORY_LIMIT: u64 = 1 << 30;
+/// The most candidates one designator search of a sandboxed session draws, unless the
+/// embedder sets another.
+pub const DEFAULT_MAX_SAMPLES: u64 = 100_000;
+/// The most pixels a camera of a sandboxed session has (2048 x 2048), unless the embedder
+/// sets another.
+pub const DEFAULT_MAX_PIXELS: u64 = 2048 * 2048;
+/// The most a sandbox allows: what any camera may have (8192 x 8192).
+pub const MAX_PIXELS_LIMIT: u64 = 8192 * 8192;
+/// The largest `max_samples` a sandbox takes.
+pub const MAX_SAMPLES_LIMIT: u64 = 1_000_000_000;
+/// The longest time limit a sandbox takes (a day).
+pub const TIME_LIMIT_LIMIT: Duration = Duration::from_secs(86_400);
+
+impl Default for Sandbox {
+    fn default() -> Self {
+        Sandbox {
+            readable: Vec::new(),
+            time_limit: Some(DEFAULT_TIME_LIMIT),
+            memory_limit: Some(DEFAULT_MEMORY_LIMIT),
+            max_samples: DEFAULT_MAX_SAMPLES,
+            max_pixels: DEFAULT_MAX_PIXELS,
+        }
+    }
 }
 
 impl Sandbox {
     /// A sandbox that reads nothing from disk (the shipped robots and the kitchen are built
-    /// in).
+    /// in), with the default bounds: 60 s and 1 GiB an evaluation, 100,000 candidates a
+    /// designator search, 2048 x 2048 pixels a camera.
     pub fn new() -> Sandbox {
         Sandbox::default()
+    }
+
+    /// Each evaluation's time limit (`None`: none). Fails outside (0, 1 day].
+    pub fn with_time_limit(mut self, limit: Option<Duration>) -> Result<Sandbox, String> {
+        if let Some(l) = limit {
+            if l.is_zero() || l > TIME_LIMIT_LIMIT {
+                return Err(format!(
+                    "a time limit of {} s: it must be more than 0 and at most {} s (a day), or none",
+                    l.as_secs_f64(),
+                    TIME_LIMIT_LIMIT.as_secs()
+                ));
+            }
+        }
+        self.time_limit = limit;
+        Ok(self)
+    }
+
+    /// Each evaluation's memory limit, bytes (`None`: none); it holds where the program
+    /// counts allocations ([`crate::memory::CountingAllocator`]). Fails outside 1 MiB to
+    /// 1 TiB.
+    pub fn with_memory_limit(mut self, bytes: Option<u64>) -> Result<Sandbox, String> {
+        if let Some(b) = bytes {
+            crate::memory::check_limit(b)?;
+        }
+        self.memory_limit = bytes;
+        Ok(self)
+    }
+
+    /// The most candidates one designator search draws (`max-samples` is refused above
+    /// it). Fails outside 1 to 10^9.
+    pub fn with_max_samples(mut self, n: u64) -> Result<Sandbox, String> {
+        if !(1..=MAX_SAMPLES_LIMIT).contains(&n) {
+            return Err(format!(
+                "a sandbox's max-samples of {n}: it must be from 1 to {MAX_SAMPLES_LIMIT}"
+            ));
+        }
+        self.max_samples = n;
+        Ok(self)
+    }
+
+    /// The most pixels a camera (and so a render) has. Fails outside 1 to 8192 x 8192.
+    pub fn with_max_pixels(mut self, n: u64) -> Result<Sandbox, String> {
+        if !(1..=MAX_PIXELS_LIMIT).contains(&n) {
+            return Err(format!(
+                "a sandbox's max-pixels of {n}: it must be from 1 to {MAX_PIXELS_LIMIT} (8192 x 8192)"
+            ));
+        }
+        self.max_pixels = n;
+        Ok(self)
+    }
+
+    /// The most pixels a camera has.
+    pub fn max_pixels(&self) -> u64 {
+        self.max_pixels
+    }
+
+    /// Refuses a camera of more than [`Sandbox::max_pixels`] pixels.
+    pub(crate) fn check_pixels(&self, fname: &str, width: u32, height: u32) -> Result<(), String> {
+        let n = width as u64 * height as u64;
+        if n > self.max_pixels {
+            return Err(format!(
+                "{fname}: a {width} x {height} camera has {n} pixels; a sandboxed session renders at most {} (Sandbox::with_max_pixels)",
+                self.max_pixels
+            ));
+        }
+        Ok(())
+    }
+
+    /// Each evaluation's time limit.
+    pub fn time_limit(&self) -> Option<Duration> {
+        self.time_limit
+    }
+
+    /// Each evaluation's memory limit, bytes.
+    pub fn memory_limit(&self) -> Option<u64> {
+        self.memory_limit
+    }
+
+    /// The most candidates one designator search draws.
+    pub fn max_samples(&self) -> u64 {
+        self.max_samples
+    }
+
+    /// Refuses a search of more than [`Sandbox::max_samples`] candidates.
+    pub(crate) fn check_samples(&self, fname: &str, n: u64) -> Result<(), String> {
+        if n > self.max_samples {
+            return Err(format!(
+                "{fname}: max-samples is {n}; a sandboxed session searches at most {} candidates per designator (Sandbox::with_max_samples)",
+                self.max_samples
+            ));
+        }
+        Ok(())
     }
 
     /// Lets the session read URDFs and meshes under `dir` (and its subdirectories). Fails

@@ -13,7 +13,7 @@
 //! [`EvalError`] and the session stays usable. A failed evaluation changes no world (worlds
 //! are immutable values); definitions made before the error stay, as in any REPL.
 //!
-//! Limits: [`Session::set_time_limit`] bounds each evaluation, `(with-timeout seconds
+//! Limits (`limits.rs`): [`Session::set_time_limit`] and [`Session::set_memory_limit`] bound each evaluation, `(with-timeout seconds
 //! expr)` a part of one, and an [`Interrupter`] (Ctrl-C) stops one; a designator's search
 //! in Rust checks them between rounds of candidates, and a watchdog thread interrupts code
 //! that never checks.
@@ -22,9 +22,8 @@ use std::panic::AssertUnwindSafe;
 
 use crate::panics::catch as catch_unwind;
 use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, OnceLock};
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 use steel::rerrs::SteelErr;
 use steel::rvals::SteelVal;
@@ -34,9 +33,10 @@ use steel::steel_vm::ThreadStateController;
 use super::convert::{custom, pose};
 use super::error::{EvalError, EvalErrorKind};
 use super::forms::{placed_in_file, SourceFile};
+use super::limits::{self, spawn_watchdog, Interrupter, Limits};
 use super::print::write_value;
 use super::sandbox::Sandbox;
-use super::state::{enter, Deadline, DeadlineKind, SessionState, Shared, UnhandledFailure};
+use super::state::{enter, SessionState, Shared, UnhandledFailure};
 use super::{builtin_modules, PRELUDE, SCHEME_LIBRARIES};
 use crate::designators::RecordedCostmap;
 use crate::world::{Pose, World};
@@ -110,56 +110,6 @@ impl std::fmt::Display for Value {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.write_str(&write_value(&self.0))
     }
-}
-
-/// Interrupts a running evaluation from another thread (Ctrl-C). Cheap to clone.
-#[derive(Clone)]
-pub struct Interrupter(ThreadStateController, Arc<AtomicBool>);
-
-impl Interrupter {
-    /// Stops the session's current evaluation at its next instruction (a designator's
-    /// search in Rust at its next round of candidates); it returns an
-    /// [`EvalErrorKind::Interrupted`] error. Without a running evaluation this does nothing.
-    pub fn interrupt(&self) {
-        self.1.store(true, Ordering::Relaxed);
-        self.0.interrupt();
-    }
-
-    /// Whether `other` interrupts the same session.
-    pub fn is(&self, other: &Interrupter) -> bool {
-        Arc::ptr_eq(&self.1, &other.1)
-    }
-}
-
-/// How long past a deadline the watchdog waits for the evaluation to stop at one of its
-/// own checks (a catchable `timeout:` error) before it interrupts it.
-const GRACE: Duration = Duration::from_millis(500);
-
-/// Watches `state`'s deadlines while the session lives: an evaluation still running
-/// [`GRACE`] after one is interrupted (Scheme code that never reaches a check, such as a
-/// loop of its own, is stopped this way).
-fn spawn_watchdog(
-    state: std::sync::Weak<std::sync::Mutex<SessionState>>,
-    c: ThreadStateController,
-) {
-    let _ = std::thread::Builder::new()
-        .name("spatula-watchdog".into())
-        .spawn(move || loop {
-            std::thread::sleep(Duration::from_millis(20));
-            let Some(shared) = state.upgrade() else {
-                return;
-            };
-            let mut s = shared.lock().unwrap_or_else(|p| p.into_inner());
-            if s.stop.load(Ordering::Relaxed) {
-                continue;
-            }
-            let now = Instant::now();
-            if let Some(d) = s.deadlines.iter().find(|d| now >= d.at + GRACE) {
-                s.stopped_because = Some(d.message());
-                s.stop.store(true, Ordering::Relaxed);
-                c.interrupt();
-            }
-        });
 }
 
 /// The vocabulary and libraries compiled once, from which sessions are made in
@@ -239,7 +189,7 @@ pub struct Session {
     pub(super) engine: Engine,
     pub(super) state: Shared,
     controller: ThreadStateController,
-    time_limit: Option<Duration>,
+    limits: Limits,
 }
 
 fn steel_home() {
@@ -316,6 +266,14 @@ impl Session {
     /// A session over `engine`, its state new, with its watchdog.
     fn around(engine: Engine, seed: u64, sandbox: Option<Arc<Sandbox>>) -> Session {
         let mut fresh = SessionState::new(seed);
+        // A sandbox's bounds; its memory limit where allocations are counted.
+        let limits = match &sandbox {
+            Some(s) => Limits {
+                time: s.time_limit(),
+                memory: s.memory_limit().filter(|_| crate::memory::installed()),
+            },
+            None => Limits::default(),
+        };
         fresh.sandbox = sandbox;
         let state = Shared::new(fresh);
         let controller = engine.get_thread_state_controller();
@@ -324,7 +282,7 @@ impl Session {
             engine,
             state,
             controller,
-            time_limit: None,
+            limits,
         }
     }
 
@@ -362,14 +320,18 @@ impl Session {
         &mut self,
         f: impl FnOnce(&mut Engine) -> Result<Vec<SteelVal>, SteelErr>,
     ) -> Result<Vec<Value>, EvalError> {
-        self.start_evaluation();
+        self.limits.start(&self.state, &self.controller);
         let _current = enter(&self.state);
+        let meter = self.state.lock().memory.clone();
         let engine = &mut self.engine;
-        let result = catch_unwind(AssertUnwindSafe(|| f(engine)));
-        let stopped = self.end_evaluation();
+        let result = {
+            let _counted = meter.enter();
+            catch_unwind(AssertUnwindSafe(|| f(engine)))
+        };
+        let stopped = limits::end(&self.state, &self.controller);
         match result {
             Ok(Ok(values)) => Ok(values.into_iter().map(Value).collect()),
-            Ok(Err(e)) => Err(self.stopped_error(self.scheme_error(e), stopped)),
+            Ok(Err(e)) => Err(limits::stopped_error(self.scheme_error(e), stopped)),
             Err(p) => Err(panic_error(&p)),
         }
     }
@@ -380,77 +342,47 @@ impl Session {
     /// second later. Either way the evaluation fails with [`EvalErrorKind::TimedOut`] and
     /// the session stays usable.
     pub fn set_time_limit(&mut self, limit: Option<Duration>) {
-        self.time_limit = limit;
+        self.limits.time = limit;
     }
 
-    fn start_evaluation(&mut self) {
-        self.controller.resume();
-        let mut s = self.state.lock();
-        s.stop.store(false, Ordering::Relaxed);
-        s.stopped_because = None;
-        s.deadlines.clear();
-        if let Some(l) = self.time_limit {
-            s.deadlines.push(Deadline {
-                at: Instant::now() + l,
-                seconds: l.as_secs_f64(),
-                what: DeadlineKind::TimeLimit,
-            });
-        }
+    /// Limits every later evaluation to holding `bytes` of memory it allocated (`None`: no
+    /// limit, the default outside a sandbox): lists, worlds, images, costmaps, Steel's call
+    /// frames, whatever the evaluation's thread allocates and has not freed. Past it the
+    /// evaluation is interrupted within milliseconds and fails with
+    /// [`EvalErrorKind::MemoryLimit`]; what it held is freed and the session stays usable.
+    /// Refused, changing nothing, outside 1 MiB to 1 TiB, and when the program does not
+    /// count allocations ([`crate::memory::CountingAllocator`] is not its global
+    /// allocator).
+    pub fn set_memory_limit(&mut self, bytes: Option<u64>) -> Result<(), String> {
+        limits::check_memory_limit(bytes)?;
+        self.limits.memory = bytes;
+        Ok(())
     }
 
-    /// Clears the evaluation's deadlines and stop flag; why it was stopped, if it was:
-    /// `Some(Some(message))` by the watchdog, `Some(None)` by an interrupt.
-    fn end_evaluation(&mut self) -> Option<Option<String>> {
-        let stopped = {
-            let mut s = self.state.lock();
-            s.deadlines.clear();
-            // A search an error ended is not under way any more (its bar goes away).
-            if let Some(p) = &s.progress {
-                p.lock().unwrap_or_else(|e| e.into_inner()).active = false;
-            }
-            let was = s.stop.swap(false, Ordering::Relaxed);
-            let why = s.stopped_because.take();
-            was.then_some(why)
-        };
-        self.controller.resume();
-        stopped
-    }
-
-    fn stopped_error(&self, mut e: EvalError, stopped: Option<Option<String>>) -> EvalError {
-        match stopped {
-            Some(Some(why)) => {
-                e.kind = EvalErrorKind::TimedOut;
-                // Steel's report of the interrupt, with the reason in place of its words.
-                let rest: Vec<&str> = e
-                    .report
-                    .lines()
-                    .filter(|l| l.trim() != "interrupted" && !l.contains("Interrupted by user"))
-                    .collect();
-                e.report = format!("{why}\n{}", rest.join("\n")).trim_end().to_string();
-                e.message = why;
-            }
-            Some(None) => e.kind = EvalErrorKind::Interrupted,
-            None if e.message.contains("timeout:") => e.kind = EvalErrorKind::TimedOut,
-            None => {}
-        }
-        e
+    /// The memory limit of its evaluations, bytes.
+    pub fn memory_limit(&self) -> Option<u64> {
+        self.limits.memory
     }
 
     /// Calls the Scheme function bound to `name` with `args` (values from earlier
     /// evaluations) and returns its value. Cheaper than `eval` for a function called many
     /// times: nothing is compiled.
     pub fn call(&mut self, name: &str, args: &[Value]) -> Result<Value, EvalError> {
-        self.start_evaluation();
+        self.limits.start(&self.state, &self.controller);
         let _current = enter(&self.state);
+        let meter = self.state.lock().memory.clone();
         let engine = &mut self.engine;
         let args: Vec<SteelVal> = args.iter().map(|v| v.0.clone()).collect();
-        let result = catch_unwind(AssertUnwindSafe(|| {
-            engine.call_function_by_name_with_args(name, args)
-        }));
-        let stopped = self.end_evaluation();
+        let result = {
+            let _counted = meter.enter();
+            catch_unwind(AssertUnwindSafe(|| {
+                engine.call_function_by_name_with_args(name, args)
+            }))
+        };
+        let stopped = limits::end(&self.state, &self.controller);
         match result {
             Ok(Ok(v)) => Ok(Value(v)),
-            Ok(Err(e)) => Err(self.stopped_error(self.scheme_error(e), stopped)),
+            Ok(Err(e)) => Err(limits::stopped_error(self.scheme_error(e), stopped)),
             Err(p) => Err(panic_error(&p)),
         }
     }

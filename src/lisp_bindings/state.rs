@@ -31,7 +31,14 @@ pub struct SessionState {
     /// `with-timeout`, innermost last.
     pub deadlines: Vec<Deadline>,
     /// Why the watchdog stopped the evaluation, when it did.
-    pub stopped_because: Option<String>,
+    pub stopped_because: Option<Stopped>,
+    /// Whether an evaluation is under way (the watchdog looks only then).
+    pub evaluating: bool,
+    /// What the evaluation under way allocated and still holds (counted only when the
+    /// program's allocator counts, [`crate::memory`]).
+    pub memory: crate::memory::Meter,
+    /// The memory limit of the evaluation under way, bytes.
+    pub memory_limit: Option<u64>,
     /// Print each decision of every designator search (`spatula run --trace`).
     pub trace_search: bool,
     /// Where designator searches report how far they got, when something displays it.
@@ -66,6 +73,15 @@ pub struct SessionState {
     /// What a sandboxed session may read ([`super::Session::sandboxed`]); `None` for an
     /// ordinary session.
     pub sandbox: Option<Arc<super::sandbox::Sandbox>>,
+}
+
+/// Why the watchdog stopped an evaluation: its message and the error kind it gives.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Stopped {
+    /// What the error says.
+    pub message: String,
+    /// [`super::EvalErrorKind::TimedOut`] or [`super::EvalErrorKind::MemoryLimit`].
+    pub kind: super::EvalErrorKind,
 }
 
 /// A failure no handler took: what `spatula project` reports of a world whose plan failed.
@@ -139,6 +155,9 @@ impl SessionState {
             stop: Arc::new(AtomicBool::new(false)),
             deadlines: Vec::new(),
             stopped_because: None,
+            evaluating: false,
+            memory: crate::memory::Meter::new(),
+            memory_limit: None,
             recorded_costmaps: None,
             trace_search: false,
             progress: None,
@@ -161,8 +180,8 @@ impl SessionState {
         if self.stop.load(Ordering::Relaxed) {
             return Some(
                 self.stopped_because
-                    .clone()
-                    .unwrap_or_else(|| "interrupted".to_string()),
+                    .as_ref()
+                    .map_or_else(|| "interrupted".to_string(), |s| s.message.clone()),
             );
         }
         passed(&self.deadlines)
