@@ -41,7 +41,8 @@
 //!   embedders use).
 //! - [`testing`]: Scheme test files run (over `Session`); [`examples`]: the checked
 //!   examples of the help text and tutorial; [`panics`]: panics of readers and of Steel
-//!   turned into errors where they are caught (used from geometry up).
+//!   turned into errors where they are caught (used from geometry up); [`memory`]: the
+//!   counting allocator behind memory limits.
 //!
 //! Dependencies point only along those arrows (nothing below `lisp_bindings` imports
 //! `steel`), and no folder's modules import each other in a cycle: `tests/layout.rs`

@@ -10,7 +10,7 @@ const MAX_LINES: usize = 700;
 
 /// The layers, lowest first: a module may import from its own layer and those before it.
 const LAYERS: &[&[&str]] = &[
-    &["panics", "examples"],
+    &["panics", "examples", "memory"],
     &["geometry"],
     &["robot"],
     &["world"],

@@ -312,6 +312,30 @@ fn runaway_memory_searches_and_renders_stop_at_the_sandboxs_bounds() {
         assert!(e.message.contains("limit of 128 MB"), "{}", e.message);
         assert_eq!(s.eval("(+ 1 2)").unwrap()[0].to_string(), "3");
     }
+    // One allocation larger than the limit, which the watchdog could not stop in time.
+    for (text, part) in [
+        (
+            "(make-vector 3000000000 0)",
+            "make-vector: 3000000000 elements would take 45776 MB",
+        ),
+        ("(range 0 3000000000)", "range: 3000000000 elements"),
+        (
+            "(make-string 2000000000 #\\a)",
+            "make-string: 2000000000 elements",
+        ),
+        (
+            "(eval '(make-bytes 3000000000 0))",
+            "make-bytes: 3000000000 elements",
+        ),
+        ("(%sandbox-check-size 'range '(1))", "reserved"),
+    ] {
+        let m = refused(&mut s, text);
+        assert!(m.contains(part), "{text}: {m}");
+    }
+    assert_eq!(
+        s.eval("(length (range 0 1000))").unwrap()[0].to_string(),
+        "1000"
+    );
     // A designator with a billion samples, a 100,000 x 100,000 render.
     let m = refused(
         &mut s,

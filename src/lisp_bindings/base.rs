@@ -21,6 +21,8 @@ const FUNCTIONS: &[Native] = &[
     native!("raise-error", "message", raise_error),
     native!("temp-directory", "", temp_directory),
     native!("%sandboxed?", "", sandboxed),
+    native!("%sandbox-check-size", "name arguments", sandbox_check_size),
+    native!("%sandbox-check-datum", "form", sandbox_check_datum),
     native!("%push-deadline!", "seconds", push_deadline),
     native!("%pop-deadline!", "", pop_deadline),
     native!("check-time", "", check_time),
@@ -42,6 +44,30 @@ fn raise_error(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
 /// `(%sandboxed?)`: whether the session is sandboxed (the libraries refuse what writes).
 fn sandboxed(_fname: &str, _a: &[SteelVal]) -> SResult<SteelVal> {
     Ok(SteelVal::BoolV(current_state().lock().sandbox.is_some()))
+}
+
+/// `(%sandbox-check-size name args)`: in a sandboxed session, refuses a constructor call
+/// that would allocate more than the evaluation's memory limit at once (1 GiB without one).
+fn sandbox_check_size(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    let name = super::convert::name(fname, "the function", &a[0])?;
+    let args = super::convert::list(fname, "the arguments", &a[1])?;
+    let budget = {
+        let s = current_state();
+        let s = s.lock();
+        match s.sandbox {
+            None => return Ok(SteelVal::Void),
+            Some(_) => s.memory_limit.unwrap_or(1 << 30),
+        }
+    };
+    super::sandbox::check_size(&name, &args, budget).map_err(error)?;
+    Ok(SteelVal::Void)
+}
+
+/// `(%sandbox-check-datum form)`: what a sandboxed session's `eval` checks first.
+fn sandbox_check_datum(_fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    super::sandbox::check_datum(&a[0], super::sandbox::refused_names())
+        .map_err(|m| error(format!("eval: {m}")))?;
+    Ok(SteelVal::Void)
 }
 
 fn temp_directory(_fname: &str, _a: &[SteelVal]) -> SResult<SteelVal> {

@@ -341,7 +341,7 @@ pub(super) fn engine() -> Engine {
         engine.register_module(BuiltInModule::new(*name));
     }
     engine.register_source_module_resolver(NoDisk);
-    engine.register_value("%sandbox-check-datum", SteelVal::FuncV(check_datum_native));
+    engine.register_steel_module("spatula/sandbox".to_string(), MODULE.to_string());
     engine
 }
 
@@ -353,9 +353,25 @@ pub fn refused_names() -> &'static [String] {
     REFUSED_NAMES.get().map_or(&[], |v| v.as_slice())
 }
 
-/// Run in a sandboxed template once the libraries are compiled: `eval` checks its datum
-/// first (the real one is captured, out of reach of plan text).
-pub(super) const PRELUDE: &str = "(define eval (let ((real #%prim.eval)) (lambda (form) (%sandbox-check-datum form) (real form))))";
+/// The module a sandboxed template requires once the libraries are compiled: `eval`
+/// checks its datum first, and the constructors that take a size check it against the
+/// memory limit before one allocation the watchdog could not stop (the real ones captured,
+/// out of reach of plan text). A module, so that its errors are placed at the user's form.
+pub(super) const MODULE: &str = "
+(require-builtin spatula/base)
+(provide eval make-vector make-string make-bytes range)
+(define eval (let ((real #%prim.eval)) (lambda (form) (%sandbox-check-datum form) (real form))))
+(define make-vector (let ((real #%prim.make-vector)) (lambda args (%sandbox-check-size 'make-vector args) (apply real args))))
+(define make-string (let ((real #%prim.make-string)) (lambda args (%sandbox-check-size 'make-string args) (apply real args))))
+(define make-bytes (let ((real #%prim.make-bytes)) (lambda args (%sandbox-check-size 'make-bytes args) (apply real args))))
+(define range (let ((real #%prim.range)) (lambda args (%sandbox-check-size 'range args) (apply real args))))
+";
+
+/// What a sandboxed template runs once the libraries are compiled.
+pub(super) const PRELUDE: &str = "(require \"spatula/sandbox\")";
+
+/// The functions [`MODULE`] wraps: their `#%prim.` names are bound to the wrappers too.
+const WRAPPED: &[&str] = &["eval", "make-vector", "make-string", "make-bytes", "range"];
 
 /// Resolves every module name Steel and spatula do not have to nothing: such a `require`
 /// fails instead of reading a file.
@@ -371,7 +387,8 @@ impl steel::compiler::modules::SourceModuleResolver for NoDisk {
 }
 
 /// Binds each refused name the engine has (and its `#%prim.` twin) to a function that
-/// refuses, naming itself, and `#%prim.eval` to the checking `eval`. Code compiled before
+/// refuses, naming itself, and the `#%prim.` names of what [`MODULE`] wraps to the
+/// wrappers. Code compiled before
 /// (Steel's prelude, spatula's libraries) keeps what it was compiled against.
 pub(super) fn refuse_globals(engine: &mut Engine) {
     for n in refused_names() {
@@ -381,20 +398,10 @@ pub(super) fn refuse_globals(engine: &mut Engine) {
             }
         }
     }
-    if let Ok(eval) = engine.extract_value("eval") {
-        engine.register_value("#%prim.eval", eval);
-    }
-}
-
-fn check_datum_native(args: &[SteelVal]) -> Result<SteelVal, SteelErr> {
-    match args {
-        [form] => check_datum(form, refused_names())
-            .map(|()| SteelVal::Void)
-            .map_err(|m| SteelErr::new(ErrorKind::Generic, format!("eval: {m}"))),
-        _ => Err(SteelErr::new(
-            ErrorKind::ArityMismatch,
-            format!("eval takes one form, got {} arguments", args.len()),
-        )),
+    for name in WRAPPED {
+        if let Ok(f) = engine.extract_value(name) {
+            engine.register_value(&format!("#%prim.{name}"), f);
+        }
     }
 }
 
@@ -408,13 +415,46 @@ fn refusal(name: &str) -> SteelVal {
     SteelVal::anonymous_boxed_function(Arc::new(function))
 }
 
+/// Refuses `(name args ...)` of a size-taking constructor that would allocate more than
+/// `budget` bytes at once: `(make-vector n ...)` 16 bytes an element, `(range [a] b)` 32,
+/// `(make-string n ...)` 4 and `(make-bytes n ...)` 1.
+pub(crate) fn check_size(name: &str, args: &[SteelVal], budget: u64) -> Result<(), String> {
+    let int = |v: &SteelVal| match v {
+        SteelVal::IntV(n) => Some(*n as i64),
+        _ => None,
+    };
+    let (count, per) = match name {
+        "range" => match args {
+            [n] => (int(n), 32),
+            [a, b, ..] => (int(b).zip(int(a)).map(|(b, a)| b - a), 32),
+            _ => (None, 32),
+        },
+        "make-string" => (args.first().and_then(int), 4),
+        "make-bytes" => (args.first().and_then(int), 1),
+        _ => (args.first().and_then(int), 16),
+    };
+    let Some(n) = count.filter(|n| *n > 0) else {
+        return Ok(()); // The function's own check says what is wrong.
+    };
+    let bytes = (n as u64).saturating_mul(per);
+    if bytes > budget {
+        return Err(format!(
+            "{name}: {n} elements would take {} MB at once; a sandboxed session makes at most {} MB in one allocation (its memory limit)",
+            bytes >> 20,
+            budget >> 20
+        ));
+    }
+    Ok(())
+}
+
 /// Why `word` may not appear in a sandboxed text, if it may not.
 fn refused_word(word: &str) -> Option<String> {
     let reserved = word.starts_with("#%")
         || word.starts_with("##")
         || word.contains("__%#__")
         || word.starts_with("__module-")
-        || word.starts_with("%-builtin-module-");
+        || word.starts_with("%-builtin-module-")
+        || word.starts_with("%sandbox-");
     if reserved {
         return Some(format!(
             "`{word}` is a name reserved to Steel and spatula; a sandboxed session does not let plan text use it"
