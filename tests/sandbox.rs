@@ -100,6 +100,14 @@ fn hostile_plan_texts_are_refused_and_nothing_is_written() {
             "%list-modules! is not available",
         ),
         // Network and modules.
+        (
+            r#"(tcp-connect "127.0.0.1:80")"#.into(),
+            "tcp-connect is not available in a sandboxed session",
+        ),
+        (
+            r#"(tcp-listen "127.0.0.1:0")"#.into(),
+            "tcp-listen is not available",
+        ),
         ("(require-builtin steel/tcp)".into(), "require-builtin"),
         (
             r#"(require "/etc/passwd")"#.into(),
@@ -153,7 +161,13 @@ fn hostile_plan_texts_are_refused_and_nothing_is_written() {
         ),
     ];
     let mut wrong = Vec::new();
-    for (text, part) in &cases {
+    // Each text as written, and the same form given to `eval`.
+    let through_eval: Vec<(String, &str)> = cases
+        .iter()
+        .filter(|(t, _)| !t.starts_with("(eval"))
+        .map(|(t, part)| (format!("(eval '{t})"), *part))
+        .collect();
+    for (text, part) in cases.iter().chain(&through_eval) {
         let m = refused(&mut s, text);
         if !m.contains(part) {
             wrong.push(format!(

@@ -289,6 +289,20 @@ pub const REFUSED: &[&str] = &[
     "spawn-native-thread",
 ];
 
+/// The network functions of Steel's TCP and HTTP modules, which a sandboxed engine does
+/// not register: bound to a refusal anyway, so that a plan reaching for the network is told
+/// why rather than that the name is unknown.
+const NETWORK: &[&str] = &[
+    "tcp-connect",
+    "tcp-listen",
+    "tcp-accept",
+    "tcp-accept-with-addr",
+    "tcp-stream-reader",
+    "tcp-stream-writer",
+    "tcp-stream-buffered-reader",
+    "download-file!",
+];
+
 /// Steel modules a sandboxed session replaces by empty ones.
 const EMPTIED: &[&str] = &[
     "steel/process",
@@ -325,7 +339,11 @@ pub const MAX_SOURCE_BYTES: usize = 4 << 20;
 pub(super) fn engine() -> Engine {
     let mut engine = Engine::new_sandboxed();
     REFUSED_NAMES.get_or_init(|| {
-        let mut names: Vec<String> = REFUSED.iter().map(|s| s.to_string()).collect();
+        let mut names: Vec<String> = REFUSED
+            .iter()
+            .chain(NETWORK)
+            .map(|s| s.to_string())
+            .collect();
         for m in ["steel/process", "steel/git"] {
             if let Some(module) = engine.builtin_modules().get(m) {
                 let mut more = module.names();
@@ -347,8 +365,8 @@ pub(super) fn engine() -> Engine {
 
 static REFUSED_NAMES: OnceLock<Vec<String>> = OnceLock::new();
 
-/// Every name a sandboxed session refuses: [`REFUSED`] and the functions of Steel's process
-/// and git modules (empty until the first sandboxed engine is made).
+/// Every name a sandboxed session refuses: [`REFUSED`], the network's, and the functions of
+/// Steel's process and git modules (empty until the first sandboxed engine is made).
 pub fn refused_names() -> &'static [String] {
     REFUSED_NAMES.get().map_or(&[], |v| v.as_slice())
 }
@@ -397,6 +415,9 @@ pub(super) fn refuse_globals(engine: &mut Engine) {
                 engine.register_value(&name, refusal(n));
             }
         }
+    }
+    for n in NETWORK {
+        engine.register_value(n, refusal(n));
     }
     for name in WRAPPED {
         if let Ok(f) = engine.extract_value(name) {
