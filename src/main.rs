@@ -90,6 +90,8 @@ enum Command {
         /// Instead: the summary of these results files (the shards of one run) together.
         #[arg(long, value_name = "FILES", num_args = 1.., conflicts_with_all = ["file", "shard", "out"])]
         merge: Vec<PathBuf>,
+        #[command(flatten)]
+        sandbox: cli::SandboxArgs,
     },
     /// Measure the paper's query on the benchmark scene (../shared/bench/SCENE.md) and the
     /// default kitchen; prints a table and JSON.
@@ -183,6 +185,7 @@ fn main() -> ExitCode {
             out,
             time_limit,
             plot,
+            sandbox,
             ..
         } => (|| {
             let shard = match shard {
@@ -200,6 +203,7 @@ fn main() -> ExitCode {
                     out,
                     time_limit,
                     plot,
+                    sandbox,
                 },
             )
         })(),

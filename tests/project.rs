@@ -328,3 +328,52 @@ fn a_plan_that_does_not_compile_is_each_worlds_error() {
     }
     assert!(text(&r).contains("0 of 3 worlds succeeded"), "{}", text(&r));
 }
+
+#[test]
+fn a_sandboxed_projection_refuses_the_machine_in_every_world_and_replays_sandboxed() {
+    let d = dir();
+    let plan = d.join("reaching-out.scm");
+    // Half the worlds (by their seed's parity) reach for the environment.
+    std::fs::write(
+        &plan,
+        "(if (even? (world-seed)) (env-var \"HOME\") (displayln (stable? (kitchen-world) 'cup-1)))\n",
+    )
+    .unwrap();
+    let out = d.join("reaching-out.jsonl");
+    let r = spatula(&[
+        "project",
+        plan.to_str().unwrap(),
+        "--worlds",
+        "6",
+        "--sandbox",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(r.status.success(), "{}", text(&r));
+    let done = outcomes(&out);
+    assert_eq!(done.len(), 6);
+    let refused = done.iter().filter(|o| o["kind"] == "scheme-error").count();
+    assert!(refused > 0 && refused < 6, "{done:?}");
+    for o in done.iter().filter(|o| o["kind"] == "scheme-error") {
+        let m = o["message"].as_str().unwrap();
+        assert!(
+            m.contains("env-var is not available in a sandboxed session"),
+            "{m}"
+        );
+    }
+    assert!(
+        text(&r).contains(": spatula run --sandbox "),
+        "the replay line runs the plan sandboxed too: {}",
+        text(&r)
+    );
+    // The same plan unsandboxed: every world succeeds.
+    let r = spatula(&[
+        "project",
+        plan.to_str().unwrap(),
+        "--worlds",
+        "6",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(text(&r).contains("6 of 6 worlds succeeded"), "{}", text(&r));
+}

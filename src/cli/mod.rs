@@ -35,33 +35,71 @@ pub struct SandboxArgs {
 }
 
 impl SandboxArgs {
-    /// The session to evaluate in, its samplers seeded by `seed`.
-    pub fn session(&self, seed: u64) -> Result<Session> {
-        let memory = match self.memory_limit {
-            None => None,
-            Some(mb) if mb.is_finite() && mb > 0.0 => Some((mb * (1u64 << 20) as f64) as u64),
+    /// `--memory-limit`, bytes; an error for a value no limit can be.
+    pub fn memory(&self) -> Result<Option<u64>> {
+        match self.memory_limit {
+            None => Ok(None),
+            Some(mb) if mb.is_finite() && mb > 0.0 => {
+                let bytes = (mb * (1u64 << 20) as f64) as u64;
+                spatula::memory::check_limit(bytes)
+                    .map_err(|e| anyhow::anyhow!("--memory-limit {mb}: {e}"))?;
+                Ok(Some(bytes))
+            }
             Some(mb) => {
                 anyhow::bail!("--memory-limit must be a positive number of megabytes, got {mb}")
             }
-        };
+        }
+    }
+
+    /// The sandbox asked for (`--sandbox`), reading under `--allow-read`, with
+    /// `--memory-limit` in place of its default.
+    pub fn sandbox(&self) -> Result<Option<Sandbox>> {
+        if !self.sandbox {
+            return Ok(None);
+        }
+        let mut sandbox = Sandbox::new();
+        for dir in &self.allow_read {
+            sandbox = sandbox
+                .allow_reading(dir)
+                .map_err(|e| anyhow::anyhow!("--allow-read: {e}"))?;
+        }
+        if let Some(bytes) = self.memory()? {
+            sandbox = sandbox
+                .with_memory_limit(Some(bytes))
+                .map_err(|e| anyhow::anyhow!("--memory-limit: {e}"))?;
+        }
+        Ok(Some(sandbox))
+    }
+
+    /// A template for sessions as asked: sandboxed or not.
+    pub fn template(&self) -> Result<spatula::SessionTemplate> {
+        match self.sandbox()? {
+            Some(s) => spatula::SessionTemplate::sandboxed(s),
+            None => spatula::SessionTemplate::new(),
+        }
+        .map_err(|e| anyhow::anyhow!("{e}"))
+    }
+
+    /// Applies `--memory-limit` to a session (a sandboxed one has it already).
+    pub fn limit(&self, session: &mut Session) -> Result<()> {
+        if let Some(bytes) = self.memory()? {
+            session
+                .set_memory_limit(Some(bytes))
+                .map_err(|e| anyhow::anyhow!("--memory-limit: {e}"))?;
+        }
+        Ok(())
+    }
+
+    /// The session to evaluate in, its samplers seeded by `seed`.
+    pub fn session(&self, seed: u64) -> Result<Session> {
         let mut session = if self.sandbox {
-            let mut sandbox = Sandbox::new();
-            for dir in &self.allow_read {
-                sandbox = sandbox
-                    .allow_reading(dir)
-                    .map_err(|e| anyhow::anyhow!("--allow-read: {e}"))?;
-            }
-            spatula::SessionTemplate::sandboxed(sandbox)
-                .and_then(|t| t.session(seed))
+            self.template()?
+                .session(seed)
                 .map_err(|e| anyhow::anyhow!("{e}"))?
         } else {
             Session::with_seed(seed).map_err(|e| anyhow::anyhow!("{e}"))?
         };
-        if memory.is_some() {
-            session
-                .set_memory_limit(memory)
-                .map_err(|e| anyhow::anyhow!("--memory-limit: {e}"))?;
-        }
+        self.limit(&mut session)?;
         Ok(session)
     }
 }

@@ -31,6 +31,8 @@ pub struct Options {
     pub time_limit: f64,
     /// Where the plot goes, if one is asked.
     pub plot: Option<PathBuf>,
+    /// Each world sandboxed, or with a memory limit.
+    pub sandbox: super::SandboxArgs,
 }
 
 /// `K/N` with K < N.
@@ -59,6 +61,8 @@ struct Projector<'a> {
     compiled: Option<CompiledFile>,
     file: &'a Path,
     time_limit: f64,
+    /// `--memory-limit`, for each world's session.
+    limits: &'a super::SandboxArgs,
     /// Each world's searches on one thread (the worlds use the cores already).
     one_thread_searches: bool,
     stop: &'a Stop,
@@ -95,6 +99,8 @@ impl Projector<'_> {
         if self.time_limit > 0.0 {
             session.set_time_limit(Some(Duration::from_secs_f64(self.time_limit)));
         }
+        // Checked before the threads began: it cannot fail here.
+        let _ = self.limits.limit(&mut session);
         let interrupter = session.interrupter();
         stop.running.lock().unwrap().push(interrupter.clone());
         if stop.is_set() {
@@ -202,6 +208,7 @@ fn project_all(
     worlds: &[usize],
     threads: usize,
     time_limit: f64,
+    limits: &super::SandboxArgs,
     stop: &Stop,
 ) -> Result<(Vec<Outcome>, Option<World>)> {
     let next = AtomicUsize::new(0);
@@ -212,10 +219,10 @@ fn project_all(
     std::thread::scope(|scope| {
         for _ in 0..threads {
             scope.spawn(|| {
-                let template = match SessionTemplate::new() {
+                let template = match limits.template() {
                     Ok(t) => t,
                     Err(e) => {
-                        *failed.lock().unwrap() = Some(e.message);
+                        *failed.lock().unwrap() = Some(e.to_string());
                         return;
                     }
                 };
@@ -225,6 +232,7 @@ fn project_all(
                     compiled: template.compile_file(file).ok(),
                     file,
                     time_limit,
+                    limits,
                     one_thread_searches: threads > 1,
                     stop,
                 };
@@ -278,7 +286,11 @@ pub fn main(file: &Path, seed: u64, options: Options) -> Result<ExitCode> {
         out,
         time_limit,
         plot,
+        sandbox,
     } = options;
+    // Refused here, once, rather than in every thread.
+    sandbox.sandbox()?;
+    sandbox.memory()?;
     if worlds == 0 {
         bail!("--worlds must be 1 or more (how many worlds to project), got 0");
     }
@@ -322,7 +334,7 @@ pub fn main(file: &Path, seed: u64, options: Options) -> Result<ExitCode> {
         run.plan
     );
     let start = Instant::now();
-    let (outcomes, written) = project_all(file, seed, &mine, threads, time_limit, &stop)?;
+    let (outcomes, written) = project_all(file, seed, &mine, threads, time_limit, &sandbox, &stop)?;
     let elapsed = start.elapsed().as_secs_f64();
     write_results(&out, &run, &outcomes)?;
     let interrupted = stop.is_set();
@@ -334,7 +346,20 @@ pub fn main(file: &Path, seed: u64, options: Options) -> Result<ExitCode> {
         );
     }
     let summary = Summary { run, outcomes };
-    print!("{}", summary.text());
+    let text = summary.text();
+    // A sandboxed projection's worlds replay sandboxed too.
+    if sandbox.sandbox {
+        let mut flags = String::from("--sandbox");
+        for d in &sandbox.allow_read {
+            flags.push_str(&format!(" --allow-read {}", d.display()));
+        }
+        print!(
+            "{}",
+            text.replace(": spatula run ", &format!(": spatula run {flags} "))
+        );
+    } else {
+        print!("{text}");
+    }
     println!(
         "{:.1} s wall for {} worlds; results in {}",
         elapsed,
