@@ -212,6 +212,29 @@ fn the_repl_survives_errors_and_reads_multi_line_input() {
     assert!(stdout.contains("bowl"), "{stdout}");
 }
 
+#[test]
+fn a_sandboxed_repl_has_the_vocabulary_and_none_of_the_machine() {
+    let dir = std::env::temp_dir().join(format!("spatula-cli-render-{}", std::process::id()));
+    let (stdout, stderr) = repl_with(
+        &["--sandbox"],
+        &format!(
+            "(stable? (kitchen-world) 'cup-1)\n(env-var \"HOME\")\n,render {}\n(+ 1 2)\n",
+            dir.display()
+        ),
+    );
+    assert!(stdout.contains("#t"), "{stdout}");
+    assert!(stdout.contains('3'), "{stdout}");
+    assert!(
+        stderr.contains("env-var is not available in a sandboxed session"),
+        "{stderr}"
+    );
+    assert!(
+        stderr.contains(",render writes pictures, and a sandboxed session writes no files"),
+        "{stderr}"
+    );
+    assert!(!dir.exists(), "the sandboxed REPL wrote {}", dir.display());
+}
+
 /// A failure raised inside the plan library is shown by its message, once, with no lines of
 /// spatula's own Scheme; an error in the input points at the input's line.
 #[test]
@@ -238,8 +261,13 @@ fn the_repl_shows_each_message_once_and_only_the_users_lines() {
 
 /// Runs the REPL on `input` (standard input, not a terminal); it must exit 0.
 fn repl(input: &str) -> (String, String) {
+    repl_with(&[], input)
+}
+
+fn repl_with(flags: &[&str], input: &str) -> (String, String) {
     let mut child = spatula()
         .arg("repl")
+        .args(flags)
         .env("SPATULA_HISTORY", temp_file("history", "").as_os_str())
         .stdin(Stdio::piped())
         .stdout(Stdio::piped())

@@ -33,14 +33,12 @@ fn refused(s: &mut Session, text: &str) -> String {
     e.message
 }
 
-#[test]
-fn hostile_plan_texts_are_refused_and_nothing_is_written() {
-    let out = scratch("writes");
-    let file = out.join("written.txt");
+/// Plan texts that try to get out, each with a part of the message a sandboxed session
+/// must give; `file` is where the writing ones write.
+fn hostile(file: &std::path::Path) -> Vec<(String, &'static str)> {
+    let out = file.parent().unwrap();
     let f = file.display();
-    let mut s = Session::sandboxed().unwrap();
-    s.set_time_limit(Some(std::time::Duration::from_secs(20)));
-    let cases: Vec<(String, &str)> = vec![
+    vec![
         // Reading a system file.
         (r#"(open-input-file "/etc/passwd")"#.into(), "sandbox"),
         (
@@ -159,16 +157,31 @@ fn hostile_plan_texts_are_refused_and_nothing_is_written() {
             r#"(set-package-path! (list "/etc"))"#.into(),
             "outside what this sandboxed session may read",
         ),
-    ];
-    let mut wrong = Vec::new();
-    // Each text as written, and the same form given to `eval`.
+    ]
+}
+
+/// [`hostile`]'s texts, and each given to `eval`.
+fn with_eval(cases: Vec<(String, &'static str)>) -> Vec<(String, &'static str)> {
     let through_eval: Vec<(String, &str)> = cases
         .iter()
         .filter(|(t, _)| !t.starts_with("(eval"))
         .map(|(t, part)| (format!("(eval '{t})"), *part))
         .collect();
-    for (text, part) in cases.iter().chain(&through_eval) {
-        let m = refused(&mut s, text);
+    cases.into_iter().chain(through_eval).collect()
+}
+
+#[test]
+fn hostile_plan_texts_are_refused_and_nothing_is_written() {
+    let out = scratch("writes");
+    let file = out.join("written.txt");
+    let f = file.display();
+    let mut s = Session::sandboxed().unwrap();
+    s.set_time_limit(Some(std::time::Duration::from_secs(20)));
+    let cases = hostile(&file);
+    let mut wrong = Vec::new();
+    // Each text as written, and the same form given to `eval`.
+    for (text, part) in with_eval(cases) {
+        let m = refused(&mut s, &text);
         if !m.contains(part) {
             wrong.push(format!(
                 "{text}\n  said: {m}\n  expected a message with: {part}"
@@ -307,6 +320,22 @@ fn the_same_texts_outside_the_sandbox_behave_as_before() {
     assert_eq!(v.last().unwrap().to_string(), "3");
     s.eval(&format!(r#"(set-render-dir! "{}")"#, out.display()))
         .unwrap();
+    s.eval("(set-render-dir! #f)").unwrap();
+    // Every hostile text: whatever it does in an ordinary session, nothing says "sandbox"
+    // (the environment is left as it is: tests share it).
+    let mut said = Vec::new();
+    for (text, _) in with_eval(hostile(&out.join("other.txt"))) {
+        if text.contains("set-env-var!") {
+            continue;
+        }
+        if let Err(e) = s.eval(&text) {
+            if e.message.contains("sandbox") {
+                said.push(format!("{text}: {}", e.message));
+            }
+        }
+    }
+    assert!(said.is_empty(), "{said:#?}");
+    assert!(s.sandbox().is_none());
 }
 
 #[test]
@@ -366,6 +395,21 @@ fn runaway_memory_searches_and_renders_stop_at_the_sandboxs_bounds() {
     assert!(m.contains("renders at most 4194304"), "{m}");
     let m = refused(&mut s, "(set-camera-default! 'width 100000)");
     assert!(m.contains("renders at most"), "{m}");
+    // The same through eval.
+    let m = refused(
+        &mut s,
+        "(eval '(begin (set-designator-parameter! 'max-samples 1000000000) (reference (a location ((on counter) (for cup-1))))))",
+    );
+    assert!(m.contains("searches at most 100000"), "{m}");
+    let m = refused(
+        &mut s,
+        "(eval '(robot-camera (kitchen-world) 'pr2 'width 100000 'height 100000))",
+    );
+    assert!(m.contains("renders at most"), "{m}");
+    let e = s
+        .eval("(eval '(begin (define (grow2 l) (grow2 (cons 1 l))) (grow2 '())))")
+        .unwrap_err();
+    assert_eq!(e.kind, EvalErrorKind::MemoryLimit, "{e}");
     // Under the bounds, the same calls work.
     s.eval("(set-designator-parameter! 'max-samples 500)")
         .unwrap();

@@ -126,6 +126,10 @@ fn links(session: &mut Session, robot: &str) -> String {
 
 /// `,render [DIR]`: writes the pictures and prints their paths.
 fn render(session: &mut Session, dir: &str, renders: &mut usize) {
+    if session.sandbox().is_some() {
+        eprintln!("error: ,render writes pictures, and a sandboxed session writes no files");
+        return;
+    }
     let dir = if dir.is_empty() {
         std::env::temp_dir().join("spatula-render")
     } else {
