@@ -117,6 +117,7 @@ fn hostile(file: &std::path::Path) -> Vec<(String, &'static str)> {
         ),
         // Code run while compiling, reserved names.
         ("(defmacro (m x) x)".into(), "defmacro"),
+        ("#;(hidden) (defmacro (m x) x)".into(), "defmacro"),
         (
             "(begin-for-syntax (displayln 1))".into(),
             "begin-for-syntax",
@@ -187,6 +188,12 @@ fn hostile_plan_texts_are_refused_and_nothing_is_written() {
                 "{text}\n  said: {m}\n  expected a message with: {part}"
             ));
         }
+    }
+    // Steel's own source modules were compiled against the real functions: required in a
+    // sandbox, they get the refusing ones.
+    let m = refused(&mut s, "(require \"steel/serde\") (round-trip 1)");
+    if !m.contains("serialize-value is not available in a sandboxed session") {
+        wrong.push(format!("steel/serde's round-trip: {m}"));
     }
     assert!(wrong.is_empty(), "{}", wrong.join("\n"));
     assert!(!file.exists(), "a sandboxed text wrote {f}");

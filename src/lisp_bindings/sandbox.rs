@@ -201,9 +201,15 @@ impl Sandbox {
     /// `path`, resolved, if it lies under a readable directory; else the error `fname`
     /// raises.
     pub(crate) fn check_read(&self, fname: &str, path: &Path) -> Result<PathBuf, String> {
-        let real = path.canonicalize().ok();
+        let Ok(real) = path.canonicalize() else {
+            return Err(format!(
+                "{fname}: {} does not exist ({})",
+                path.display(),
+                self.describe_readable()
+            ));
+        };
         match real {
-            Some(p) if self.readable.iter().any(|d| p.starts_with(d)) => Ok(p),
+            p if self.readable.iter().any(|d| p.starts_with(d)) => Ok(p),
             _ => Err(format!(
                 "{fname}: {} is outside what this sandboxed session may read ({})",
                 path.display(),
@@ -217,7 +223,7 @@ impl Sandbox {
             "it may read no files".to_string()
         } else {
             format!(
-                "files under {}",
+                "it may read the files under {}",
                 self.readable
                     .iter()
                     .map(|d| d.display().to_string())
@@ -419,6 +425,35 @@ pub(super) fn refuse_globals(engine: &mut Engine) {
     for n in NETWORK {
         engine.register_value(n, refusal(n));
     }
+    // The builtin modules keep the real functions for code that requires them (Steel's
+    // own source modules, `(require "steel/serde")`): a copy of each with its refused
+    // names refusing takes its place.
+    let refused: std::collections::HashSet<&str> =
+        refused_names().iter().map(String::as_str).collect();
+    let modules: Vec<BuiltInModule> = engine
+        .builtin_modules()
+        .inner()
+        .values()
+        .filter(|m| m.names().iter().any(|n| refused.contains(n.as_str())))
+        .cloned()
+        .collect();
+    for m in modules {
+        let mut copy = BuiltInModule::new(m.name().to_string());
+        let values: Vec<(String, SteelVal)> = m
+            .inner_map()
+            .iter()
+            .map(|(k, v)| (k.to_string(), v.clone()))
+            .collect();
+        for (k, v) in values {
+            let v = if refused.contains(k.as_str()) {
+                refusal(&k)
+            } else {
+                v
+            };
+            copy.register_value(&k, v);
+        }
+        engine.register_module(copy);
+    }
     for name in WRAPPED {
         if let Ok(f) = engine.extract_value(name) {
             engine.register_value(&format!("#%prim.{name}"), f);
@@ -470,8 +505,9 @@ pub(crate) fn check_size(name: &str, args: &[SteelVal], budget: u64) -> Result<(
 
 /// Why `word` may not appear in a sandboxed text, if it may not.
 fn refused_word(word: &str) -> Option<String> {
-    let reserved = word.starts_with("#%")
+    let reserved = word.contains("#%")
         || word.starts_with("##")
+        || word.starts_with('|')
         || word.contains("__%#__")
         || word.starts_with("__module-")
         || word.starts_with("%-builtin-module-")
@@ -556,8 +592,11 @@ fn tokens(text: &str) -> Result<Vec<Token<'_>>, String> {
                     let start = i + 2 + ch.chars().next().map_or(0, char::len_utf8);
                     out.push(Token::Literal);
                     i = word_end(start).max(start);
-                } else if rest.starts_with("#(") || rest.starts_with("#;") {
-                    // A vector's parenthesis follows; a datum comment's datum is read on.
+                } else if rest.starts_with("#;") {
+                    // A datum comment: its datum is checked like any other.
+                    i += 2;
+                } else if rest.starts_with("#(") {
+                    // A vector: its parenthesis follows.
                     i += 1;
                 } else {
                     // `#'x`, `#`x`, `#,x`, `#,@x`: syntax quotes, named with what they quote.
@@ -698,6 +737,9 @@ mod tests {
     #[test]
     fn reserved_names_and_compile_time_code_are_refused() {
         for (text, part) in [
+            // A datum comment hides only its datum from Steel, not the rest of the line.
+            ("#;(x) (defmacro (m x) x)", "defmacro"),
+            ("(|#%prim.load| 1)", "#%prim.load"),
             ("(#%prim.spawn-process 1)", "#%prim.spawn-process"),
             ("(defmacro (m x) x)", "defmacro"),
             ("(begin-for-syntax (displayln 1))", "begin-for-syntax"),
