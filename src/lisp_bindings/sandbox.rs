@@ -411,9 +411,9 @@ impl steel::compiler::modules::SourceModuleResolver for NoDisk {
 }
 
 /// Binds each refused name the engine has (and its `#%prim.` twin) to a function that
-/// refuses, naming itself, and the `#%prim.` names of what [`MODULE`] wraps to the
-/// wrappers. Code compiled before
-/// (Steel's prelude, spatula's libraries) keeps what it was compiled against.
+/// refuses, naming itself, in the globals and in the builtin modules, and the `#%prim.`
+/// names of what [`MODULE`] wraps to the wrappers. Code compiled before (Steel's prelude,
+/// spatula's libraries) keeps what it was compiled against.
 pub(super) fn refuse_globals(engine: &mut Engine) {
     for n in refused_names() {
         for name in [n.clone(), format!("#%prim.{n}")] {
