@@ -111,29 +111,7 @@ pub fn arm_motion(
     // What the robot carries is its own, as its links are: the arm may touch it.
     let carried = w.attached_to(robot);
     for stroke in strokes {
-        let mut skip: Vec<Entity> = Vec::new();
-        for n in stroke
-            .may_touch
-            .iter()
-            .chain(stroke.holding.iter().map(|h| &h.0))
-            .chain(carried.iter())
-        {
-            skip.push(w.resolve(n)?);
-        }
-        let sweep = Sweep::new(w, &[ri], &skip, params.contact);
-        // The held object's shapes relative to the tool at the stroke's start.
-        let held: Placed = match &stroke.holding {
-            None => Vec::new(),
-            Some((h, at)) => {
-                let i = w.index_of(h).ok_or_else(|| w.unknown(h))?;
-                let to_tool = to_parry_pose(&Pose::from_isometry(at.isometry().inverse()));
-                sweep
-                    .shapes_of(sweep.scene.object_parts(i))
-                    .into_iter()
-                    .map(|(s, p)| (s, to_tool * p))
-                    .collect()
-            }
-        };
+        let (sweep, held) = stroke_scene(w, ri, stroke, &carried, params.contact)?;
         let n = ((stroke.from.distance(&stroke.to) / params.step).ceil() as usize).max(1);
         let begin = if solved_once { 1 } else { 0 };
         for k in begin..=n {
@@ -162,11 +140,7 @@ pub fn arm_motion(
                 ));
             }
             if solved_once {
-                let jump =
-                    r.q.iter()
-                        .zip(&q)
-                        .map(|(x, y)| (x - y).abs())
-                        .fold(0.0, f64::max);
+                let jump = largest_jump(&r.q, &q);
                 if jump > params.max_joint_step {
                     return Ok(fail(
                         Vec::new(),
@@ -210,6 +184,49 @@ pub fn arm_motion(
         joints: chain.joints.iter().copied().zip(q).collect(),
         checked,
     })
+}
+
+/// What a stroke is checked against: the scene without the robot and what the stroke may
+/// touch, holds or the robot carries; and the held object's shapes relative to the tool at
+/// the stroke's start (none when it holds nothing).
+fn stroke_scene(
+    w: &World,
+    robot: usize,
+    stroke: &Stroke,
+    carried: &[String],
+    contact: ContactParams,
+) -> Result<(Sweep, Placed), PredicateError> {
+    let mut skip: Vec<Entity> = Vec::new();
+    for n in stroke
+        .may_touch
+        .iter()
+        .chain(stroke.holding.iter().map(|h| &h.0))
+        .chain(carried.iter())
+    {
+        skip.push(w.resolve(n)?);
+    }
+    let sweep = Sweep::new(w, &[robot], &skip, contact);
+    let held: Placed = match &stroke.holding {
+        None => Vec::new(),
+        Some((h, at)) => {
+            let i = w.index_of(h).ok_or_else(|| w.unknown(h))?;
+            let to_tool = to_parry_pose(&Pose::from_isometry(at.isometry().inverse()));
+            sweep
+                .shapes_of(sweep.scene.object_parts(i))
+                .into_iter()
+                .map(|(s, p)| (s, to_tool * p))
+                .collect()
+        }
+    };
+    Ok((sweep, held))
+}
+
+/// The largest change of one joint between two configurations (radians or metres).
+fn largest_jump(a: &[f64], b: &[f64]) -> f64 {
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max)
 }
 
 /// The pose a share `t` of the way from `a` to `b`: position linearly, orientation by slerp.
