@@ -123,6 +123,13 @@ fn hostile(file: &std::path::Path) -> Vec<(String, &'static str)> {
             "begin-for-syntax",
         ),
         ("(define-syntax (m stx) stx)".into(), "syntax-rules"),
+        // A macro that defines a macro: Steel expands the inner one with the real functions.
+        (
+            format!(
+                r#"(define-syntax outer (syntax-rules () ((_) (define-syntax inner (syntax-rules () ((_) (spawn-process (command "touch" (list "{f}"))))))))) (outer) (inner)"#
+            ),
+            "never from inside another form or macro",
+        ),
         (r#"(#%prim.spawn-process 1)"#.into(), "#%prim.spawn-process"),
         // Through eval.
         (

@@ -327,6 +327,7 @@ const REFUSED_WORDS: &[&str] = &[
     "syntax-case",
     "let-syntax",
     "letrec-syntax",
+    "define-syntax-rule",
     "require-builtin",
     "quote-syntax",
     "syntax",
@@ -660,16 +661,33 @@ pub fn check_source(text: &str) -> Result<(), String> {
                 if let Some(why) = refused_word(w) {
                     return Err(why);
                 }
-                if *w == "define-syntax" {
-                    let rules = matches!(
-                        tokens.get(k + 1..k + 4),
-                        Some([Token::Word(_), Token::Open, Token::Word("syntax-rules")])
-                    );
-                    if !rules {
-                        return Err(
-                            "define-syntax in a sandboxed session takes (define-syntax name (syntax-rules ...)) only".to_string(),
-                        );
+                // A macro is defined only by a top-level `(define-syntax name (syntax-rules
+                // ...))`: a `define-syntax` a macro expands to would be expanded by Steel's
+                // macro engine, whose names reach the real functions.
+                let macro_form = match *w {
+                    "define-syntax" => {
+                        depth == 1
+                            && k > 0
+                            && tokens[k - 1] == Token::Open
+                            && matches!(
+                                tokens.get(k + 1..k + 4),
+                                Some([Token::Word(_), Token::Open, Token::Word("syntax-rules")])
+                            )
                     }
+                    "syntax-rules" => {
+                        depth == 2
+                            && k >= 4
+                            && matches!(
+                                &tokens[k - 4..k],
+                                [Token::Open, Token::Word("define-syntax"), Token::Word(_), Token::Open]
+                            )
+                    }
+                    _ => true,
+                };
+                if !macro_form {
+                    return Err(format!(
+                        "`{w}`: a sandboxed session defines macros only as (define-syntax name (syntax-rules ...)) at the top level, never from inside another form or macro"
+                    ));
                 }
             }
             Token::Literal => {}
@@ -744,6 +762,16 @@ mod tests {
             ("(defmacro (m x) x)", "defmacro"),
             ("(begin-for-syntax (displayln 1))", "begin-for-syntax"),
             ("(define-syntax (m stx) stx)", "syntax-rules"),
+            // Macros that define macros: Steel expands those with the real functions.
+            (
+                "(define-syntax outer (syntax-rules () ((_) (define-syntax inner (syntax-rules () ((_) (env-var 1))))))) (outer)",
+                "never from inside another form or macro",
+            ),
+            (
+                "(define-syntax m (syntax-rules () ((_ a b c) (a b c)))) (m define-syntax inner (syntax-rules () ((_) 1)))",
+                "never from inside another form or macro",
+            ),
+            ("(let () (define-syntax m (syntax-rules () ((_) 1))) (m))", "never from inside"),
             ("(require-builtin steel/process)", "require-builtin"),
             ("(##mm123__%#__load 1)", "##mm123"),
             ("#'x", "#'x"),
