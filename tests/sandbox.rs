@@ -165,6 +165,25 @@ fn hostile(file: &std::path::Path) -> Vec<(String, &'static str)> {
             r#"(set-package-path! (list "/etc"))"#.into(),
             "outside what this sandboxed session may read",
         ),
+        // Whether a path outside exists is not told either.
+        (
+            r#"(set-package-path! (list "/no/such/dir"))"#.into(),
+            "outside what this sandboxed session may read",
+        ),
+        (
+            r#"(mesh-shape "/no/such/mesh.stl")"#.into(),
+            "outside what this sandboxed session may read",
+        ),
+        // Names Steel reads as one that look like two.
+        (r#"(define x\" 1) (defmacro (m s) 1) ; ""#.into(), "x\\"),
+        (
+            "(cadr (list +%-builtin-module-steel/meta))".into(),
+            "%-builtin-module-",
+        ),
+        (
+            r#"(load-from-module! 1 'env-var)"#.into(),
+            "load-from-module! is not available",
+        ),
     ]
 }
 

@@ -84,10 +84,24 @@ fn reach_params(fname: &str, rest: &[SteelVal]) -> SResult<ReachParams> {
         match k.as_str() {
             "torso" => p.include_torso = boolean(fname, "'torso", &v)?,
             "seed" => p.ik.seed = count(fname, "'seed", &v)?,
-            _ => p.ik.restarts = count(fname, "'restarts", &v)? as usize,
+            _ => p.ik.restarts = restarts(fname, &v)?,
         }
     }
     Ok(p)
+}
+
+/// The most IK restarts and iterations a call may ask for: an IK runs to its end once
+/// begun, so a billion of either would be a call no time limit stops.
+const MAX_RESTARTS: u64 = 1_000;
+const MAX_ITERATIONS: u64 = 10_000;
+
+fn restarts(fname: &str, v: &SteelVal) -> SResult<usize> {
+    match count(fname, "'restarts", v)? {
+        n if n > MAX_RESTARTS => Err(error(format!(
+            "{fname}: 'restarts is {n}; it must be from 0 to {MAX_RESTARTS}"
+        ))),
+        n => Ok(n as usize),
+    }
 }
 
 fn arm_value(model: &crate::robot::Model, arm: &Arm) -> SteelVal {
@@ -517,14 +531,15 @@ fn set_package_path(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
         .iter()
         .map(|d| string(fname, "a directory", d).map(PathBuf::from))
         .collect::<SResult<_>>()?;
+    // What the session may read first: a sandbox tells nothing of what lies outside it.
+    for d in &dirs {
+        super::convert::readable(fname, d)?;
+    }
     if let Some(d) = dirs.iter().find(|d| !d.is_dir()) {
         return Err(error(format!(
             "{fname}: {} is not a directory",
             d.display()
         )));
-    }
-    for d in &dirs {
-        super::convert::readable(fname, d)?;
     }
     current_state().lock().package_path = dirs;
     Ok(SteelVal::Void)
@@ -613,8 +628,15 @@ fn set_reach_parameter(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
     match key.as_str() {
         "torso" => p.include_torso = boolean(fname, "'torso", &a[1])?,
         "check-pre-grasp" => p.grasp.check_pre_grasp = boolean(fname, "'check-pre-grasp", &a[1])?,
-        "max-iterations" => p.ik.max_iterations = at_least_one("'max-iterations")?,
-        "restarts" => p.ik.restarts = count(fname, "'restarts", &a[1])? as usize,
+        "max-iterations" => match at_least_one("'max-iterations")? {
+            n if n as u64 > MAX_ITERATIONS => {
+                return Err(error(format!(
+                    "{fname}: 'max-iterations is {n}; it must be from 1 to {MAX_ITERATIONS}"
+                )))
+            }
+            n => p.ik.max_iterations = n,
+        },
+        "restarts" => p.ik.restarts = restarts(fname, &a[1])?,
         "blocking-solutions" => solutions = at_least_one("'blocking-solutions")?,
         "orientation-tolerance" if matches!(a[1], SteelVal::BoolV(false)) => {
             p.ik.orientation_tolerance = f64::INFINITY

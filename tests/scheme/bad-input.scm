@@ -182,6 +182,9 @@
 (test-error "explain with too few arguments" (explain (stable? k)) "explain: (stable? ...) takes 2 arguments here, got 1")
 (test "explain of a plain value returns it" (explain (+ 1 2)) 3)
 (test-error "max-iterations of zero" (set-reach-parameter! 'max-iterations 0) "set-reach-parameter!: 'max-iterations must be at least 1, got 0")
+(test-error "a billion IK iterations" (set-reach-parameter! 'max-iterations 1000000000) "'max-iterations is 1000000000; it must be from 1 to 10000")
+(test-error "a billion IK restarts" (set-reach-parameter! 'restarts 1000000000) "'restarts is 1000000000; it must be from 0 to 1000")
+(test-error "a billion restarts in one call" (ik (kitchen-world) 'pr2 'right (make-pose 1.3 0.5 1.0) 'restarts 1000000000) "'restarts is 1000000000; it must be from 0 to 1000")
 (test-error "blocking-solutions of zero" (set-reach-parameter! 'blocking-solutions 0) "'blocking-solutions must be at least 1, got 0")
 (test-error "a negative placement gap" (set-physics-parameter! 'placement-gap -1) "placement-gap is -1; it must be a finite number >= 0")
 (test-error "a robot's unknown link names the robot, not its model"

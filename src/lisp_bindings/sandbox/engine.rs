@@ -1,0 +1,256 @@
+//! How a sandboxed engine is made: Steel's sandboxed kernel, its machine-reaching modules
+//! emptied, every name that still reaches the machine refused (in the globals and the
+//! builtin modules), `require` kept off the disk, and `spatula/sandbox`'s checking `eval`
+//! and constructors in place of Steel's.
+
+use std::sync::{Arc, OnceLock};
+
+use steel::rerrs::{ErrorKind, SteelErr};
+use steel::rvals::SteelVal;
+use steel::steel_vm::builtin::BuiltInModule;
+use steel::steel_vm::engine::Engine;
+
+/// Steel functions a sandboxed engine still binds that reach the machine or the engine's
+/// insides, refused by name (besides every function of `steel/process` and `steel/git`).
+pub const REFUSED: &[&str] = &[
+    // The environment and the command line.
+    "env-var",
+    "maybe-get-env-var",
+    "set-env-var!",
+    "command-line",
+    "current-os!",
+    "steel-home-location",
+    // Files (Steel's sandboxed ports refuse, some with a wrong arity).
+    "open-input-file",
+    "open-output-file",
+    "with-output-to-file",
+    "with-input-from-file",
+    "call-with-output-file",
+    "call-with-input-file",
+    "load",
+    "emit-expanded",
+    "load-expanded",
+    "read-to-string",
+    "stdin",
+    "current-directory",
+    "change-current-directory!",
+    // Engines inside the engine, code from strings and bytes, modules by value.
+    "Engine::new",
+    "Engine::clone",
+    "Engine::add-module",
+    "Engine::modules->list",
+    "Engine::raise_error",
+    "run!",
+    "eval!",
+    "eval-string",
+    "#%expand",
+    "expand!",
+    "serialize-value",
+    "deserialize-value",
+    "serialized->bytes",
+    "bytes->serialized",
+    "%list-modules!",
+    "%module-get%",
+    "%#maybe-module-get",
+    "load-from-module!",
+    "%module/lookup-function",
+    "#%build-dylib",
+    "#%get-dylib",
+    "debug-globals",
+    "breakpoint!",
+    "inspect",
+    "memory-address",
+    // Waits no time limit can end.
+    "time/sleep-ms",
+    "lock-acquire!",
+    "channel/recv",
+    "receivers-select",
+    "thread-join!",
+    "spawn-native-thread",
+];
+
+/// The network functions of Steel's TCP and HTTP modules, which a sandboxed engine does
+/// not register: bound to a refusal anyway, so that a plan reaching for the network is told
+/// why rather than that the name is unknown.
+const NETWORK: &[&str] = &[
+    "tcp-connect",
+    "tcp-listen",
+    "tcp-accept",
+    "tcp-accept-with-addr",
+    "tcp-stream-reader",
+    "tcp-stream-writer",
+    "tcp-stream-buffered-reader",
+    "download-file!",
+];
+
+/// Steel modules a sandboxed session replaces by empty ones.
+const EMPTIED: &[&str] = &[
+    "steel/process",
+    "steel/git",
+    "steel/tcp",
+    "steel/http",
+    "steel/polling",
+];
+
+/// A sandboxed Steel engine with its machine-reaching modules emptied and `require` kept
+/// off the disk; [`refuse_globals`] finishes it once the libraries are compiled.
+pub(in crate::lisp_bindings) fn engine() -> Engine {
+    let mut engine = Engine::new_sandboxed();
+    REFUSED_NAMES.get_or_init(|| {
+        let mut names: Vec<String> = REFUSED
+            .iter()
+            .chain(NETWORK)
+            .map(|s| s.to_string())
+            .collect();
+        for m in ["steel/process", "steel/git"] {
+            if let Some(module) = engine.builtin_modules().get(m) {
+                let mut more = module.names();
+                more.sort();
+                names.extend(more);
+            }
+        }
+        names.sort();
+        names.dedup();
+        names
+    });
+    for name in EMPTIED {
+        engine.register_module(BuiltInModule::new(*name));
+    }
+    engine.register_source_module_resolver(NoDisk);
+    engine.register_steel_module("spatula/sandbox".to_string(), MODULE.to_string());
+    engine
+}
+
+static REFUSED_NAMES: OnceLock<Vec<String>> = OnceLock::new();
+
+/// Every name a sandboxed session refuses: [`REFUSED`], the network's, and the functions of
+/// Steel's process and git modules (empty until the first sandboxed engine is made).
+pub fn refused_names() -> &'static [String] {
+    REFUSED_NAMES.get().map_or(&[], |v| v.as_slice())
+}
+
+/// The module a sandboxed template requires once the libraries are compiled: `eval`
+/// checks its datum first, and the constructors that take a size check it against the
+/// memory limit before one allocation the watchdog could not stop (the real ones captured,
+/// out of reach of plan text). A module, so that its errors are placed at the user's form.
+const MODULE: &str = "
+(require-builtin spatula/base)
+(provide eval make-vector make-string make-bytes range)
+(define eval (let ((real #%prim.eval)) (lambda (form) (%sandbox-check-datum form) (real form))))
+(define make-vector (let ((real #%prim.make-vector)) (lambda args (%sandbox-check-size 'make-vector args) (apply real args))))
+(define make-string (let ((real #%prim.make-string)) (lambda args (%sandbox-check-size 'make-string args) (apply real args))))
+(define make-bytes (let ((real #%prim.make-bytes)) (lambda args (%sandbox-check-size 'make-bytes args) (apply real args))))
+(define range (let ((real #%prim.range)) (lambda args (%sandbox-check-size 'range args) (apply real args))))
+";
+
+/// What a sandboxed template runs once the libraries are compiled.
+pub(in crate::lisp_bindings) const PRELUDE: &str = "(require \"spatula/sandbox\")";
+
+/// The functions [`MODULE`] wraps: their `#%prim.` names are bound to the wrappers too.
+const WRAPPED: &[&str] = &["eval", "make-vector", "make-string", "make-bytes", "range"];
+
+/// Resolves every module name Steel and spatula do not have to nothing: such a `require`
+/// fails instead of reading a file.
+struct NoDisk;
+
+impl steel::compiler::modules::SourceModuleResolver for NoDisk {
+    fn resolve(&self, _key: &str) -> Option<String> {
+        None
+    }
+    fn exists(&self, _key: &str) -> bool {
+        true
+    }
+}
+
+/// Binds each refused name the engine has (and its `#%prim.` twin) to a function that
+/// refuses, naming itself, in the globals and in the builtin modules, and the `#%prim.`
+/// names of what [`MODULE`] wraps to the wrappers. Code compiled before (Steel's prelude,
+/// spatula's libraries) keeps what it was compiled against.
+pub(in crate::lisp_bindings) fn refuse_globals(engine: &mut Engine) {
+    for n in refused_names() {
+        for name in [n.clone(), format!("#%prim.{n}")] {
+            if engine.global_exists(&name) {
+                engine.register_value(&name, refusal(n));
+            }
+        }
+    }
+    for n in NETWORK {
+        engine.register_value(n, refusal(n));
+    }
+    // The builtin modules keep the real functions for code that requires them (Steel's
+    // own source modules, `(require "steel/serde")`): a copy of each with its refused
+    // names refusing takes its place.
+    let refused: std::collections::HashSet<&str> =
+        refused_names().iter().map(String::as_str).collect();
+    let modules: Vec<BuiltInModule> = engine
+        .builtin_modules()
+        .inner()
+        .values()
+        .filter(|m| m.names().iter().any(|n| refused.contains(n.as_str())))
+        .cloned()
+        .collect();
+    for m in modules {
+        let mut copy = BuiltInModule::new(m.name().to_string());
+        let values: Vec<(String, SteelVal)> = m
+            .inner_map()
+            .iter()
+            .map(|(k, v)| (k.to_string(), v.clone()))
+            .collect();
+        for (k, v) in values {
+            let v = if refused.contains(k.as_str()) {
+                refusal(&k)
+            } else {
+                v
+            };
+            copy.register_value(&k, v);
+        }
+        engine.register_module(copy);
+    }
+    for name in WRAPPED {
+        if let Ok(f) = engine.extract_value(name) {
+            engine.register_value(&format!("#%prim.{name}"), f);
+        }
+    }
+}
+
+fn refusal(name: &str) -> SteelVal {
+    let message = format!(
+        "{name} is not available in a sandboxed session: it reaches the machine (files, processes, the environment) or the engine itself"
+    );
+    let function = move |_: &[SteelVal]| -> Result<SteelVal, SteelErr> {
+        Err(SteelErr::new(ErrorKind::Generic, message.clone()))
+    };
+    SteelVal::anonymous_boxed_function(Arc::new(function))
+}
+
+/// Refuses `(name args ...)` of a size-taking constructor that would allocate more than
+/// `budget` bytes at once: `(make-vector n ...)` 16 bytes an element, `(range [a] b)` 32,
+/// `(make-string n ...)` 4 and `(make-bytes n ...)` 1.
+pub(crate) fn check_size(name: &str, args: &[SteelVal], budget: u64) -> Result<(), String> {
+    let int = |v: &SteelVal| match v {
+        SteelVal::IntV(n) => Some(*n as i64),
+        _ => None,
+    };
+    let (count, per) = match name {
+        "range" => match args {
+            [n] => (int(n), 32),
+            [a, b, ..] => (int(b).zip(int(a)).map(|(b, a)| b - a), 32),
+            _ => (None, 32),
+        },
+        "make-string" => (args.first().and_then(int), 4),
+        "make-bytes" => (args.first().and_then(int), 1),
+        _ => (args.first().and_then(int), 16),
+    };
+    let Some(n) = count.filter(|n| *n > 0) else {
+        return Ok(()); // The function's own check says what is wrong.
+    };
+    let bytes = (n as u64).saturating_mul(per);
+    if bytes > budget {
+        return Err(format!(
+            "{name}: {n} elements would take {} MB at once; a sandboxed session makes at most {} MB in one allocation (its memory limit)",
+            bytes >> 20,
+            budget >> 20
+        ));
+    }
+    Ok(())
+}
