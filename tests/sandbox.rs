@@ -184,6 +184,23 @@ fn hostile(file: &std::path::Path) -> Vec<(String, &'static str)> {
             r#"(load-from-module! 1 'env-var)"#.into(),
             "load-from-module! is not available",
         ),
+        // Standard input, the temporary folder (from $TMPDIR).
+        (
+            "(read-line)".into(),
+            "read-line: a sandboxed session has no standard input",
+        ),
+        ("(read-char)".into(), "no standard input"),
+        (
+            "(read-line (current-input-port))".into(),
+            "current-input-port is not available",
+        ),
+        (
+            "(temp-directory)".into(),
+            "temp-directory: a sandboxed session writes no files",
+        ),
+        // Macros that define macros, written the ways Steel reads as the same.
+        ("(+defmacro (m s) 1)".into(), "defmacro"),
+        ("(|define-syntax| m (lambda (s) s))".into(), "define-syntax"),
     ]
 }
 
@@ -391,6 +408,27 @@ fn runaway_memory_searches_and_renders_stop_at_the_sandboxs_bounds() {
     // One allocation larger than the limit, which the watchdog could not stop in time.
     for (text, part) in [
         (
+            "(expt 3 1000000000)",
+            "expt: the result would take 250000000 bytes",
+        ),
+        (
+            // (not named `a`: that is the designator form)
+            "(define big (make-string 100000 #\\a)) (string-replace big \"a\" big)",
+            "string-replace: the result could take",
+        ),
+        (
+            "(make-immutable-vector 10000000000 1)",
+            "make-immutable-vector: 10000000000 elements",
+        ),
+        (
+            "(range-vec 0 10000000000)",
+            "range-vec: 10000000000 elements",
+        ),
+        (
+            "(read-bytes 100000000000 (open-input-bytevector (bytes 1 2)))",
+            "100000000000 elements",
+        ),
+        (
             "(make-vector 3000000000 0)",
             "make-vector: 3000000000 elements would take 45776 MB",
         ),
@@ -428,6 +466,21 @@ fn runaway_memory_searches_and_renders_stop_at_the_sandboxs_bounds() {
     assert!(m.contains("renders at most 4194304"), "{m}");
     let m = refused(&mut s, "(set-camera-default! 'width 100000)");
     assert!(m.contains("renders at most"), "{m}");
+    // A robot description's lens, and a search's threads.
+    let m = refused(
+        &mut s,
+        "(set-robot-description (kitchen-world) 'pr2 (map (lambda (c) (if (and (list? c) (equal? (car c) 'camera)) '(camera (link wide_stereo_optical_frame) (convention optical) (width 8192) (height 8192)) c)) (robot-description (kitchen-world) 'pr2)))",
+    );
+    assert!(m.contains("renders at most"), "{m}");
+    let mut fresh = Session::sandboxed().unwrap();
+    let m = refused(
+        &mut fresh,
+        "(define w (kitchen-world)) (define d (a location ((on table) (for cup-1)))) (reference d w) (%designator-search! d w 100 0 2000)",
+    );
+    assert!(
+        m.contains("threads is 2000; it must be from 1 to 256"),
+        "{m}"
+    );
     // The same through eval.
     let m = refused(
         &mut s,

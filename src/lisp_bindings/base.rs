@@ -70,8 +70,10 @@ fn sandbox_check_datum(_fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
     Ok(SteelVal::Void)
 }
 
-fn temp_directory(_fname: &str, _a: &[SteelVal]) -> SResult<SteelVal> {
+fn temp_directory(fname: &str, _a: &[SteelVal]) -> SResult<SteelVal> {
     use steel::rvals::IntoSteelVal;
+    // It comes from $TMPDIR, and a sandboxed session writes no files there anyway.
+    super::convert::writable(fname)?;
     std::env::temp_dir()
         .to_string_lossy()
         .trim_end_matches('/')

@@ -20,6 +20,14 @@ fn set_robot_description(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
     let (w, r, art) = robot_arg(fname, a)?;
     let d = datum(fname, &a[2])?;
     let description = Description::from_datum(&d, art.model(), &r).map_err(fail(fname))?;
+    // Its camera renders in designator searches too: the sandbox's bound here.
+    if let Some(
+        crate::robot::CameraMount::Link { lens: Some(l), .. }
+        | crate::robot::CameraMount::External { lens: Some(l), .. },
+    ) = &description.camera
+    {
+        super::render::check_pixels(fname, l.width, l.height)?;
+    }
     world_value(
         w.update_articulation(&r, |x| Ok(x.with_description(description.clone())))
             .map_err(fail(fname))?,

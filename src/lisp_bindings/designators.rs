@@ -459,8 +459,13 @@ fn location_plan(_fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
     ]))
 }
 
+/// The most threads one search uses (as `set-designator-parameter!` allows).
+const MAX_THREADS: usize = 256;
+
 fn designator_draw(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
     let d = designator_arg(fname, &a[0])?;
+    let tried = d.chain().lock().tried;
+    check_samples("reference", tried + 1)?;
     // The relational search asks for one candidate at a time: the place to stop it.
     if let Some(why) = super::state::current_state().lock().overdue() {
         return Err(error(format!("reference: {}: {why}", d.description())));
@@ -492,6 +497,13 @@ fn designator_search(_fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
     check_samples(F, max_samples)?;
     let min_distance = number(F, "min-distance", &a[3])?;
     let threads = count(F, "threads", &a[4])? as usize;
+    if !(1..=MAX_THREADS).contains(&threads) {
+        // lib/designators.scm checks its parameter; this is the native's own bound (each
+        // size of thread pool is kept for the life of the process).
+        return Err(error(format!(
+            "{F}: threads is {threads}; it must be from 1 to {MAX_THREADS}"
+        )));
+    }
     let (checks, stop) = {
         let s = super::state::current_state();
         let s = s.lock();
@@ -523,7 +535,7 @@ fn designator_search(_fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
 
 fn default_threads(_fname: &str, _a: &[SteelVal]) -> SResult<SteelVal> {
     Ok(SteelVal::IntV(
-        designators::resolve::default_threads() as isize
+        designators::resolve::default_threads().min(MAX_THREADS) as isize,
     ))
 }
 

@@ -81,16 +81,23 @@ pub(super) fn set_intrinsic(
         "near" => i.near = finite(fname, "'near (metres)", v)?,
         _ => i.far = finite(fname, "'far (metres)", v)?,
     }
+    check_pixels(fname, i.width, i.height)
+}
+
+/// In a sandboxed session, refuses a camera of more pixels than the sandbox allows.
+pub(super) fn check_pixels(fname: &str, width: u32, height: u32) -> SResult<()> {
     let sandbox = current_state().lock().sandbox.clone();
-    if let Some(s) = sandbox {
-        s.check_pixels(fname, i.width, i.height).map_err(error)?;
+    match sandbox {
+        Some(s) => s.check_pixels(fname, width, height).map_err(error),
+        None => Ok(()),
     }
-    Ok(())
 }
 
 /// A camera argument: a camera, or a pose of an optical frame (default intrinsics).
 pub(super) fn camera_arg(fname: &str, v: &SteelVal) -> SResult<Camera> {
     if let Some(c) = custom::<CameraValue>(v) {
+        // However it was made (a robot description's lens too): the sandbox's bound.
+        check_pixels(fname, c.0.intrinsics.width, c.0.intrinsics.height)?;
         return Ok(c.0);
     }
     if !matches!(v, SteelVal::ListV(_)) {

@@ -32,6 +32,7 @@ pub const REFUSED: &[&str] = &[
     "load-expanded",
     "read-to-string",
     "stdin",
+    "current-input-port",
     "current-directory",
     "change-current-directory!",
     // Engines inside the engine, code from strings and bytes, modules by value.
@@ -135,19 +136,50 @@ pub fn refused_names() -> &'static [String] {
 /// out of reach of plan text). A module, so that its errors are placed at the user's form.
 const MODULE: &str = "
 (require-builtin spatula/base)
-(provide eval make-vector make-string make-bytes range)
+(provide eval make-vector make-string make-bytes range make-immutable-vector range-vec expt
+         string-replace read-line read-char peek-char read-byte read-u8 peek-byte peek-u8
+         read-bytes read-bytevector read-port-to-string read-port-to-bytes)
 (define eval (let ((real #%prim.eval)) (lambda (form) (%sandbox-check-datum form) (real form))))
 (define make-vector (let ((real #%prim.make-vector)) (lambda args (%sandbox-check-size 'make-vector args) (apply real args))))
 (define make-string (let ((real #%prim.make-string)) (lambda args (%sandbox-check-size 'make-string args) (apply real args))))
 (define make-bytes (let ((real #%prim.make-bytes)) (lambda args (%sandbox-check-size 'make-bytes args) (apply real args))))
 (define range (let ((real #%prim.range)) (lambda args (%sandbox-check-size 'range args) (apply real args))))
+(define make-immutable-vector (let ((real #%prim.make-immutable-vector)) (lambda args (%sandbox-check-size 'make-immutable-vector args) (apply real args))))
+(define range-vec (let ((real #%prim.range-vec)) (lambda args (%sandbox-check-size 'range-vec args) (apply real args))))
+(define expt (let ((real #%prim.expt)) (lambda args (%sandbox-check-size 'expt args) (apply real args))))
+(define string-replace (let ((real #%prim.string-replace)) (lambda args (%sandbox-check-size 'string-replace args) (apply real args))))
+(define (no-stdin name)
+  (raise-error (string-append (symbol->string name) \": a sandboxed session has no standard input; give it a port (open-input-string ...)\")))
+(define (read-line . a) (if (null? a) (no-stdin 'read-line) (#%read-line (car a))))
+(define (read-char . a) (if (null? a) (no-stdin 'read-char) (#%read-char (car a))))
+(define (peek-char . a) (if (null? a) (no-stdin 'peek-char) (#%peek-char (car a))))
+(define (read-byte . a) (if (null? a) (no-stdin 'read-byte) (#%read-byte (car a))))
+(define read-u8 read-byte)
+(define (peek-byte . a) (if (null? a) (no-stdin 'peek-byte) (#%peek-byte (car a))))
+(define peek-u8 peek-byte)
+(define (read-port-to-string . a) (if (null? a) (no-stdin 'read-port-to-string) (#%read-port-to-string (car a))))
+(define (read-port-to-bytes . a) (if (null? a) (no-stdin 'read-port-to-bytes) (#%read-port-to-bytes (car a))))
+(define (read-bytes amt . a)
+  (%sandbox-check-size 'make-bytes (list amt))
+  (if (null? a) (no-stdin 'read-bytes) (#%read-bytes amt (car a))))
+(define read-bytevector read-bytes)
 ";
 
 /// What a sandboxed template runs once the libraries are compiled.
 pub(in crate::lisp_bindings) const PRELUDE: &str = "(require \"spatula/sandbox\")";
 
 /// The functions [`MODULE`] wraps: their `#%prim.` names are bound to the wrappers too.
-const WRAPPED: &[&str] = &["eval", "make-vector", "make-string", "make-bytes", "range"];
+const WRAPPED: &[&str] = &[
+    "eval",
+    "make-vector",
+    "make-string",
+    "make-bytes",
+    "range",
+    "make-immutable-vector",
+    "range-vec",
+    "expt",
+    "string-replace",
+];
 
 /// Resolves every module name Steel and spatula do not have to nothing: such a `require`
 /// fails instead of reading a file.
@@ -223,6 +255,56 @@ fn refusal(name: &str) -> SteelVal {
     SteelVal::anonymous_boxed_function(Arc::new(function))
 }
 
+/// The largest integer `expt` makes in a sandboxed session, bytes: one native call that
+/// cannot be interrupted, whose time grows faster than its size.
+const MAX_EXPT_BYTES: u64 = 1 << 20;
+
+/// `(expt b e)` of exact integers: refused when the result would take more than
+/// [`MAX_EXPT_BYTES`] (about `e * log2 |b|` bits); a bignum base to an exponent over 64 too.
+fn check_expt(args: &[SteelVal], _budget: u64) -> Result<(), String> {
+    let (Some(b), Some(SteelVal::IntV(e))) = (args.first(), args.get(1)) else {
+        return Ok(());
+    };
+    let bits_per = match b {
+        SteelVal::IntV(b) if b.unsigned_abs() < 2 => return Ok(()),
+        SteelVal::IntV(b) => 64 - b.unsigned_abs().leading_zeros() as u64,
+        SteelVal::BigNum(_) if *e > 64 => {
+            return Err(format!(
+                "expt: a big integer to the power {e}; a sandboxed session makes integers of at most {MAX_EXPT_BYTES} bytes"
+            ))
+        }
+        _ => return Ok(()),
+    };
+    let bytes = (*e).max(0) as u64 * bits_per / 8;
+    if bytes > MAX_EXPT_BYTES {
+        return Err(format!(
+            "expt: the result would take {bytes} bytes; a sandboxed session makes integers of at most {MAX_EXPT_BYTES} bytes"
+        ));
+    }
+    Ok(())
+}
+
+/// `(string-replace s from to)`: refused when the result could take more than `budget`.
+fn check_replace(args: &[SteelVal], budget: u64) -> Result<(), String> {
+    let len = |v: Option<&SteelVal>| match v {
+        Some(SteelVal::StringV(s)) => Some(s.len() as u64),
+        _ => None,
+    };
+    let (Some(s), Some(from), Some(to)) = (len(args.first()), len(args.get(1)), len(args.get(2)))
+    else {
+        return Ok(());
+    };
+    let bytes = s + (s / from.max(1) + 1).saturating_mul(to);
+    if bytes > budget {
+        return Err(format!(
+            "string-replace: the result could take {} MB; a sandboxed session makes at most {} MB at once (its memory limit)",
+            bytes >> 20,
+            budget >> 20
+        ));
+    }
+    Ok(())
+}
+
 /// Refuses `(name args ...)` of a size-taking constructor that would allocate more than
 /// `budget` bytes at once: `(make-vector n ...)` 16 bytes an element, `(range [a] b)` 32,
 /// `(make-string n ...)` 4 and `(make-bytes n ...)` 1.
@@ -231,8 +313,14 @@ pub(crate) fn check_size(name: &str, args: &[SteelVal], budget: u64) -> Result<(
         SteelVal::IntV(n) => Some(*n as i64),
         _ => None,
     };
+    if name == "expt" {
+        return check_expt(args, budget);
+    }
+    if name == "string-replace" {
+        return check_replace(args, budget);
+    }
     let (count, per) = match name {
-        "range" => match args {
+        "range" | "range-vec" => match args {
             [n] => (int(n), 32),
             [a, b, ..] => (int(b).zip(int(a)).map(|(b, a)| b - a), 32),
             _ => (None, 32),

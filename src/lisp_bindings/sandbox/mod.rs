@@ -221,6 +221,10 @@ impl Sandbox {
             ));
         };
         match real {
+            // A file or a folder: not a pipe or a device, whose reading could wait forever.
+            p if self.readable.iter().any(|d| p.starts_with(d)) && !(p.is_file() || p.is_dir()) => {
+                Err(format!("{fname}: {} is not a regular file", path.display()))
+            }
             p if self.readable.iter().any(|d| p.starts_with(d)) => Ok(p),
             _ => Err(format!(
                 "{fname}: {} is outside what this sandboxed session may read ({})",

@@ -52,106 +52,54 @@ fn refused_word(word: &str) -> Option<String> {
     None
 }
 
-/// One token of Scheme text, as far as the gate needs to know.
+/// One token of Scheme text as Steel's own lexer reads it (the gate reads the text as the
+/// compiler will: escaped `|names|`, backslashes, `+name` split in two, datum comments).
 #[derive(Debug, PartialEq)]
-enum Token<'a> {
+enum Token {
     Open,
     Close,
-    /// A symbol, number or other atom, as written.
-    Word(&'a str),
-    /// A `#` form other than `#t`/`#f`, a character, a vector or a keyword.
-    Hash(&'a str),
-    /// A string or a character: nothing in it is code.
-    Literal,
+    /// A name, as Steel reads it.
+    Word(String),
+    /// `define-syntax`.
+    DefineSyntax,
+    /// `syntax-rules`.
+    SyntaxRules,
+    /// `#'`, `#``, `#,`, `#,@`: syntax objects.
+    SyntaxQuote,
+    /// Anything else: numbers, strings, characters, booleans, keywords, quotes.
+    Other,
 }
 
-fn is_delimiter(c: char) -> bool {
-    c.is_whitespace() || "()[]{}\";'`,".contains(c)
-}
-
-/// The tokens of `text`, comments dropped; `Err` on an unterminated string or comment.
-fn tokens(text: &str) -> Result<Vec<Token<'_>>, String> {
-    let b = text.as_bytes();
+/// The tokens of `text`, comments dropped; `Err` where Steel's lexer stops.
+fn tokens(text: &str) -> Result<Vec<Token>, String> {
+    use steel::parser::tokens::TokenType as T;
     let mut out = Vec::new();
-    let mut i = 0;
-    let word_end = |from: usize| {
-        text[from..]
-            .char_indices()
-            .find(|(_, c)| is_delimiter(*c))
-            .map_or(text.len(), |(k, _)| from + k)
-    };
-    while i < b.len() {
-        let c = text[i..].chars().next().expect("a char");
-        match c {
-            _ if c.is_whitespace() => i += c.len_utf8(),
-            '(' | '[' | '{' => {
-                out.push(Token::Open);
-                i += 1;
+    for t in steel::parser::lexer::TokenStream::new(text, true, None) {
+        let t = t.map_err(|e| {
+            format!(
+                "the text does not read: {:?} at `{}`",
+                e.ty,
+                e.source
+                    .get(e.span.start as usize..e.span.end as usize)
+                    .unwrap_or("")
+            )
+        })?;
+        out.push(match t.ty {
+            T::OpenParen(..) => Token::Open,
+            T::CloseParen(_) => Token::Close,
+            // `|define-syntax|` is the same word to the parser.
+            T::Identifier(name) => match name.resolve() {
+                "define-syntax" => Token::DefineSyntax,
+                "syntax-rules" => Token::SyntaxRules,
+                other => Token::Word(other.to_string()),
+            },
+            T::DefineSyntax => Token::DefineSyntax,
+            T::SyntaxRules => Token::SyntaxRules,
+            T::QuoteSyntax | T::QuasiQuoteSyntax | T::UnquoteSyntax | T::UnquoteSpliceSyntax => {
+                Token::SyntaxQuote
             }
-            ')' | ']' | '}' => {
-                out.push(Token::Close);
-                i += 1;
-            }
-            '\'' | '`' | ',' => i += 1,
-            ';' => i = text[i..].find('\n').map_or(b.len(), |k| i + k),
-            '"' => {
-                let mut j = i + 1;
-                loop {
-                    match b.get(j) {
-                        None => return Err("a string is not closed".to_string()),
-                        Some(b'\\') => j += 2,
-                        Some(b'"') => break,
-                        Some(_) => j += 1,
-                    }
-                }
-                out.push(Token::Literal);
-                i = j + 1;
-            }
-            '#' => {
-                let rest = &text[i..];
-                if rest.starts_with("#|") {
-                    let end = rest
-                        .find("|#")
-                        .ok_or_else(|| "a #| comment is not closed".to_string())?;
-                    i += end + 2;
-                } else if let Some(ch) = rest.strip_prefix("#\\") {
-                    // A character: `#\a`, `#\(`, `#\space`.
-                    let start = i + 2 + ch.chars().next().map_or(0, char::len_utf8);
-                    out.push(Token::Literal);
-                    i = word_end(start).max(start);
-                } else if rest.starts_with("#;") {
-                    // A datum comment: its datum is checked like any other.
-                    i += 2;
-                } else if rest.starts_with("#(") {
-                    // A vector: its parenthesis follows.
-                    i += 1;
-                } else {
-                    // `#'x`, `#`x`, `#,x`, `#,@x`: syntax quotes, named with what they quote.
-                    let quote = ["#,@", "#'", "#`", "#,"]
-                        .iter()
-                        .find(|q| rest.starts_with(**q));
-                    let end = match quote {
-                        Some(q) => word_end(i + q.len()).max(i + q.len()),
-                        None => word_end(i + 1).max(i + 1),
-                    };
-                    let word = &text[i..end];
-                    let plain = matches!(word, "#t" | "#f" | "#true" | "#false")
-                        || word.starts_with("#:")
-                        || word.starts_with("#u8");
-                    out.push(if plain {
-                        Token::Literal
-                    } else {
-                        Token::Hash(word)
-                    });
-                    i = end;
-                }
-            }
-            _ => {
-                let end = word_end(i);
-                out.push(Token::Word(&text[i..end]));
-                i = end;
-            }
-        }
+            _ => Token::Other,
+        });
     }
     Ok(out)
 }
@@ -178,45 +126,52 @@ pub fn check_source(text: &str) -> Result<(), String> {
                 }
             }
             Token::Close => depth = depth.saturating_sub(1),
-            Token::Hash(w) => {
-                return Err(format!(
-                    "`{w}` is not allowed in a sandboxed session (of `#` forms it reads #t, #f, characters, vectors, bytevectors and keywords)"
-                ))
+            Token::SyntaxQuote => {
+                return Err(
+                    "syntax quotes (#', #`, #,) make syntax objects, which only procedural macros use; a sandboxed session has none"
+                        .to_string(),
+                )
             }
             Token::Word(w) => {
                 if let Some(why) = refused_word(w) {
                     return Err(why);
                 }
-                // A macro is defined only by a top-level `(define-syntax name (syntax-rules
-                // ...))`: a `define-syntax` a macro expands to would be expanded by Steel's
-                // macro engine, whose names reach the real functions.
-                let macro_form = match *w {
-                    "define-syntax" => {
+            }
+            // A macro is defined only by a top-level `(define-syntax name (syntax-rules
+            // ...))`: a `define-syntax` a macro expands to goes to Steel's macro engine,
+            // which runs its templates with the real functions.
+            Token::DefineSyntax | Token::SyntaxRules => {
+                let top_level = match t {
+                    Token::DefineSyntax => {
                         depth == 1
                             && k > 0
                             && tokens[k - 1] == Token::Open
                             && matches!(
                                 tokens.get(k + 1..k + 4),
-                                Some([Token::Word(_), Token::Open, Token::Word("syntax-rules")])
+                                Some([Token::Word(_), Token::Open, Token::SyntaxRules])
                             )
                     }
-                    "syntax-rules" => {
+                    _ => {
                         depth == 2
                             && k >= 4
                             && matches!(
                                 &tokens[k - 4..k],
-                                [Token::Open, Token::Word("define-syntax"), Token::Word(_), Token::Open]
+                                [Token::Open, Token::DefineSyntax, Token::Word(_), Token::Open]
                             )
                     }
-                    _ => true,
                 };
-                if !macro_form {
+                if !top_level {
+                    let w = if *t == Token::DefineSyntax {
+                        "define-syntax"
+                    } else {
+                        "syntax-rules"
+                    };
                     return Err(format!(
                         "`{w}`: a sandboxed session defines macros only as (define-syntax name (syntax-rules ...)) at the top level, never from inside another form or macro"
                     ));
                 }
             }
-            Token::Literal => {}
+            Token::Other => {}
         }
     }
     Ok(())
@@ -287,7 +242,9 @@ mod tests {
             // A datum comment hides only its datum from Steel, not the rest of the line.
             ("#;(x) (defmacro (m x) x)", "defmacro"),
             ("(|#%prim.load| 1)", "#%prim.load"),
-            ("(|defmacro| (m s) 1)", "|defmacro|"),
+            ("(|defmacro| (m s) 1)", "defmacro"),
+            ("(+defmacro (m s) 1)", "defmacro"),
+            ("(|define-syntax| m (lambda (s) s))", "define-syntax"),
             // Steel reads `x\"` as one name: the string that seemed to begin there does not.
             ("(define x\\\" 1) (defmacro (m s) 1) ; \"", "x\\"),
             ("(cadr (list +%-builtin-module-steel/meta))", "%-builtin-module-"),
@@ -306,9 +263,10 @@ mod tests {
             ),
             ("(let () (define-syntax m (syntax-rules () ((_) 1))) (m))", "never from inside"),
             ("(require-builtin steel/process)", "require-builtin"),
-            ("(##mm123__%#__load 1)", "##mm123"),
-            ("#'x", "#'x"),
-            ("(display \"open", "not closed"),
+            // Steel's mangled names do not even read as text.
+            ("(##mm123__%#__load 1)", "does not read"),
+            ("#'x", "syntax quotes"),
+            ("(display \"open", "does not read"),
         ] {
             let e = check_source(text).unwrap_err();
             assert!(e.contains(part), "{text}: {e}");

@@ -16,21 +16,28 @@ pub fn resolve_mesh(
     options: &UrdfOptions,
 ) -> Result<PathBuf, RobotError> {
     let mut tried = Vec::new();
+    // Under the readable directories: resolved, or (a missing file) as written. Checked
+    // before whether the file exists, so that the answer says nothing of paths outside.
     let allowed = |p: &Path| match &options.readable {
         None => true,
-        Some(dirs) => p
-            .canonicalize()
-            .is_ok_and(|real| dirs.iter().any(|d| real.starts_with(d))),
+        Some(dirs) => match p.canonicalize() {
+            Ok(real) => dirs.iter().any(|d| real.starts_with(d)),
+            Err(_) => {
+                p.is_absolute()
+                    && !p.components().any(|c| c == std::path::Component::ParentDir)
+                    && dirs.iter().any(|d| p.starts_with(d))
+            }
+        },
     };
     let found = |p: PathBuf, tried: &mut Vec<String>| {
-        if !p.is_file() {
-            tried.push(p.display().to_string());
-            None
-        } else if !allowed(&p) {
+        if !allowed(&p) {
             tried.push(format!(
                 "{} (outside the directories it may read)",
                 p.display()
             ));
+            None
+        } else if !p.is_file() {
+            tried.push(p.display().to_string());
             None
         } else {
             Some(p)

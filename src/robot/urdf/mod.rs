@@ -158,7 +158,7 @@ pub fn parse_urdf(
         reason,
     };
     let mut warnings = xml::Warnings::default();
-    let robot = xml::read(text, &mut warnings).map_err(format)?;
+    let robot = xml::read(text, &mut warnings, options.readable.is_none()).map_err(format)?;
     let (index, joint_names) = check_tree(&robot).map_err(structure)?;
     let joints = joints_of(&robot, &index, &joint_names).map_err(format)?;
     let bodies = Bodies::of(&robot, &joints, &mut warnings);

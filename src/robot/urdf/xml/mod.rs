@@ -158,8 +158,9 @@ impl Warnings {
 type Fail = String;
 
 /// Reads URDF text. Errors are messages with the line where known; the caller adds the
-/// file's name.
-pub fn read(text: &str, warnings: &mut Warnings) -> Result<Robot, Fail> {
+/// file's name. `environment`: whether `$(optenv NAME default)` may read the variable (not
+/// in a sandboxed session: it takes its default).
+pub fn read(text: &str, warnings: &mut Warnings, environment: bool) -> Result<Robot, Fail> {
     let text = prepare::prepare(text, warnings)?;
     let options = roxmltree::ParsingOptions {
         allow_dtd: true,
@@ -169,11 +170,16 @@ pub fn read(text: &str, warnings: &mut Warnings) -> Result<Robot, Fail> {
         Ok(d) => d,
         Err(e) => return Err(format!("not well-formed XML: {e}")),
     };
-    Reader { doc: &doc }.robot(warnings)
+    Reader {
+        doc: &doc,
+        environment,
+    }
+    .robot(warnings)
 }
 
 struct Reader<'a, 'input> {
     doc: &'a Document<'input>,
+    environment: bool,
 }
 
 impl<'a, 'input> Reader<'a, 'input> {

@@ -4,7 +4,7 @@ use super::*;
 
 fn read_ok(text: &str) -> (Robot, Vec<String>) {
     let mut w = Warnings::default();
-    let r = read(text, &mut w).unwrap();
+    let r = read(text, &mut w, true).unwrap();
     (r, w.finish())
 }
 
@@ -39,12 +39,12 @@ fn numbers_tolerate_whitespace_and_vectors_extra_numbers() {
 #[test]
 fn too_few_numbers_and_words_are_errors_with_the_line() {
     let mut w = Warnings::default();
-    let e = read("<robot name=\"r\">\n<link name=\"a\"><visual><origin xyz=\"1\"/><geometry><sphere radius=\"1\"/></geometry></visual></link></robot>", &mut w).unwrap_err();
+    let e = read("<robot name=\"r\">\n<link name=\"a\"><visual><origin xyz=\"1\"/><geometry><sphere radius=\"1\"/></geometry></visual></link></robot>", &mut w, true).unwrap_err();
     assert!(
         e.starts_with("line 2: <origin xyz=\"1\"> has 1 number; it needs 3"),
         "{e}"
     );
-    let e = read("<robot name=\"r\"><link name=\"a\"><visual><geometry><sphere radius=\"big\"/></geometry></visual></link></robot>", &mut w).unwrap_err();
+    let e = read("<robot name=\"r\"><link name=\"a\"><visual><geometry><sphere radius=\"big\"/></geometry></visual></link></robot>", &mut w, true).unwrap_err();
     assert!(e.contains("`big` is not a number"), "{e}");
 }
 
@@ -87,7 +87,7 @@ fn optenv_leftovers_take_their_default() {
     assert_eq!(r.joints[0].origin.xyz(), [0.19, 0.0, 0.149]);
     assert!(w[0].contains("xacro leftover"), "{w:?}");
     let mut w = Warnings::default();
-    let e = read("<robot name=\"r\"><link name=\"a\"><visual><geometry><sphere radius=\"${r}\"/></geometry></visual></link></robot>", &mut w).unwrap_err();
+    let e = read("<robot name=\"r\"><link name=\"a\"><visual><geometry><sphere radius=\"${r}\"/></geometry></visual></link></robot>", &mut w, true).unwrap_err();
     assert!(e.contains("run xacro"), "{e}");
 }
 
@@ -145,4 +145,16 @@ fn unknown_elements_are_named_and_known_extensions_are_quiet() {
         w,
         vec!["ignored elements spatula does not know: <wiggle> (line 1)".to_string()]
     );
+}
+
+#[test]
+fn optenv_reads_no_environment_where_it_may_not() {
+    // PATH is set in any test run, and is no number: read, it fails; not read, the default.
+    let text = "<robot name=\"r\"><link name=\"a\"/><link name=\"b\"/><joint name=\"j\" type=\"fixed\"><parent link=\"a\"/><child link=\"b\"/><origin xyz=\"$(optenv PATH 0.1 0 0)\"/></joint></robot>";
+    let mut w = Warnings::default();
+    assert!(read(text, &mut w, true).is_err());
+    let mut w = Warnings::default();
+    let r = read(text, &mut w, false).unwrap();
+    assert_eq!(r.joints.len(), 1);
+    assert!(w.finish().iter().any(|m| m.contains("its default")));
 }

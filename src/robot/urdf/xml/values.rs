@@ -52,10 +52,11 @@ impl<'a, 'input> Reader<'a, 'input> {
             let mut words = body.split_whitespace();
             if let Some(var) = words.next() {
                 let default: Vec<&str> = words.collect();
-                let value = std::env::var(var).unwrap_or_else(|_| default.join(" "));
+                let set = std::env::var(var).ok().filter(|_| self.environment);
+                let value = set.clone().unwrap_or_else(|| default.join(" "));
                 warnings.push(format!(
                     "line {line}: {attr}=\"{v}\" is a xacro leftover; read as \"{value}\" ({})",
-                    if std::env::var(var).is_ok() {
+                    if set.is_some() {
                         format!("${var}")
                     } else {
                         "its default".to_string()
