@@ -55,7 +55,33 @@ pub fn float(x: f64) -> String {
     }
 }
 
+/// How deep a value is printed before the rest is `...`: a list nested a million deep
+/// (which a plan can build in a loop) would otherwise overflow the machine's stack here.
+const MAX_PRINT_DEPTH: usize = 500;
+
+thread_local! {
+    static PRINT_DEPTH: std::cell::Cell<usize> = const { std::cell::Cell::new(0) };
+}
+
 fn write_into(out: &mut String, v: &SteelVal, quoted: bool, digits: Option<usize>) {
+    let depth = PRINT_DEPTH.with(|d| d.get());
+    if depth >= MAX_PRINT_DEPTH {
+        out.push_str("...");
+        return;
+    }
+    // Restored on the way out, a panic's too.
+    struct Restore(usize);
+    impl Drop for Restore {
+        fn drop(&mut self) {
+            PRINT_DEPTH.with(|d| d.set(self.0));
+        }
+    }
+    let _restore = Restore(depth);
+    PRINT_DEPTH.with(|d| d.set(depth + 1));
+    write_shallow(out, v, quoted, digits);
+}
+
+fn write_shallow(out: &mut String, v: &SteelVal, quoted: bool, digits: Option<usize>) {
     match v {
         SteelVal::BoolV(true) => out.push_str("#t"),
         SteelVal::BoolV(false) => out.push_str("#f"),
