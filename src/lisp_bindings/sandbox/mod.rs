@@ -17,7 +17,7 @@
 //!   names) would reach the real functions. [`check_source`] refuses both in the text
 //!   before it is compiled, and nests and sizes past [`MAX_DEPTH`] and
 //!   [`MAX_SOURCE_BYTES`], since compiling cannot be interrupted. `eval` checks its datum
-//!   by the same rules ([`check_datum`]).
+//!   by the same rules (`check_datum`).
 //! - **spatula's own files.** Natives that write files (pictures, `set-render-dir!`)
 //!   refuse; those that read (URDFs, meshes, `set-package-path!`) read only under the
 //!   directories the embedder allows ([`Sandbox::allow_reading`]), and URDFs find their
