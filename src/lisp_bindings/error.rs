@@ -81,3 +81,5 @@ impl std::fmt::Display for EvalError {
         }
     }
 }
+
+impl std::error::Error for EvalError {}

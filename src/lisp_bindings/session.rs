@@ -13,10 +13,11 @@
 //! [`EvalError`] and the session stays usable. A failed evaluation changes no world (worlds
 //! are immutable values); definitions made before the error stay, as in any REPL.
 //!
-//! Limits (`limits.rs`): [`Session::set_time_limit`] and [`Session::set_memory_limit`] bound each evaluation, `(with-timeout seconds
-//! expr)` a part of one, and an [`Interrupter`] (Ctrl-C) stops one; a designator's search
-//! in Rust checks them between rounds of candidates, and a watchdog thread interrupts code
-//! that never checks.
+//! Limits (`limits.rs`): [`Session::set_time_limit`] and [`Session::set_memory_limit`]
+//! bound each evaluation, `(with-timeout seconds expr)` a part of one, and an
+//! [`Interrupter`] (Ctrl-C) stops one; a designator's search in Rust checks them between
+//! rounds of candidates, and a watchdog thread interrupts code that never checks. A
+//! sandboxed session ([`Session::sandboxed`]) has bounds of its own.
 
 use std::panic::AssertUnwindSafe;
 
@@ -40,8 +41,6 @@ use super::state::{enter, SessionState, Shared, UnhandledFailure};
 use super::{builtin_modules, PRELUDE, SCHEME_LIBRARIES};
 use crate::designators::RecordedCostmap;
 use crate::world::{Pose, World};
-
-impl std::error::Error for EvalError {}
 
 /// A value an evaluation returned.
 #[derive(Clone, Debug)]

@@ -3,25 +3,31 @@
 //!
 //! What it takes away, and where:
 //!
-//! - **Steel's machine-reaching functions.** The engine is Steel's sandboxed one (no file
-//!   system module, file ports that refuse, no TCP, HTTP or polling). What that engine still
-//!   binds (processes, environment variables, nested engines, `load`, code from bytes, any
-//!   module's values, blocking reads of standard input) is bound, once the libraries are
-//!   compiled, to a function that refuses with its name ([`REFUSED`] and the names of
-//!   Steel's process and git modules); those modules are replaced by empty ones.
+//! - **Steel's machine-reaching functions** (`engine.rs`). The engine is Steel's sandboxed
+//!   one (no file system module, file ports that refuse, no TCP, HTTP or polling). What
+//!   that engine still binds (processes, environment variables, nested engines, `load`,
+//!   code from bytes, any module's values, blocking reads) is bound, once the libraries are
+//!   compiled, to a function that refuses with its name ([`REFUSED`], the network's and the
+//!   names of Steel's process and git modules), in the globals and in the builtin modules
+//!   Steel's own source modules require; the process, git and network modules are empty.
 //! - **`require` of files.** Modules resolve to Steel's and spatula's own; any other name is
 //!   refused instead of read from disk.
-//! - **What runs at compile time.** Procedural macros (`defmacro`, `begin-for-syntax`,
-//!   `define-syntax` with anything but `syntax-rules`) would run in Steel's macro engine,
-//!   which keeps every module; reserved identifiers (`#%prim.x`, Steel's mangled module
-//!   names) would reach the real functions. [`check_source`] refuses both in the text
-//!   before it is compiled, and nests and sizes past [`MAX_DEPTH`] and
+//! - **What runs at compile time** (`text.rs`). Procedural macros (`defmacro`,
+//!   `begin-for-syntax`, a `define-syntax` that is not a top-level `(define-syntax name
+//!   (syntax-rules ...))`: one a macro expands to goes to Steel's macro engine, which runs
+//!   its templates with the real functions) and reserved names (`#%prim.x`, mangled module
+//!   names) are refused in the text before it is compiled, read by Steel's own lexer
+//!   ([`check_source`]), and so are nests and sizes past [`MAX_DEPTH`] and
 //!   [`MAX_SOURCE_BYTES`], since compiling cannot be interrupted. `eval` checks its datum
 //!   by the same rules (`check_datum`).
-//! - **spatula's own files.** Natives that write files (pictures, `set-render-dir!`)
-//!   refuse; those that read (URDFs, meshes, `set-package-path!`) read only under the
-//!   directories the embedder allows ([`Sandbox::allow_reading`]), and URDFs find their
-//!   meshes only there (no environment variables).
+//! - **One allocation or call no limit could stop.** `spatula/sandbox` wraps the
+//!   constructors that take a size, `expt`, `string-replace` and the readers (which need a
+//!   port: there is no standard input).
+//! - **spatula's own files.** Natives that write files (pictures, `set-render-dir!`,
+//!   `temp-directory`) refuse; those that read (URDFs, meshes, `set-package-path!`) read
+//!   only regular files and folders under the directories the embedder allows
+//!   ([`Sandbox::allow_reading`]), and URDFs find their meshes only there (no environment
+//!   variables, `$(optenv)` its default).
 
 use std::path::{Path, PathBuf};
 use std::time::Duration;
