@@ -450,15 +450,28 @@ fn runaway_memory_searches_and_renders_stop_at_the_sandboxs_bounds() {
         s.eval("(length (range 0 1000))").unwrap()[0].to_string(),
         "1000"
     );
-    // A list nested 20,000 deep, printed in an error message: cut short, no crash.
+    // A list nested a million deep, printed in an error message: cut short, no crash.
     let m = refused(
         &mut s,
-        "(define (nest n x) (if (= n 0) x (nest (- n 1) (list x)))) (make-pose (nest 20000 '()) 0 0)",
+        "(define (nest n x) (if (= n 0) x (nest (- n 1) (list x)))) (make-pose (nest 1000000 '()) 0 0)",
     );
     assert!(
         m.contains("((((") && m.contains("..."),
         "{}",
         &m[..m.len().min(200)]
+    );
+    // ... and as a hash key (Steel hashes recursively).
+    let m = refused(
+        &mut s,
+        "(define (nest2 n x) (if (= n 0) x (nest2 (- n 1) (list x)))) (hash (nest2 1000000 '()) 1)",
+    );
+    assert!(
+        m.contains("hash: a key nested deeper than 500 levels"),
+        "{m}"
+    );
+    assert_eq!(
+        s.eval("(hash-ref (hash '(a (b)) 1) '(a (b)))").unwrap()[0].to_string(),
+        "1"
     );
     // A designator with a billion samples, a 100,000 x 100,000 render.
     let m = refused(

@@ -23,6 +23,11 @@ const FUNCTIONS: &[Native] = &[
     native!("%sandboxed?", "", sandboxed),
     native!("%sandbox-check-size", "name arguments", sandbox_check_size),
     native!("%sandbox-check-datum", "form", sandbox_check_datum),
+    native!(
+        "%sandbox-check-depth",
+        "name arguments",
+        sandbox_check_depth
+    ),
     native!("%push-deadline!", "seconds", push_deadline),
     native!("%pop-deadline!", "", pop_deadline),
     native!("check-time", "", check_time),
@@ -67,6 +72,15 @@ fn sandbox_check_size(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
 fn sandbox_check_datum(_fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
     super::sandbox::check_datum(&a[0], super::sandbox::refused_names())
         .map_err(|m| error(format!("eval: {m}")))?;
+    Ok(SteelVal::Void)
+}
+
+/// `(%sandbox-check-depth name args)`: what a sandboxed session's hashing functions check
+/// first.
+fn sandbox_check_depth(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
+    let name = super::convert::name(fname, "the function", &a[0])?;
+    let args = super::convert::list(fname, "the arguments", &a[1])?;
+    super::sandbox::check_depth(&name, &args).map_err(error)?;
     Ok(SteelVal::Void)
 }
 

@@ -138,7 +138,8 @@ const MODULE: &str = "
 (require-builtin spatula/base)
 (provide eval make-vector make-string make-bytes range make-immutable-vector range-vec expt
          string-replace read-line read-char peek-char read-byte read-u8 peek-byte peek-u8
-         read-bytes read-bytevector read-port-to-string read-port-to-bytes)
+         read-bytes read-bytevector read-port-to-string read-port-to-bytes
+         hash hash-insert hash-ref hash-try-get hash-get hash-contains? hashset hashset-insert hashset-contains?)
 (define eval (let ((real #%prim.eval)) (lambda (form) (%sandbox-check-datum form) (real form))))
 (define make-vector (let ((real #%prim.make-vector)) (lambda args (%sandbox-check-size 'make-vector args) (apply real args))))
 (define make-string (let ((real #%prim.make-string)) (lambda args (%sandbox-check-size 'make-string args) (apply real args))))
@@ -163,6 +164,15 @@ const MODULE: &str = "
   (%sandbox-check-size 'make-bytes (list amt))
   (if (null? a) (no-stdin 'read-bytes) (#%read-bytes amt (car a))))
 (define read-bytevector read-bytes)
+(define hash (let ((real #%prim.hash)) (lambda args (%sandbox-check-depth 'hash args) (apply real args))))
+(define hash-insert (let ((real #%prim.hash-insert)) (lambda args (%sandbox-check-depth 'hash-insert args) (apply real args))))
+(define hash-ref (let ((real #%prim.hash-ref)) (lambda args (%sandbox-check-depth 'hash-ref args) (apply real args))))
+(define hash-try-get (let ((real #%prim.hash-try-get)) (lambda args (%sandbox-check-depth 'hash-try-get args) (apply real args))))
+(define hash-get (let ((real #%prim.hash-get)) (lambda args (%sandbox-check-depth 'hash-get args) (apply real args))))
+(define hash-contains? (let ((real #%prim.hash-contains?)) (lambda args (%sandbox-check-depth 'hash-contains? args) (apply real args))))
+(define hashset (let ((real #%prim.hashset)) (lambda args (%sandbox-check-depth 'hashset args) (apply real args))))
+(define hashset-insert (let ((real #%prim.hashset-insert)) (lambda args (%sandbox-check-depth 'hashset-insert args) (apply real args))))
+(define hashset-contains? (let ((real #%prim.hashset-contains?)) (lambda args (%sandbox-check-depth 'hashset-contains? args) (apply real args))))
 ";
 
 /// What a sandboxed template runs once the libraries are compiled.
@@ -179,6 +189,15 @@ const WRAPPED: &[&str] = &[
     "range-vec",
     "expt",
     "string-replace",
+    "hash",
+    "hash-insert",
+    "hash-ref",
+    "hash-try-get",
+    "hash-get",
+    "hash-contains?",
+    "hashset",
+    "hashset-insert",
+    "hashset-contains?",
 ];
 
 /// Resolves every module name Steel and spatula do not have to nothing: such a `require`
@@ -253,6 +272,32 @@ fn refusal(name: &str) -> SteelVal {
         Err(SteelErr::new(ErrorKind::Generic, message.clone()))
     };
     SteelVal::anonymous_boxed_function(Arc::new(function))
+}
+
+/// How deep a value a sandboxed session hashes may nest: Steel hashes keys recursively,
+/// and a list nested a million deep overflows the machine's stack there.
+const MAX_HASHED_DEPTH: usize = 500;
+
+/// Refuses `(name args ...)` of a hashing function whose arguments nest deeper than
+/// [`MAX_HASHED_DEPTH`].
+pub(crate) fn check_depth(name: &str, args: &[SteelVal]) -> Result<(), String> {
+    fn deeper(v: &SteelVal, left: usize) -> bool {
+        if left == 0 {
+            return true;
+        }
+        match v {
+            SteelVal::ListV(items) => items.iter().any(|x| deeper(x, left - 1)),
+            SteelVal::VectorV(items) => items.iter().any(|x| deeper(x, left - 1)),
+            SteelVal::Pair(p) => deeper(p.car_ref(), left - 1) || deeper(p.cdr_ref(), left - 1),
+            _ => false,
+        }
+    }
+    if args.iter().any(|a| deeper(a, MAX_HASHED_DEPTH)) {
+        return Err(format!(
+            "{name}: a key nested deeper than {MAX_HASHED_DEPTH} levels; a sandboxed session hashes none (it would overflow the stack)"
+        ));
+    }
+    Ok(())
 }
 
 /// The largest integer `expt` makes in a sandboxed session, bytes: one native call that

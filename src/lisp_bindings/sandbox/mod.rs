@@ -35,7 +35,9 @@ use std::time::Duration;
 mod engine;
 mod text;
 
-pub(in crate::lisp_bindings) use engine::{check_size, engine, refuse_globals, PRELUDE};
+pub(in crate::lisp_bindings) use engine::{
+    check_depth, check_size, engine, refuse_globals, PRELUDE,
+};
 pub use engine::{refused_names, REFUSED};
 pub(in crate::lisp_bindings) use text::check_datum;
 pub use text::{check_source, MAX_DEPTH, MAX_SOURCE_BYTES};
