@@ -55,6 +55,19 @@ fn folders(dir: &Path, out: &mut Vec<PathBuf>) {
     }
 }
 
+/// The Rust files of `src/`: path, top-level module, code outside tests.
+fn rust_sources() -> Vec<(PathBuf, String, String)> {
+    src_files()
+        .into_iter()
+        .filter(|p| p.extension().is_some_and(|e| e == "rs"))
+        .map(|p| {
+            let code = code_outside_tests(&fs::read_to_string(&p).unwrap());
+            let m = top_module(&p);
+            (p, m, code)
+        })
+        .collect()
+}
+
 fn src_files() -> Vec<PathBuf> {
     let mut out = Vec::new();
     files(&Path::new(env!("CARGO_MANIFEST_DIR")).join("src"), &mut out);
@@ -104,15 +117,10 @@ fn no_file_in_src_is_longer_than_700_lines() {
 #[test]
 fn only_lisp_bindings_and_the_cli_touch_steel() {
     let mut found = Vec::new();
-    for p in src_files() {
-        if p.extension().is_none_or(|e| e != "rs") {
-            continue;
-        }
-        let m = top_module(&p);
+    for (p, m, code) in rust_sources() {
         if m == "lisp_bindings" || m == "cli" || m == "main" {
             continue;
         }
-        let code = code_outside_tests(&fs::read_to_string(&p).unwrap());
         if code.contains("steel::") || code.contains("use steel") {
             found.push(p.display().to_string());
         }
@@ -123,15 +131,10 @@ fn only_lisp_bindings_and_the_cli_touch_steel() {
 #[test]
 fn every_module_imports_only_from_its_layer_or_below() {
     let mut wrong = Vec::new();
-    for p in src_files() {
-        if p.extension().is_none_or(|e| e != "rs") {
-            continue;
-        }
-        let m = top_module(&p);
+    for (p, m, code) in rust_sources() {
         let Some(own) = layer_of(&m) else {
             continue;
         };
-        let code = code_outside_tests(&fs::read_to_string(&p).unwrap());
         for (i, _) in code.match_indices("crate::") {
             let name: String = code[i + 7..]
                 .chars()

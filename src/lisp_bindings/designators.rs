@@ -465,10 +465,19 @@ const MAX_THREADS: usize = 256;
 fn designator_draw(fname: &str, a: &[SteelVal]) -> SResult<SteelVal> {
     let d = designator_arg(fname, &a[0])?;
     let tried = d.chain().lock().tried;
-    check_samples("reference", tried + 1)?;
-    // The relational search asks for one candidate at a time: the place to stop it.
-    if let Some(why) = super::state::current_state().lock().overdue() {
-        return Err(error(format!("reference: {}: {why}", d.description())));
+    // The relational search asks for one candidate at a time: the place to stop it, and
+    // (sandboxed) to hold it to the sandbox's samples.
+    {
+        let state = super::state::current_state();
+        let s = state.lock();
+        if let Some(why) = s.overdue() {
+            return Err(error(format!("reference: {}: {why}", d.description())));
+        }
+        if let Some(sandbox) = &s.sandbox {
+            sandbox
+                .check_samples("reference", tried + 1)
+                .map_err(error)?;
+        }
     }
     let next = d.chain().lock().draw();
     if next.is_some() {

@@ -170,9 +170,6 @@ pub(super) fn stopped_error(mut e: EvalError, stopped: Option<Option<Stopped>>) 
         }
         Some(None) => e.kind = EvalErrorKind::Interrupted,
         None if e.message.contains("timeout:") => e.kind = EvalErrorKind::TimedOut,
-        None if e.message.contains("memory: the evaluation holds more") => {
-            e.kind = EvalErrorKind::MemoryLimit
-        }
         None => {}
     }
     e

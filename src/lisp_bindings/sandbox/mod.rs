@@ -120,23 +120,13 @@ impl Sandbox {
     /// The most candidates one designator search draws (`max-samples` is refused above
     /// it). Fails outside 1 to 10^9.
     pub fn with_max_samples(mut self, n: u64) -> Result<Sandbox, String> {
-        if !(1..=MAX_SAMPLES_LIMIT).contains(&n) {
-            return Err(format!(
-                "a sandbox's max-samples of {n}: it must be from 1 to {MAX_SAMPLES_LIMIT}"
-            ));
-        }
-        self.max_samples = n;
+        self.max_samples = count_in("max-samples", n, MAX_SAMPLES_LIMIT, "")?;
         Ok(self)
     }
 
     /// The most pixels a camera (and so a render) has. Fails outside 1 to 8192 x 8192.
     pub fn with_max_pixels(mut self, n: u64) -> Result<Sandbox, String> {
-        if !(1..=MAX_PIXELS_LIMIT).contains(&n) {
-            return Err(format!(
-                "a sandbox's max-pixels of {n}: it must be from 1 to {MAX_PIXELS_LIMIT} (8192 x 8192)"
-            ));
-        }
-        self.max_pixels = n;
+        self.max_pixels = count_in("max-pixels", n, MAX_PIXELS_LIMIT, " (8192 x 8192)")?;
         Ok(self)
     }
 
@@ -255,6 +245,17 @@ impl Sandbox {
                     .join(", ")
             )
         }
+    }
+}
+
+/// `n` when it is from 1 to `max`; else the error naming the sandbox's `what` and the range.
+fn count_in(what: &str, n: u64, max: u64, note: &str) -> Result<u64, String> {
+    if (1..=max).contains(&n) {
+        Ok(n)
+    } else {
+        Err(format!(
+            "a sandbox's {what} of {n}: it must be from 1 to {max}{note}"
+        ))
     }
 }
 
