@@ -117,6 +117,25 @@ fn a_sandboxed_run_runs_plans_and_refuses_the_machine() {
         .unwrap();
     assert!(!out.status.success());
     assert!(String::from_utf8_lossy(&out.stderr).contains("--sandbox"));
+    // Bad limits: negative, zero, absurd; each refused with what is accepted.
+    for (mb, says) in [
+        ("-5", "a positive number of megabytes, got -5"),
+        ("0", "a positive number of megabytes, got 0"),
+        ("1e12", "1 TiB"),
+    ] {
+        let out = spatula()
+            .args([
+                "run",
+                "--sandbox",
+                &format!("--memory-limit={mb}"),
+                "plans/mug-on-plate.scm",
+            ])
+            .output()
+            .unwrap();
+        assert!(!out.status.success(), "--memory-limit {mb}");
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert!(stderr.contains(says), "--memory-limit {mb}: {stderr}");
+    }
 }
 
 #[test]

@@ -504,6 +504,17 @@ fn runaway_memory_searches_and_renders_stop_at_the_sandboxs_bounds() {
         m.contains("threads is 2000; it must be from 1 to 256"),
         "{m}"
     );
+    // Drawing candidates one by one (the relational search's way) counts against the
+    // samples too.
+    let mut few = Session::sandboxed_with(Sandbox::new().with_max_samples(50).unwrap()).unwrap();
+    let m = refused(
+        &mut few,
+        "(set-designator-parameter! 'max-samples 10) (define w (kitchen-world)) (define d (a location ((on table) (for cup-1)))) (reference d w) (define (go n) (if (%designator-draw! d) (go (+ n 1)) n)) (go 0)",
+    );
+    assert!(
+        m.contains("max-samples is 51; a sandboxed session searches at most 50"),
+        "{m}"
+    );
     // The same through eval.
     let m = refused(
         &mut s,
